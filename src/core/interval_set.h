@@ -1,0 +1,93 @@
+// A small, fixed-capacity union of disjoint closed intervals on the contact plane: the contact
+// region. Stored inside the per-contact history, so it must stay plain data.
+#pragma once
+
+#include <algorithm>
+
+namespace planedem {
+
+struct Interval {
+  double lo = 0.0, hi = 0.0;
+  bool empty() const { return !(hi > lo); }
+  double width() const { return empty() ? 0.0 : hi - lo; }
+};
+
+inline Interval intersect(const Interval &a, const Interval &b)
+{
+  return {std::max(a.lo, b.lo), std::min(a.hi, b.hi)};
+}
+
+struct IntervalSet {
+  static constexpr int capacity = 4;
+  int n = 0;    // number of pieces, sorted by lo, pairwise disjoint, none empty
+  Interval piece[capacity];
+  // Pieces dropped because a union needed more than `capacity` (documented approximation).
+  int overflow = 0;
+
+  bool empty() const { return n == 0; }
+  double width() const
+  {
+    double w = 0.0;
+    for (int k = 0; k < n; ++k) w += piece[k].width();
+    return w;
+  }
+  double lo() const { return n ? piece[0].lo : 0.0; }
+  double hi() const { return n ? piece[n - 1].hi : 0.0; }
+
+  // this := this intersected with one interval
+  void intersect_with(const Interval &b)
+  {
+    int m = 0;
+    for (int k = 0; k < n; ++k) {
+      const Interval c = intersect(piece[k], b);
+      if (!c.empty()) piece[m++] = c;
+    }
+    n = m;
+  }
+
+  // this := this united with one interval (merging pieces that touch it)
+  void unite_with(Interval b)
+  {
+    if (b.empty()) return;
+    Interval out[capacity + 1];
+    int m = 0;
+    bool placed = false;
+    for (int k = 0; k < n; ++k) {
+      const Interval &c = piece[k];
+      if (c.hi < b.lo) {
+        out[m++] = c;
+      } else if (b.hi < c.lo) {
+        if (!placed) {
+          out[m++] = b;
+          placed = true;
+        }
+        out[m++] = c;
+      } else {
+        b.lo = std::min(b.lo, c.lo);
+        b.hi = std::max(b.hi, c.hi);
+      }
+    }
+    if (!placed) out[m++] = b;
+    if (m > capacity) {
+      // drop the narrowest piece: the region keeps its extent and loses the least contact
+      int drop = 0;
+      for (int k = 1; k < m; ++k)
+        if (out[k].width() < out[drop].width()) drop = k;
+      for (int k = drop; k + 1 < m; ++k) out[k] = out[k + 1];
+      --m;
+      ++overflow;
+    }
+    n = m;
+    for (int k = 0; k < m; ++k) piece[k] = out[k];
+  }
+
+  // mirror x -> -x (the view from the other element of the pair)
+  void mirror()
+  {
+    Interval out[capacity];
+    for (int k = 0; k < n; ++k) out[k] = {-piece[n - 1 - k].hi, -piece[n - 1 - k].lo};
+    for (int k = 0; k < n; ++k) piece[k] = out[k];
+  }
+};
+
+}    // namespace planedem

@@ -1,0 +1,518 @@
+// Unit tests of the LAMMPS-free plane contact law against closed forms (MODEL.md) and an
+// independent point-wise reference (reference.h).
+#include "plane_contact.h"
+#include "reference.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+using namespace planedem;
+
+namespace {
+
+using Full = Features<true, true, true, true>;            // everything on, plastic slip
+using FullElastic = Features<true, true, true, false>;    // the paper's literal cap
+using Undamped = Features<false, true, true, true>;
+using Plain = Features<false, false, false, false>;    // normal springs only
+
+// Steps the law with the n axis fixed along +X, so rotation increments are theta increments.
+template <class F> struct Driver {
+  ContactParams p;
+  PairGeometry g;
+  ContactState s;
+  bool started = false;
+
+  Driver(const ContactParams &params, double ri, double rj, double mass = 1.0, double dt = 1e-3)
+      : p(params)
+  {
+    g.ri = ri;
+    g.rj = rj;
+    g.mean_mass = mass;
+    g.dt = dt;
+  }
+  ContactResult step(double delta, double dti = 0.0, double dtj = 0.0)
+  {
+    if (!started) {
+      s = first_touch(1.0, 0.0);
+      started = true;
+    } else {
+      advance(s, dti, dtj, 1.0, 0.0);
+    }
+    g.delta = delta;
+    return evaluate<F>(p, g, s);
+  }
+};
+
+ContactParams params(double kn, double ks = 0.0, double mu = 0.0, double c = 0.0, double T = 0.0,
+                     double zn = 0.0, double zs = 0.0)
+{
+  ContactParams p;
+  p.kn = kn;
+  p.ks = ks;
+  p.mu = mu;
+  p.cohesion = c;
+  p.tension = T;
+  p.zeta_n = zn;
+  p.zeta_s = zs;
+  return p;
+}
+
+double rel(double a, double b) { return std::fabs(a - b) / std::max(std::fabs(b), 1e-300); }
+
+}    // namespace
+
+// ---------------------------------------------------------------- closed forms
+
+TEST(ClosedForm, ThreeHalvesPowerLaw)
+{
+  for (double ratio : {1.0, 3.0, 100.0}) {
+    const double ri = 0.01, rj = 0.01 * ratio, kn = 1e7;
+    const double kappa = (ri + rj) / (ri * rj);
+    Driver<Plain> d(params(kn), ri, rj);
+    for (double delta : {1e-7, 1e-5, 2e-4}) {
+      d = Driver<Plain>(params(kn), ri, rj);
+      const ContactResult r = d.step(delta);
+      const double a = std::sqrt(2 * delta / kappa);
+      EXPECT_LT(rel(r.width, 2 * a), 1e-12) << ratio;
+      EXPECT_LT(rel(r.Fn, 4.0 / 3.0 * kn * std::sqrt(2 / kappa) * std::pow(delta, 1.5)), 1e-12);
+      EXPECT_NEAR(r.M, 0.0, 1e-12 * r.Fn * a);
+      EXPECT_EQ(r.Fs, 0.0);
+      // stored energy: integral of F_n d(delta) = (8/15) kn sqrt(2/kappa) delta^(5/2)
+      EXPECT_LT(rel(r.energy, 8.0 / 15.0 * kn * std::sqrt(2 / kappa) * std::pow(delta, 2.5)),
+                1e-10);
+    }
+  }
+}
+
+TEST(ClosedForm, PullOffForceAndDistance)
+{
+  const double r = 0.005, kn = 2e8, T = 4e4;    // tensile limit T (c = -T)
+  const double kappa = 2 / r;
+  Driver<Undamped> d(params(kn, 0.0, 0.0, 0.0, T), r, r);
+  const double dmax = T / kn;    // >= T / (2 kn): MODEL.md's condition for the closed form
+  const int n = 20000;
+  double fmin = 0.0, delta_at_min = 0.0, pulloff = 0.0;
+  for (int k = 0; k <= n; ++k) d.step(dmax * k / n);
+  for (int k = 0; k <= 3 * n; ++k) {
+    const double delta = dmax - 2.1 * dmax * k / (3 * n);
+    const ContactResult res = d.step(delta);
+    // region while pulling: |x| <= min(a_max, sqrt(2 (delta + T/kn) / kappa))
+    const double amax = std::sqrt(2 * dmax / kappa);
+    const double arg = 2 * (delta + T / kn) / kappa;
+    const double expect = arg > 0 ? 2 * std::min(amax, std::sqrt(arg)) : 0.0;
+    ASSERT_NEAR(res.width, expect, 1e-9 * amax) << delta;
+    if (res.Fn < fmin) {
+      fmin = res.Fn;
+      delta_at_min = delta;
+    }
+    if (!res.alive && pulloff == 0.0) {
+      pulloff = delta;
+      EXPECT_TRUE(res.broken);
+    }
+  }
+  const double fmax_closed = 4.0 / 3.0 * T * std::sqrt(T / (kn * kappa));
+  EXPECT_LT(rel(-fmin, fmax_closed), 1e-6);
+  EXPECT_NEAR(delta_at_min, -T / (2 * kn), 2.1 * dmax / (3 * n));
+  EXPECT_NEAR(pulloff, -T / kn, 2.1 * dmax / (3 * n) * 1.01);
+}
+
+TEST(ClosedForm, BendingMoment)
+{
+  const double r = 0.01, kn = 1e8, T = 1e12;    // strong bond keeps the tensile edge intact
+  const double kappa = 2 / r, delta = 1e-5;
+  for (double theta : {1e-6, 1e-5}) {
+    Driver<Undamped> d(params(kn, 0.0, 0.0, 0.0, T), r, r);
+    d.step(delta);
+    const ContactResult res = d.step(delta, theta, -theta);
+    const double a = std::sqrt(2 * delta / kappa);
+    ASSERT_LT(2 * kn * theta * a, T);
+    EXPECT_LT(rel(res.M, -4.0 / 3.0 * kn * a * a * a * theta), 1e-3) << theta;
+    // the moment turns i back: opposite sign to its rotation
+    EXPECT_LT(res.M * theta, 0.0);
+  }
+}
+
+// ---------------------------------------------------------------- the region rule
+
+namespace {
+
+struct RegionCase {
+  double ri, rj, kn, T;
+  std::vector<std::array<double, 3>> steps;    // delta, dtheta_i, dtheta_j
+};
+
+// Runs the core and the grid rule side by side and compares the regions at every step.
+// Returns the largest number of pieces seen.
+int compare_regions(const RegionCase &c)
+{
+  Driver<Undamped> d(params(c.kn, 0.0, 0.0, 0.0, c.T), c.ri, c.rj);
+  const double rmin = std::min(c.ri, c.rj);
+  reference::RegionGrid grid(-rmin, rmin, 200000);
+  reference::Kinematics k{c.ri, c.rj, 0, 0, 0, 0, 0, 0};
+  reference::Law law{c.kn, 0, 0, 0, 1, 0, 0};
+  int most = 0;
+  for (size_t n = 0; n < c.steps.size(); ++n) {
+    const auto &st = c.steps[n];
+    const ContactResult r = d.step(st[0], st[1], st[2]);
+    k.delta = st[0];
+    if (n > 0) {
+      k.ti += st[1];
+      k.tj += st[2];
+    }
+    grid.step([&](double x) { return reference::f_n(k, law, x); }, c.T);
+    const auto pieces = grid.pieces();
+    EXPECT_NEAR(r.width, grid.width(), 4 * grid.h()) << "step " << n;
+    EXPECT_EQ(d.s.region.n, static_cast<int>(pieces.size())) << "step " << n;
+    if (d.s.region.n == static_cast<int>(pieces.size()))
+      for (int m = 0; m < d.s.region.n; ++m) {
+        EXPECT_NEAR(d.s.region.piece[m].lo, pieces[m].first, 2 * grid.h()) << n << " " << m;
+        EXPECT_NEAR(d.s.region.piece[m].hi, pieces[m].second, 2 * grid.h()) << n << " " << m;
+      }
+    most = std::max(most, d.s.region.n);
+  }
+  return most;
+}
+
+}    // namespace
+
+TEST(RegionRule, CompressionTensionWithinAndBeyondLimit)
+{
+  RegionCase c{0.01, 0.02, 1e8, 2e3, {}};
+  for (int k = 0; k <= 10; ++k) c.steps.push_back({2e-5 * k / 10, 0, 0});    // compression
+  for (int k = 0; k <= 10; ++k) c.steps.push_back({2e-5 - 3e-5 * k / 10, 0, 0});    // to tension
+  c.steps.push_back({-1.5e-5, 0, 0});    // within the limit: T/kn = 2e-5
+  c.steps.push_back({-2.5e-5, 0, 0});    // beyond: the region empties
+  EXPECT_EQ(compare_regions(c), 1);
+}
+
+TEST(RegionRule, PartialBreakageAndReloading)
+{
+  RegionCase c{0.01, 0.01, 1e8, 2e3, {}};
+  for (int k = 0; k <= 10; ++k) c.steps.push_back({2e-5 * k / 10, 0, 0});
+  // bend under slight tension: one edge goes beyond the limit and tears off
+  for (int k = 0; k < 20; ++k) c.steps.push_back({-5e-6, 2e-4, -2e-4});
+  // unbend and compress again: I grows back over the torn part
+  for (int k = 0; k < 20; ++k) c.steps.push_back({-5e-6 + 3e-5 * (k + 1) / 20, -2e-4, 2e-4});
+  EXPECT_EQ(compare_regions(c), 1);
+}
+
+TEST(RegionRule, DisjointPieces)
+{
+  // bond a narrow region, hold it in tension within the limit, then turn the elements so that
+  // a new compressed zone opens beside it: two pieces
+  RegionCase c{0.01, 0.01, 1e8, 1e5, {}};
+  c.steps.push_back({1e-7, 0, 0});
+  c.steps.push_back({-1e-5, 0, 0});
+  for (int k = 0; k < 10; ++k) c.steps.push_back({-1e-5, -4e-3, 0});
+  c.steps.push_back({5e-6, 0, 0});
+  c.steps.push_back({5e-6, 0, 0});
+  EXPECT_EQ(compare_regions(c), 2);
+}
+
+// ---------------------------------------------------------------- closed forms vs quadrature
+
+namespace {
+
+struct Scenario {
+  const char *name;
+  double ri, rj, kn, ks, mu, c, T, zn, zs;
+  std::vector<std::array<double, 3>> steps;
+};
+
+template <class F> void check_against_quadrature(const Scenario &sc)
+{
+  Driver<F> d(params(sc.kn, sc.ks, sc.mu, sc.c, sc.T, sc.zn, sc.zs), sc.ri, sc.rj, 0.7, 1e-4);
+  for (size_t n = 0; n < sc.steps.size(); ++n) {
+    const auto &st = sc.steps[n];
+    const ContactState before = d.s;    // the state the step starts from (after advance below)
+    ContactState advanced = before;
+    if (n > 0) advance(advanced, st[1], st[2], 1.0, 0.0);
+    const ContactResult r = d.step(st[0], st[1], st[2]);
+    if (r.width == 0.0) continue;
+
+    reference::Kinematics k{sc.ri, sc.rj, st[0], advanced.theta_i, advanced.theta_j,
+                            n > 0 ? advanced.delta_prev : 0.0, advanced.theta_i_prev,
+                            advanced.theta_j_prev};
+    if (n == 0) k.ti = k.tj = 0.0;
+    double b = n > 0 ? advanced.width_prev : 0.0;
+    if (!(b > 0)) {    // first touch: width of the elastically compressed part now
+      const double kappa = (sc.ri + sc.rj) / (sc.ri * sc.rj);
+      const double u0 = reference::u_n(k, 0.0, k.delta, k.ti, k.tj);
+      const double s1 = std::sin(k.tj) - std::sin(k.ti);
+      const double disc = s1 * s1 + 2 * kappa * u0;
+      b = disc > 0 ? 2 * std::sqrt(disc) / kappa : 0.0;
+    }
+    reference::Law law{sc.kn, sc.ks, 0.0, 0.0, d.g.dt, sc.mu, F::cohesion ? sc.c : 0.0};
+    if (F::damping && b > 0) {
+      law.eta_n = sc.zn * 2 * std::sqrt(d.g.mean_mass * sc.kn / b);
+      law.eta_s = sc.zs * 2 * std::sqrt(d.g.mean_mass * sc.ks / b);
+    }
+    if (F::plastic) {
+      law.slip0 = advanced.slip_prev[0];
+      law.slip1 = advanced.slip_prev[1];
+      law.slip2 = advanced.slip_prev[2];
+    }
+    double Fn = 0, M = 0, Fs = 0, En = 0, Es = 0, Dd = 0, Dslip = 0;
+    for (int m = 0; m < d.s.region.n; ++m) {
+      const double a = d.s.region.piece[m].lo, e = d.s.region.piece[m].hi;
+      using reference::quad;
+      Fn += quad([&](double x) { return reference::f_n(k, law, x); }, a, e);
+      M += quad([&](double x) { return x * reference::f_n(k, law, x); }, a, e);
+      En += quad(
+          [&](double x) {
+            const double u = reference::u_n(k, x, k.delta, k.ti, k.tj);
+            return 0.5 * sc.kn * u * u;
+          },
+          a, e);
+      Dd += quad(
+          [&](double x) {
+            const double du = reference::u_n(k, x, k.delta, k.ti, k.tj) -
+                reference::u_n(k, x, k.delta0, k.ti0, k.tj0);
+            return law.eta_n * du * du / law.dt;
+          },
+          a, e);
+      if (F::tangential) {
+        Fs += quad([&](double x) { return reference::f_s(k, law, x); }, a, e);
+        Es += quad(
+            [&](double x) {
+              const double spring = reference::f_s(k, law, x) - reference::shear_dashpot(k, law, x);
+              return 0.5 * spring * spring / sc.ks;
+            },
+            a, e);
+        Dd += quad(
+            [&](double x) {
+              const double du = reference::u_s(k, x, k.delta, k.ti, k.tj) -
+                  reference::u_s(k, x, k.delta0, k.ti0, k.tj0);
+              return law.eta_s * du * du / law.dt;
+            },
+            a, e);
+        if (F::plastic)
+          Dslip += quad(
+              [&](double x) {
+                const double f = reference::f_s(k, law, x);
+                return f * (reference::shear_trial(k, law, x) - f) / sc.ks;
+              },
+              a, e);
+      }
+    }
+    const double scaleF = std::fabs(Fn) + std::fabs(Fs) + 1e-300;
+    const double w = r.width;
+    EXPECT_LT(std::fabs(r.Fn - Fn) / scaleF, 1e-6) << sc.name << " step " << n;
+    EXPECT_LT(std::fabs(r.M - M) / (scaleF * w), 1e-6) << sc.name << " step " << n;
+    EXPECT_LT(std::fabs(r.Fs - Fs) / scaleF, 1e-6) << sc.name << " step " << n;
+    const double scaleE = En + Es + Dd + Dslip + 1e-300;
+    EXPECT_LT(std::fabs(r.energy - (En + Es)) / scaleE, 1e-6) << sc.name << " step " << n;
+    EXPECT_LT(std::fabs(r.dissipated_damping - Dd) / scaleE, 1e-6) << sc.name << " step " << n;
+    EXPECT_LT(std::fabs(r.dissipated_slip - Dslip) / scaleE, 1e-6) << sc.name << " step " << n;
+    EXPECT_GE(r.dissipated_damping, 0.0);
+    EXPECT_GE(r.dissipated_slip, 0.0);
+    // Newton's third law is built into the resultants; angular momentum needs r'_i + r'_j = d
+    const double dist = sc.ri + sc.rj - st[0];
+    EXPECT_LT(std::fabs(r.Ti + r.Tj - dist * r.Fs), 1e-12 * (std::fabs(r.Fs) * dist + 1e-300));
+  }
+}
+
+std::vector<Scenario> scenarios()
+{
+  std::vector<Scenario> out;
+  {
+    Scenario s{"compress-shear", 0.01, 0.015, 1e8, 5e7, 0.5, 1e3, 2e3, 0.3, 0.2, {}};
+    for (int k = 0; k <= 8; ++k) s.steps.push_back({3e-5 * k / 8, 4e-4, 1e-4});
+    for (int k = 0; k < 8; ++k) s.steps.push_back({3e-5, -6e-4, 3e-4});
+    out.push_back(s);
+  }
+  {
+    Scenario s{"bond-tension-bend", 0.01, 0.01, 1e8, 1e8, 0.3, 2e3, 3e3, 0.5, 0.5, {}};
+    for (int k = 0; k <= 6; ++k) s.steps.push_back({2e-5 * k / 6, 0, 0});
+    for (int k = 0; k < 10; ++k) s.steps.push_back({2e-5 - 3e-5 * (k + 1) / 10, 3e-4, -1e-4});
+    out.push_back(s);
+  }
+  {
+    Scenario s{"ratio-1-100", 0.001, 0.1, 1e9, 3e8, 0.8, 0.0, 0.0, 0.2, 0.2, {}};
+    for (int k = 0; k <= 8; ++k) s.steps.push_back({1e-6 * k / 8, 1e-3, -2e-4});
+    out.push_back(s);
+  }
+  return out;
+}
+
+}    // namespace
+
+TEST(Quadrature, PlasticSlipWithDamping)
+{
+  for (const auto &s : scenarios()) check_against_quadrature<Full>(s);
+}
+
+TEST(Quadrature, ElasticCapWithDamping)
+{
+  for (const auto &s : scenarios()) check_against_quadrature<FullElastic>(s);
+}
+
+TEST(Quadrature, UndampedAndNoCohesion)
+{
+  for (const auto &s : scenarios()) {
+    check_against_quadrature<Undamped>(s);
+    check_against_quadrature<Features<true, false, true, true>>(s);
+  }
+}
+
+// ---------------------------------------------------------------- friction and cohesion cap
+
+TEST(Cap, FullySlidingCompressionAndTension)
+{
+  // opposite equal rotations of the n axis (rigid sliding of j around i): u_s uniform; push
+  // it far past the cap; F_s must equal |c| b + mu * (integral of f_n over the compressed part)
+  const double r = 0.01, kn = 1e8, ks = 1e8, mu = 0.4, c = 500.0, T = 3e3;
+  for (double delta : {2e-5, -5e-6}) {    // compressed centre, or all in tension
+    Driver<Undamped> d(params(kn, ks, mu, c, T), r, r);
+    for (int k = 0; k <= 10; ++k) d.step(2e-5 * k / 10);
+    ContactResult res;
+    for (int k = 0; k < 5; ++k) res = d.step(delta, -2e-3, -2e-3);
+    const double kappa = 2 / r;
+    double compressed = 0;    // integral of f_n over f_n > 0 (no damping, n1 = 0)
+    const double n0 = delta - 2 * (r - delta / 2) * (1 - std::cos(d.s.theta_i));
+    if (n0 > 0) compressed = 4.0 / 3.0 * kn * std::sqrt(2 * n0 / kappa) * n0;
+    // u_s = -(r'_i + r'_j) sin(theta) > 0 for theta < 0: force on i along +t
+    EXPECT_GT(res.Fs, 0.0);
+    EXPECT_LT(rel(res.Fs, c * res.width + mu * compressed), 1e-9) << delta;
+    if (delta < 0) {
+      EXPECT_LT(rel(res.Fs, c * res.width), 1e-12);
+    }
+  }
+}
+
+TEST(Slip, PlasticDissipatesAndReversesAtOnceElasticDoesNot)
+{
+  const double r = 0.01, kn = 1e8, ks = 1e8, mu = 0.5, c = 200.0, T = 1e3, delta = 2e-5;
+  Driver<Undamped> plastic(params(kn, ks, mu, c, T), r, r);
+  Driver<Features<false, true, true, false>> elastic(params(kn, ks, mu, c, T), r, r);
+  for (int k = 0; k <= 10; ++k) {
+    plastic.step(delta * k / 10);
+    elastic.step(delta * k / 10);
+  }
+  const double dth = -1e-4;    // sliding: per step u_s grows by about 2 r' |dth|
+  const double rp = r - delta / 2;
+  ContactResult p, e;
+  double slip_work = 0.0, cap_work = 0.0;
+  for (int k = 0; k < 40; ++k) {
+    const double us_before = -2 * rp * std::sin(plastic.s.theta_i);
+    p = plastic.step(delta, dth, dth);
+    e = elastic.step(delta, dth, dth);
+    const double us_now = -2 * rp * std::sin(plastic.s.theta_i);
+    ASSERT_GT(us_now, us_before);
+    if (k >= 20) {    // sustained sliding: the force at the cap times the slip
+      slip_work += p.dissipated_slip;
+      cap_work += p.Fs * (us_now - us_before);
+    }
+  }
+  // not exact: the stored slip is a quadratic projection (docs/model.md)
+  EXPECT_LT(rel(slip_work, cap_work), 5e-3);
+  EXPECT_EQ(e.dissipated_slip, 0.0);
+  EXPECT_LT(rel(e.Fs, p.Fs), 1e-6);    // both at the cap
+
+  // reverse: plastic unloads at once by ks * b * du_step; elastic stays on the cap
+  const ContactResult p2 = plastic.step(delta, -dth, -dth);
+  const ContactResult e2 = elastic.step(delta, -dth, -dth);
+  const double du_step = 2 * rp * std::fabs(dth);
+  EXPECT_LT(rel(p.Fs - p2.Fs, ks * p2.width * du_step), 2e-2);
+  EXPECT_LT(rel(e2.Fs, e.Fs), 1e-3);
+  EXPECT_EQ(p2.dissipated_slip, 0.0);
+}
+
+// ---------------------------------------------------------------- symmetry and balance
+
+TEST(Symmetry, SwappedViewGivesTheSameContact)
+{
+  const double ri = 0.01, rj = 0.025;
+  const ContactParams p = params(1e8, 6e7, 0.4, 800, 2e3, 0.3, 0.3);
+  Driver<Full> a(p, ri, rj), b(p, rj, ri);
+  const double steps[][3] = {{0, 0, 0},         {1e-5, 3e-4, -1e-4}, {2e-5, 3e-4, 2e-4},
+                             {2e-5, -5e-4, 1e-4}, {5e-6, 1e-4, -6e-4}, {-4e-6, 2e-4, 2e-4}};
+  for (const auto &st : steps) {
+    const ContactResult ra = a.step(st[0], st[1], st[2]);
+    const ContactResult rb = b.step(st[0], st[2], st[1]);
+    const double sF = std::fabs(ra.Fn) + std::fabs(ra.Fs) + 1e-300;
+    EXPECT_LT(std::fabs(ra.Fn - rb.Fn) / sF, 1e-12);
+    EXPECT_LT(std::fabs(ra.Fs - rb.Fs) / sF, 1e-12);
+    EXPECT_LT(std::fabs(ra.M + rb.M) / (sF * ri), 1e-12);
+    EXPECT_LT(std::fabs(ra.Ti - rb.Tj) / (sF * ri), 1e-12);
+    EXPECT_LT(std::fabs(ra.Tj - rb.Ti) / (sF * ri), 1e-12);
+    EXPECT_NEAR(ra.energy, rb.energy, 1e-12 * (ra.energy + 1e-300));
+    // the history transfer: j's state is i's seen through swap_view (packed and unpacked)
+    double h[state_size];
+    pack(a.s, h);
+    ContactState t = unpack(h);
+    swap_view(t);
+    t.nx = b.s.nx;    // both drivers keep n along +X; a real pair's n reverses
+    t.ny = b.s.ny;
+    EXPECT_NEAR(t.theta_i, b.s.theta_i, 1e-15);
+    EXPECT_NEAR(t.theta_j, b.s.theta_j, 1e-15);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(t.slip[k], b.s.slip[k], 1e-9 * (std::fabs(b.s.slip[k]) + 1e-12)) << k;
+    ASSERT_EQ(t.region.n, b.s.region.n);
+    for (int m = 0; m < t.region.n; ++m) {
+      EXPECT_NEAR(t.region.piece[m].lo, b.s.region.piece[m].lo, 1e-15);
+      EXPECT_NEAR(t.region.piece[m].hi, b.s.region.piece[m].hi, 1e-15);
+    }
+  }
+}
+
+TEST(Symmetry, NAxisIncrementAndSwappedFrame)
+{
+  const double a = 0.3, da = 0.05;
+  EXPECT_NEAR(n_axis_increment(std::cos(a), std::sin(a), std::cos(a + da), std::sin(a + da)), da,
+              1e-15);
+  // the reversed n axis turns by the same angle
+  EXPECT_NEAR(n_axis_increment(-std::cos(a), -std::sin(a), -std::cos(a + da), -std::sin(a + da)),
+              da, 1e-15);
+  ContactState s = first_touch(std::cos(a), std::sin(a));
+  advance(s, 0.02, -0.01, std::cos(a + da), std::sin(a + da));
+  EXPECT_NEAR(s.theta_i, 0.02 - da, 1e-15);
+  EXPECT_NEAR(s.theta_j, -0.01 - da, 1e-15);
+}
+
+// ---------------------------------------------------------------- first touch, re-evaluation
+
+TEST(FirstTouch, DampingUsesTheElasticWidthAndStaysFinite)
+{
+  const double r = 0.01, kn = 1e8, zn = 0.5, m = 0.3, dt = 1e-6;
+  Driver<Full> d(params(kn, 0, 0, 0, 0, zn, 0), r, r, m, dt);
+  const double delta = 1e-9;    // the crossing step: touching state delta = 0 one step before
+  const ContactResult res = d.step(delta);
+  const double kappa = 2 / r, a = std::sqrt(2 * delta / kappa);
+  const double eta = zn * 2 * std::sqrt(m * kn / (2 * a));
+  // f_n = kn u_n + eta delta / dt is a parabola of height kn delta + eta delta / dt
+  const double h = kn * delta + eta * delta / dt, aw = std::sqrt(2 * h / (kn * kappa));
+  EXPECT_TRUE(std::isfinite(res.Fn));
+  EXPECT_LT(rel(res.Fn, 4.0 / 3.0 * h * aw), 1e-9);
+}
+
+TEST(Reevaluation, SameStateSameForces)
+{
+  Driver<Full> d(params(1e8, 6e7, 0.4, 800, 2e3, 0.3, 0.3), 0.01, 0.02);
+  for (int k = 0; k < 8; ++k) d.step(2e-5 * k / 8, 3e-4, -1e-4);
+  const ContactResult r1 = d.step(1.5e-5, -4e-4, 2e-4);
+  ContactState again = d.s;
+  const ContactResult r2 = evaluate<Full>(d.p, d.g, again);
+  EXPECT_EQ(r1.Fn, r2.Fn);
+  EXPECT_EQ(r1.Fs, r2.Fs);
+  EXPECT_EQ(r1.M, r2.M);
+  EXPECT_EQ(again.slip[0], d.s.slip[0]);
+  EXPECT_EQ(again.region.n, d.s.region.n);
+}
+
+TEST(Validity, TooDeepIsReported)
+{
+  Driver<Plain> d(params(1e8), 0.01, 0.01);
+  const ContactResult r = d.step(0.021);    // r'_i < 0
+  EXPECT_TRUE(r.flags & too_deep);
+}
+
+TEST(Validity, TooWideIsClippedAndReported)
+{
+  Driver<Plain> d(params(1e8), 0.01, 0.01);
+  const ContactResult r = d.step(0.011);    // a = sqrt(2 delta / kappa) > r
+  EXPECT_TRUE(r.flags & too_wide);
+  EXPECT_LE(r.width, 0.02 + 1e-15);
+}
