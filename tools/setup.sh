@@ -132,9 +132,17 @@ build="${PLANEDEM_BUILD:-$repo/build}"
 cmake -S "$repo" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=mpicxx \
   -DLAMMPS_SOURCE_DIR="$srcdir/src" -DLAMMPS_BINARY_DIR="$lmpbuild" >"$build.configure.log" 2>&1 ||
   { tail -30 "$build.configure.log"; die "planedem configure failed"; }
-cmake --build "$build" -j "$jobs" 2>&1 | grep -E 'error|warning|Error' >&2 || true
-[ "${PIPESTATUS[0]}" = 0 ] || die "planedem build failed"
+cmake --build "$build" -j "$jobs" >"$build.build.log" 2>&1 ||
+  { grep -E -A3 'error' "$build.build.log" | head -40; die "planedem build failed (see $build.build.log)"; }
+grep -E 'warning' "$build.build.log" >&2 || true
 [ -f "$build/planedemplugin.so" ] || die "planedem build made no planedemplugin.so"
+# where tools/lmp and the tests find LAMMPS
+cat >"$build/planedem.env" <<ENV
+PLANEDEM_LMP=$lmpbuild/lmp
+PLANEDEM_LAMMPS_BUILD=$lmpbuild
+PLANEDEM_LAMMPS_SRC=$srcdir
+PLANEDEM_PLUGIN=$build/planedemplugin.so
+ENV
 
 log "LAMMPS source : $srcdir"
 log "LAMMPS build  : $lmpbuild"

@@ -89,13 +89,16 @@ inline double n_axis_increment(double nx0, double ny0, double nx1, double ny1)
   return std::atan2(nx0 * ny1 - ny0 * nx1, nx0 * nx1 + ny0 * ny1);
 }
 
-// A contact that starts now: nothing accumulated, the step before is the touching state
-// (delta = 0, no rotation), and the n axis is the current one.
-inline ContactState first_touch(double nx, double ny)
+// A contact that starts now: no rotation accumulated, the n axis is the current one, and the
+// approach one step before is delta_prev (the adaptor passes delta - dt * approach speed, so
+// the dashpot sees the true approach rate even for pairs created overlapping; docs/model.md).
+inline ContactState first_touch(double nx, double ny, double delta_prev)
 {
   ContactState s;
   s.nx = nx;
   s.ny = ny;
+  s.delta = delta_prev;
+  s.delta_prev = delta_prev;
   return s;
 }
 

@@ -52,7 +52,7 @@ struct ContactResult {
   double dissipated_slip = 0.0;          // frictional slip work in this step (>= 0)
   double stiff_n = 0.0, stiff_s = 0.0, stiff_r = 0.0;    // kn*b, ks*b, kn*int x^2: timestep
   bool alive = false;     // the contact goes on (region not empty, or overlapping)
-  bool broken = false;    // it ended now, its last piece torn off by the tensile limit
+  bool broken = false;    // its region emptied now: the last piece torn off by the tensile limit
   int flags = 0;          // ContactFlag bits
 };
 
@@ -314,7 +314,7 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   out.Ti = out.M + rpi * out.Fs;
   out.Tj = -out.M + rpj * out.Fs;
   out.alive = !R.empty() || delta > 0.0;
-  out.broken = !out.alive && had_region && F::cohesion && p.tension > 0.0;
+  out.broken = had_region && R.empty() && F::cohesion && p.tension > 0.0;
   return out;
 }
 

@@ -35,7 +35,7 @@ template <class F> struct Driver {
   ContactResult step(double delta, double dti = 0.0, double dtj = 0.0)
   {
     if (!started) {
-      s = first_touch(1.0, 0.0);
+      s = first_touch(1.0, 0.0, 0.0);
       started = true;
     } else {
       advance(s, dti, dtj, 1.0, 0.0);
@@ -466,7 +466,7 @@ TEST(Symmetry, NAxisIncrementAndSwappedFrame)
   // the reversed n axis turns by the same angle
   EXPECT_NEAR(n_axis_increment(-std::cos(a), -std::sin(a), -std::cos(a + da), -std::sin(a + da)),
               da, 1e-15);
-  ContactState s = first_touch(std::cos(a), std::sin(a));
+  ContactState s = first_touch(std::cos(a), std::sin(a), 0.0);
   advance(s, 0.02, -0.01, std::cos(a + da), std::sin(a + da));
   EXPECT_NEAR(s.theta_i, 0.02 - da, 1e-15);
   EXPECT_NEAR(s.theta_j, -0.01 - da, 1e-15);

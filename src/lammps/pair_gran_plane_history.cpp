@@ -1,0 +1,770 @@
+// pair_style gran/plane/history: LAMMPS adaptor of the planedem plane contact law.
+// The physics lives in src/core; this file maps LAMMPS atoms, neighbor lists and
+// FixNeighHistory onto it. Documentation: docs/pair_gran_plane_history.md.
+
+#include "pair_gran_plane_history.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_dummy.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "tokenizer.h"
+#include "update.h"
+#include "utils.h"
+
+#include <cmath>
+#include <cstring>
+#include <map>
+
+using namespace LAMMPS_NS;
+namespace pd = planedem;
+
+static const char *const STYLE = "gran/plane/history";
+
+PairGranPlaneHistory::PairGranPlaneHistory(LAMMPS *lmp) : Pair(lmp)
+{
+  single_enable = 1;
+  no_virial_fdotr_compute = 1;    // torques: tally the virial pair by pair
+  finitecutflag = 1;
+  beyond_contact = 1;    // bonds hold beyond r_i + r_j: keep history of every listed pair
+  nondefault_history_transfer = 1;    // j's view: swap thetas, mirror x (swap_view)
+  restartinfo = 1;
+  writedata = 1;
+  comm_reverse = 2;
+
+  single_extra = 5;    // Fn, Fs, M, width, tension fraction
+  svector = new double[single_extra];
+  nextra = NSTAT;
+  pvector = new double[nextra];
+  for (int k = 0; k < nextra; ++k) pvector[k] = 0.0;
+
+  // The history fix ID is numbered within this LAMMPS instance (not process-wide like
+  // instance_me), so that a restart file read by another instance finds its history.
+  int k = 0;
+  while (modify->get_fix_by_id("NEIGH_HISTORY_PLANE" + std::to_string(k)) ||
+         modify->get_fix_by_id("NEIGH_HISTORY_PLANE_DUMMY" + std::to_string(k)))
+    ++k;
+  history_id = "NEIGH_HISTORY_PLANE" + std::to_string(k);
+  // placeholder, replaced by FixNeighHistory in init_style(), keeps the fix order of the deck
+  fix_dummy = dynamic_cast<FixDummy *>(
+      modify->add_fix("NEIGH_HISTORY_PLANE_DUMMY" + std::to_string(k) + " all DUMMY"));
+}
+
+PairGranPlaneHistory::~PairGranPlaneHistory()
+{
+  if (copymode) return;
+  delete[] svector;
+  delete[] pvector;
+  pvector = nullptr;
+  if (!fix_history)
+    modify->delete_fix(dummy_id());
+  else
+    modify->delete_fix(history_id);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(explicit_flag);
+    memory->sfree(params);
+    delete[] maxrad;
+  }
+  memory->destroy(stab_lambda);
+  memory->destroy(stab_zeta);
+}
+
+void PairGranPlaneHistory::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes;
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  memory->create(explicit_flag, n + 1, n + 1, "pair:explicit_flag");
+  params = static_cast<pd::ContactParams **>(
+      memory->smalloc(sizeof(pd::ContactParams *) * (n + 1), "pair:params"));
+  // one contiguous block of (n+1)^2 plain structs
+  auto *block = static_cast<pd::ContactParams *>(
+      memory->smalloc(sizeof(pd::ContactParams) * (n + 1) * (n + 1), "pair:params_block"));
+  for (int i = 0; i <= n; ++i) params[i] = block + i * (n + 1);
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) {
+      setflag[i][j] = 0;
+      explicit_flag[i][j] = 0;
+      params[i][j] = pd::ContactParams();
+    }
+  maxrad = new double[n + 1];
+}
+
+/* ---------------------------------------------------------------------- settings */
+
+void PairGranPlaneHistory::settings(int narg, char **arg)
+{
+  damping = cohesion = tangential = plastic = true;
+  for (int iarg = 0; iarg < narg; iarg += 2) {
+    const std::string key = arg[iarg];
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "Pair style {}: keyword {} needs a value", STYLE, key);
+    if (key == "damping")
+      damping = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+    else if (key == "cohesion")
+      cohesion = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+    else if (key == "tangential")
+      tangential = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+    else if (key == "slip") {
+      const std::string v = arg[iarg + 1];
+      if (v == "plastic")
+        plastic = true;
+      else if (v == "elastic")
+        plastic = false;
+      else
+        error->all(FLERR, "Pair style {}: slip must be plastic or elastic, not {}", STYLE, v);
+    } else
+      error->all(FLERR, "Pair style {}: unknown keyword {}", STYLE, key);
+  }
+}
+
+/* ---------------------------------------------------------------------- coefficients */
+
+// kn ks zeta_n zeta_s mu c [tension T], starting at arg[first]
+void PairGranPlaneHistory::parse_coeffs(int ilo, int ihi, int jlo, int jhi, int narg, char **arg,
+                                        int first)
+{
+  if (narg - first != 6 && narg - first != 8)
+    error->all(FLERR, "Pair coeff {}: expected kn ks zeta_n zeta_s mu c [tension T], got {} values",
+               STYLE, narg - first);
+  static const char *const names[] = {"kn", "ks", "zeta_n", "zeta_s", "mu", "c"};
+  double v[6];
+  for (int k = 0; k < 6; ++k) {
+    v[k] = utils::numeric(FLERR, arg[first + k], false, lmp);
+    if (!(v[k] >= 0.0) || !std::isfinite(v[k]))
+      error->all(FLERR, "Pair coeff {}: {} must be a finite number >= 0, not {}", STYLE, names[k],
+                 arg[first + k]);
+  }
+  if (!(v[0] > 0.0)) error->all(FLERR, "Pair coeff {}: kn must be > 0", STYLE);
+  pd::ContactParams p;
+  p.kn = v[0];
+  p.ks = v[1];
+  p.zeta_n = v[2];
+  p.zeta_s = v[3];
+  p.mu = v[4];
+  p.cohesion = v[5];
+  p.tension = v[5];
+  if (narg - first == 8) {
+    if (strcmp(arg[first + 6], "tension") != 0)
+      error->all(FLERR, "Pair coeff {}: unknown keyword {} (expected tension)", STYLE,
+                 arg[first + 6]);
+    p.tension = utils::numeric(FLERR, arg[first + 7], false, lmp);
+    if (!(p.tension >= 0.0) || !std::isfinite(p.tension))
+      error->all(FLERR, "Pair coeff {}: tension must be a finite number >= 0, not {}", STYLE,
+                 arg[first + 7]);
+  }
+  int count = 0;
+  for (int i = ilo; i <= ihi; ++i)
+    for (int j = std::max(jlo, i); j <= jhi; ++j) {
+      params[i][j] = params[j][i] = p;
+      setflag[i][j] = 1;
+      explicit_flag[i][j] = explicit_flag[j][i] = 1;
+      ++count;
+    }
+  if (count == 0) error->all(FLERR, "Pair coeff {}: no type pair in the given range", STYLE);
+}
+
+void PairGranPlaneHistory::coeff(int narg, char **arg)
+{
+  if (narg < 3) error->all(FLERR, "Pair coeff {}: too few arguments", STYLE);
+  if (!allocated) allocate();
+
+  if (narg >= 3 && utils::strmatch(arg[2], "\\.plane$")) {
+    if (strcmp(arg[0], "*") != 0 || strcmp(arg[1], "*") != 0)
+      error->all(FLERR, "Pair coeff {} with a potential file must be pair_coeff * * file names",
+                 STYLE);
+    if (narg != 3 + atom->ntypes)
+      error->all(FLERR, "Pair coeff {}: the file {} needs one material name per atom type ({})",
+                 STYLE, arg[2], atom->ntypes);
+    std::vector<std::string> names(arg + 3, arg + narg);
+    read_potential_file(arg[2], names);
+    return;
+  }
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  parse_coeffs(ilo, ihi, jlo, jhi, narg, arg, 2);
+}
+
+// Lines "name_a name_b kn ks zeta_n zeta_s mu c [tension T]"; '#' starts a comment.
+void PairGranPlaneHistory::read_potential_file(const std::string &file,
+                                               const std::vector<std::string> &names)
+{
+  // rank 0 reads and checks; everything travels as text so errors carry the line number
+  std::string content;
+  int ok = 1;
+  std::string why;
+  if (comm->me == 0) {
+    FILE *fp = utils::open_potential(file, lmp, nullptr);
+    if (!fp) {
+      ok = 0;
+      why = fmt::format("cannot open potential file {}: {}", file, utils::getsyserror());
+    } else {
+      char buf[4096];
+      size_t n;
+      while ((n = fread(buf, 1, sizeof(buf), fp)) > 0) content.append(buf, n);
+      fclose(fp);
+    }
+  }
+  MPI_Bcast(&ok, 1, MPI_INT, 0, world);
+  if (!ok) error->all(FLERR, "Pair coeff {}: {}", STYLE, why);
+  int len = content.size();
+  MPI_Bcast(&len, 1, MPI_INT, 0, world);
+  content.resize(len);
+  MPI_Bcast(&content[0], len, MPI_CHAR, 0, world);
+
+  std::map<std::pair<std::string, std::string>, pd::ContactParams> table;
+  int lineno = 0;
+  std::vector<std::string> all_lines = utils::split_lines(content);
+  for (const auto &raw : all_lines) {
+    ++lineno;
+    std::string line = utils::trim_comment(raw);
+    auto words = utils::split_words(line);
+    if (words.empty()) continue;
+    if (words.size() != 8 && words.size() != 10)
+      error->all(FLERR,
+                 "Pair coeff {}: {} line {}: expected name_a name_b kn ks zeta_n zeta_s mu c "
+                 "[tension T], found {} words",
+                 STYLE, file, lineno, words.size());
+    double v[7];
+    static const char *const what[] = {"kn", "ks", "zeta_n", "zeta_s", "mu", "c", "tension"};
+    const int nv = words.size() == 10 ? 7 : 6;
+    for (int k = 0; k < nv; ++k) {
+      const std::string &w = words[2 + k + (k == 6 ? 1 : 0)];
+      if (!utils::is_double(w))
+        error->all(FLERR, "Pair coeff {}: {} line {}: {} is not a number: {}", STYLE, file,
+                   lineno, what[k], w);
+      v[k] = std::stod(w);
+      if (!(v[k] >= 0.0) || !std::isfinite(v[k]))
+        error->all(FLERR, "Pair coeff {}: {} line {}: {} must be >= 0", STYLE, file, lineno,
+                   what[k]);
+    }
+    if (words.size() == 10 && words[8] != "tension")
+      error->all(FLERR, "Pair coeff {}: {} line {}: unknown keyword {} (expected tension)", STYLE,
+                 file, lineno, words[8]);
+    if (!(v[0] > 0.0))
+      error->all(FLERR, "Pair coeff {}: {} line {}: kn must be > 0", STYLE, file, lineno);
+    pd::ContactParams p;
+    p.kn = v[0];
+    p.ks = v[1];
+    p.zeta_n = v[2];
+    p.zeta_s = v[3];
+    p.mu = v[4];
+    p.cohesion = v[5];
+    p.tension = nv == 7 ? v[6] : v[5];
+    table[{words[0], words[1]}] = p;
+    table[{words[1], words[0]}] = p;
+  }
+
+  const int n = atom->ntypes;
+  for (int i = 1; i <= n; ++i)
+    for (int j = i; j <= n; ++j) {
+      auto hit = table.find({names[i - 1], names[j - 1]});
+      if (hit != table.end()) {
+        params[i][j] = params[j][i] = hit->second;
+      } else {
+        auto a = table.find({names[i - 1], names[i - 1]});
+        auto b = table.find({names[j - 1], names[j - 1]});
+        if (a == table.end() || b == table.end())
+          error->all(FLERR, "Pair coeff {}: {} has no entry for materials {} {}", STYLE, file,
+                     names[i - 1], names[j - 1]);
+        params[i][j] = params[j][i] = mix(a->second, b->second);
+      }
+      setflag[i][j] = 1;
+      explicit_flag[i][j] = explicit_flag[j][i] = 1;
+    }
+}
+
+// Mixing for I != J without its own pair_coeff (docs): stiffnesses in series (harmonic mean),
+// damping ratios and friction geometric, strengths the weaker one.
+pd::ContactParams PairGranPlaneHistory::mix(const pd::ContactParams &a,
+                                            const pd::ContactParams &b) const
+{
+  auto harmonic = [](double x, double y) { return (x + y) > 0 ? 2 * x * y / (x + y) : 0.0; };
+  pd::ContactParams m;
+  m.kn = harmonic(a.kn, b.kn);
+  m.ks = harmonic(a.ks, b.ks);
+  m.zeta_n = std::sqrt(a.zeta_n * b.zeta_n);
+  m.zeta_s = std::sqrt(a.zeta_s * b.zeta_s);
+  m.mu = std::sqrt(a.mu * b.mu);
+  m.cohesion = std::min(a.cohesion, b.cohesion);
+  m.tension = std::min(a.tension, b.tension);
+  return m;
+}
+
+/* ---------------------------------------------------------------------- init */
+
+void PairGranPlaneHistory::init_style()
+{
+  if (domain->dimension != 2)
+    error->all(FLERR, "Pair style {} requires a 2d simulation (dimension 2)", STYLE);
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR,
+               "Pair style {} requires atom attributes radius, rmass, omega and torque "
+               "(atom_style sphere)",
+               STYLE);
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR, "Pair style {} requires ghost atoms store velocity: use comm_modify vel yes",
+               STYLE);
+  if (atom->tag_enable == 0) error->all(FLERR, "Pair style {} requires atom IDs", STYLE);
+
+  neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
+
+  if (fix_history == nullptr) {
+    auto cmd = fmt::format("{} all NEIGH_HISTORY {}", history_id, size_history);
+    fix_history =
+        dynamic_cast<FixNeighHistory *>(modify->replace_fix(dummy_id(), cmd, 1));
+    fix_history->pair = this;
+    fix_dummy = nullptr;
+  }
+
+  // largest radius per type: the neighbour cutoff
+  const int n = atom->ntypes;
+  std::vector<double> local(n + 1, 0.0);
+  for (int i = 0; i < atom->nlocal; ++i)
+    local[atom->type[i]] = std::max(local[atom->type[i]], atom->radius[i]);
+  MPI_Allreduce(local.data(), maxrad, n + 1, MPI_DOUBLE, MPI_MAX, world);
+
+  // a bond in tension is at most T / kn beyond touching (no rotation): the neighbour list
+  // (radius sum + skin) must still hold the pair, else its history would be lost
+  max_stretch = 0.0;
+  if (cohesion)
+    for (int i = 1; i <= n; ++i)
+      for (int j = i; j <= n; ++j)
+        if (setflag[i][j] || (setflag[i][i] && setflag[j][j])) {
+          const pd::ContactParams &p = params[i][j];
+          if (p.kn > 0) max_stretch = std::max(max_stretch, p.tension / p.kn);
+        }
+  if (max_stretch >= neighbor->skin)
+    error->all(FLERR,
+               "Pair style {}: the pull-off stretch of a bond ({:.8g}) reaches the neighbor skin "
+               "({:.8g}); bonds would be lost: use a skin above {:.8g} (neighbor command)",
+               STYLE, max_stretch, neighbor->skin, 1.5 * max_stretch);
+  warned_dt = warned_wide = false;
+}
+
+double PairGranPlaneHistory::init_one(int i, int j)
+{
+  if (!explicit_flag[i][j]) {
+    if (!setflag[i][i] || !setflag[j][j])
+      error->all(FLERR, "Pair {}: no coefficients for atom types {} {}", STYLE, i, j);
+    params[i][j] = params[j][i] = mix(params[i][i], params[j][j]);
+  }
+  const double cut = maxrad[i] + maxrad[j] + max_stretch;
+  return cut > 0.0 ? cut : 0.0;
+}
+
+double PairGranPlaneHistory::atom2cut(int i)
+{
+  return 2.0 * atom->radius[i] + max_stretch;
+}
+
+double PairGranPlaneHistory::radii2cut(double r1, double r2)
+{
+  return r1 + r2 + max_stretch;
+}
+
+/* ---------------------------------------------------------------------- compute */
+
+template <bool D> void PairGranPlaneHistory::dispatch_cohesion(int eflag, int vflag)
+{
+  if (cohesion)
+    dispatch_tangential<D, true>(eflag, vflag);
+  else
+    dispatch_tangential<D, false>(eflag, vflag);
+}
+
+template <bool D, bool C> void PairGranPlaneHistory::dispatch_tangential(int eflag, int vflag)
+{
+  if (tangential)
+    dispatch_slip<D, C, true>(eflag, vflag);
+  else
+    dispatch_slip<D, C, false>(eflag, vflag);
+}
+
+template <bool D, bool C, bool T> void PairGranPlaneHistory::dispatch_slip(int eflag, int vflag)
+{
+  if (plastic)
+    eval<pd::Features<D, C, T, true>>(eflag, vflag);
+  else
+    eval<pd::Features<D, C, T, false>>(eflag, vflag);
+}
+
+void PairGranPlaneHistory::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  if (damping)
+    dispatch_cohesion<true>(eflag, vflag);
+  else
+    dispatch_cohesion<false>(eflag, vflag);
+}
+
+template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
+{
+  double **x = atom->x;
+  double **f = atom->f;
+  double **torque = atom->torque;
+  double **omega = atom->omega;
+  double **v = atom->v;
+  double *radius = atom->radius;
+  double *rmass = atom->rmass;
+  int *type = atom->type;
+  tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const double dt = update->dt;
+  const bool advancing = !update->setupflag;    // setup re-evaluates, never advances history
+  const int dnum = size_history;
+
+  if (atom->nmax > nmax_stab) {
+    nmax_stab = atom->nmax;
+    memory->destroy(stab_lambda);
+    memory->destroy(stab_zeta);
+    memory->create(stab_lambda, nmax_stab, "pair:stab_lambda");
+    memory->create(stab_zeta, nmax_stab, "pair:stab_zeta");
+  }
+  const int nclear = force->newton_pair ? nall : nlocal;
+  for (int i = 0; i < nclear; ++i) stab_lambda[i] = stab_zeta[i] = 0.0;
+
+  double stat[NSTAT] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  int **firsttouch = fix_history->firstflag;
+  double **firsthist = fix_history->firstvalue;
+  const int inum = list->inum;
+  int *ilist = list->ilist;
+  int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ++ii) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double xi = x[i][0], yi = x[i][1], radi = radius[i];
+    int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    int *touch = firsttouch[i];
+    double *allhist = firsthist[i];
+
+    for (int jj = 0; jj < jnum; ++jj) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[j][0] - xi, dy = x[j][1] - yi;    // from i to j
+      const double rsq = dx * dx + dy * dy;
+      const double radsum = radi + radius[j];
+      if (!touch[jj] && rsq >= radsum * radsum) continue;
+
+      double *hist = &allhist[dnum * jj];
+      const double r = std::sqrt(rsq);
+      const double nx = dx / r, ny = dy / r;
+      pd::ContactState state;
+      if (!touch[jj]) {
+        // one step before, the pair approached at its current normal relative speed
+        const double vn = (v[j][0] - v[i][0]) * nx + (v[j][1] - v[i][1]) * ny;    // > 0 apart
+        state = pd::first_touch(nx, ny, radsum - r + vn * dt);
+      } else {
+        state = pd::unpack(hist);
+        if (advancing) pd::advance(state, omega[i][2] * dt, omega[j][2] * dt, nx, ny);
+      }
+      const int jtype = type[j];
+      pd::PairGeometry g;
+      g.ri = radi;
+      g.rj = radius[j];
+      g.delta = radsum - r;
+      g.mean_mass = 0.5 * (rmass[i] + rmass[j]);
+      g.dt = dt;
+      const pd::ContactParams &p = params[itype][jtype];
+      const pd::ContactResult res = pd::evaluate<F>(p, g, state);
+
+      if (res.flags & pd::too_deep)
+        error->one(FLERR,
+                   "Pair {}: atoms {} and {} overlap by {:.6g}, beyond the plane contact model "
+                   "(r' <= 0): the timestep is too large or kn too small",
+                   STYLE, tag[i], tag[j], g.delta);
+      if ((res.flags & pd::too_wide) && !warned_wide) {
+        warned_wide = true;
+        error->warning(FLERR,
+                       "Pair {}: contact region of atoms {} and {} reached the smaller radius "
+                       "and was clipped there (parabolic gap no longer valid)",
+                       STYLE, tag[i], tag[j]);
+      }
+      if (res.alive && r - radsum > neighbor->skin)
+        error->one(FLERR,
+                   "Pair {}: bonded atoms {} and {} are {:.6g} apart beyond touching, more than "
+                   "the neighbor skin {:.6g}; the bond would be lost: increase the skin",
+                   STYLE, tag[i], tag[j], r - radsum, neighbor->skin);
+
+      // a pair seen from both sides (newton off, ghost j) counts half on each side
+      const bool owns_j = force->newton_pair || j < nlocal;
+      const double w = owns_j ? 1.0 : 0.5;
+      if (advancing) {
+        if (res.alive) {
+          pd::pack(state, hist);
+          touch[jj] = 1;
+        } else {
+          touch[jj] = 0;
+          for (int k = 0; k < dnum; ++k) hist[k] = 0.0;
+        }
+        if (res.broken) stat[BROKEN] += w;
+        stat[DISS_DAMPING] += w * res.dissipated_damping;
+        stat[DISS_SLIP] += w * res.dissipated_slip;
+      }
+      if (!res.alive) continue;
+      if (res.width > 0.0) stat[CONTACTS] += w;
+      if (res.tension_width > 0.0) stat[TENSION] += w;
+
+      // force on i: -Fn n + Fs t, t = (-ny, nx)
+      const double fx = -res.Fn * nx - res.Fs * ny;
+      const double fy = -res.Fn * ny + res.Fs * nx;
+      f[i][0] += fx;
+      f[i][1] += fy;
+      torque[i][2] += res.Ti;
+      if (owns_j) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        torque[j][2] += res.Tj;
+      }
+      if (evflag) ev_tally_xyz(i, j, nlocal, force->newton_pair, eflag ? res.energy : 0.0, 0.0, fx, fy,
+                               0.0, -dx, -dy, 0.0);
+
+      // stable timestep: largest eigenvalue of this contact's two-body problem (mass-scaled),
+      // summed per atom (a Gershgorin-type bound for the assembly, docs)
+      const double mi = rmass[i], mj = rmass[j];
+      const double Ii = 0.5 * mi * radi * radi, Ij = 0.5 * mj * radius[j] * radius[j];
+      const double rpi = radi - g.delta * radius[j] / radsum, rpj = radius[j] - g.delta * radi / radsum;
+      const double lam = res.stiff_n * (1 / mi + 1 / mj) +
+          res.stiff_s * (1 / mi + 1 / mj + rpi * rpi / Ii + rpj * rpj / Ij) +
+          res.stiff_r * (1 / Ii + 1 / Ij);
+      const double mred = mi * mj / (mi + mj);
+      const double zeta = F::damping ? std::max(p.zeta_n, p.zeta_s) * std::sqrt(g.mean_mass / mred)
+                                     : 0.0;
+      stab_lambda[i] += lam;
+      stab_zeta[i] = std::max(stab_zeta[i], zeta);
+      if (owns_j) {
+        stab_lambda[j] += lam;
+        stab_zeta[j] = std::max(stab_zeta[j], zeta);
+      }
+    }
+  }
+  if (force->newton_pair) comm->reverse_comm(this);
+  reduce_statistics(stat);
+}
+
+// Global statistics: one sum and one min reduction per step. Every rank keeps the global
+// cumulative totals (so restart files carry them); compute pair sums pvector over ranks, so
+// only rank 0 reports them.
+void PairGranPlaneHistory::reduce_statistics(double local[NSTAT])
+{
+  double dtmin = HUGE_VAL;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (stab_lambda[i] > 0.0) {
+      const double z = stab_zeta[i];
+      dtmin = std::min(dtmin, 2.0 / std::sqrt(stab_lambda[i]) * (std::sqrt(1 + z * z) - z));
+    }
+  double global[5];
+  MPI_Allreduce(local, global, 5, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&dtmin, &dt_stable, 1, MPI_DOUBLE, MPI_MIN, world);
+  broken_total += global[BROKEN];
+  diss_damping_total += global[DISS_DAMPING];
+  diss_slip_total += global[DISS_SLIP];
+
+  const bool root = comm->me == 0;
+  pvector[CONTACTS] = root ? global[CONTACTS] : 0.0;
+  pvector[TENSION] = root ? global[TENSION] : 0.0;
+  pvector[BROKEN] = root ? broken_total : 0.0;
+  pvector[DISS_DAMPING] = root ? diss_damping_total : 0.0;
+  pvector[DISS_SLIP] = root ? diss_slip_total : 0.0;
+  pvector[DT_STABLE] = (root && std::isfinite(dt_stable)) ? dt_stable : 0.0;
+
+  if (std::isfinite(dt_stable) && update->dt > dt_stable && !warned_dt) {
+    warned_dt = true;
+    if (root)
+      error->warning(FLERR,
+                     "Pair {}: timestep {:.6g} exceeds the stable timestep estimate {:.6g} of "
+                     "the current contacts; the run may become unstable",
+                     STYLE, update->dt, dt_stable);
+  }
+}
+
+int PairGranPlaneHistory::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; ++i) {
+    buf[m++] = stab_lambda[i];
+    buf[m++] = stab_zeta[i];
+  }
+  return m;
+}
+
+void PairGranPlaneHistory::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
+    const int j = list[k];
+    stab_lambda[j] += buf[m++];
+    stab_zeta[j] = std::max(stab_zeta[j], buf[m++]);
+  }
+}
+
+/* ---------------------------------------------------------------------- history */
+
+void PairGranPlaneHistory::transfer_history(double *source, double *target, int, int)
+{
+  pd::ContactState s = pd::unpack(source);
+  pd::swap_view(s);
+  pd::pack(s, target);
+}
+
+// The state of pair (i, j) in i's frame, from whichever neighbor list holds it.
+void PairGranPlaneHistory::state_of_pair(int i, int j, pd::ContactState &state, bool &found)
+{
+  found = false;
+  for (int pass = 0; pass < 2 && !found; ++pass) {
+    const int a = pass == 0 ? i : j, b = pass == 0 ? j : i;
+    if (a >= atom->nlocal) continue;
+    const int jnum = list->numneigh[a];
+    int *jlist = list->firstneigh[a];
+    for (int jj = 0; jj < jnum; ++jj) {
+      if ((jlist[jj] & NEIGHMASK) != b) continue;
+      if (!fix_history->firstflag[a][jj]) return;
+      state = pd::unpack(&fix_history->firstvalue[a][size_history * jj]);
+      if (pass == 1) pd::swap_view(state);
+      found = true;
+      break;
+    }
+  }
+}
+
+double PairGranPlaneHistory::single(int i, int j, int itype, int jtype, double rsq,
+                                    double /*factor_coul*/, double /*factor_lj*/, double &fforce)
+{
+  fforce = 0.0;
+  for (int k = 0; k < single_extra; ++k) svector[k] = 0.0;
+  pd::ContactState state;
+  bool found = false;
+  state_of_pair(i, j, state, found);
+  if (!found) return 0.0;
+
+  const double r = std::sqrt(rsq);
+  pd::PairGeometry g;
+  g.ri = atom->radius[i];
+  g.rj = atom->radius[j];
+  g.delta = g.ri + g.rj - r;
+  g.mean_mass = 0.5 * (atom->rmass[i] + atom->rmass[j]);
+  g.dt = update->dt;
+  const pd::ContactParams &p = params[itype][jtype];
+  // re-evaluate the last step (no advance): the forces of the last compute(); a switched-off
+  // feature is the same as its parameters at zero
+  pd::ContactParams q = p;
+  if (!tangential) q.ks = 0.0;
+  if (!damping) q.zeta_n = q.zeta_s = 0.0;
+  if (!cohesion) q.cohesion = q.tension = 0.0;
+  const pd::ContactResult res = plastic
+      ? pd::evaluate<pd::Features<true, true, true, true>>(q, g, state)
+      : pd::evaluate<pd::Features<true, true, true, false>>(q, g, state);
+  fforce = res.Fn / r;    // force on i along x_i - x_j
+  svector[0] = res.Fn;
+  svector[1] = res.Fs;
+  svector[2] = res.M;
+  svector[3] = res.width;
+  svector[4] = res.width > 0 ? res.tension_width / res.width : 0.0;
+  return res.energy;
+}
+
+/* ---------------------------------------------------------------------- restart, data */
+
+void PairGranPlaneHistory::write_restart_settings(FILE *fp)
+{
+  int flags[4] = {damping, cohesion, tangential, plastic};
+  fwrite(flags, sizeof(int), 4, fp);
+  double totals[3] = {broken_total, diss_damping_total, diss_slip_total};
+  fwrite(totals, sizeof(double), 3, fp);
+}
+
+void PairGranPlaneHistory::read_restart_settings(FILE *fp)
+{
+  int flags[4] = {1, 1, 1, 1};
+  double totals[3] = {0, 0, 0};
+  if (comm->me == 0) {
+    utils::sfread(FLERR, flags, sizeof(int), 4, fp, nullptr, error);
+    utils::sfread(FLERR, totals, sizeof(double), 3, fp, nullptr, error);
+  }
+  MPI_Bcast(flags, 4, MPI_INT, 0, world);
+  MPI_Bcast(totals, 3, MPI_DOUBLE, 0, world);
+  damping = flags[0];
+  cohesion = flags[1];
+  tangential = flags[2];
+  plastic = flags[3];
+  broken_total = totals[0];
+  diss_damping_total = totals[1];
+  diss_slip_total = totals[2];
+}
+
+void PairGranPlaneHistory::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; ++i)
+    for (int j = i; j <= atom->ntypes; ++j) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) {
+        fwrite(&explicit_flag[i][j], sizeof(int), 1, fp);
+        fwrite(&params[i][j], sizeof(pd::ContactParams), 1, fp);
+      }
+    }
+}
+
+void PairGranPlaneHistory::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; ++i)
+    for (int j = i; j <= atom->ntypes; ++j) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (setflag[i][j]) {
+        if (me == 0) {
+          utils::sfread(FLERR, &explicit_flag[i][j], sizeof(int), 1, fp, nullptr, error);
+          utils::sfread(FLERR, &params[i][j], sizeof(pd::ContactParams), 1, fp, nullptr, error);
+        }
+        MPI_Bcast(&explicit_flag[i][j], 1, MPI_INT, 0, world);
+        MPI_Bcast(&params[i][j], sizeof(pd::ContactParams), MPI_BYTE, 0, world);
+        params[j][i] = params[i][j];
+        explicit_flag[j][i] = explicit_flag[i][j];
+      }
+    }
+}
+
+static void write_coeff_line(FILE *fp, const pd::ContactParams &p)
+{
+  fmt::print(fp, " {:.16g} {:.16g} {:.16g} {:.16g} {:.16g} {:.16g} tension {:.16g}\n", p.kn,
+             p.ks, p.zeta_n, p.zeta_s, p.mu, p.cohesion, p.tension);
+}
+
+void PairGranPlaneHistory::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; ++i) {
+    fmt::print(fp, "{}", i);
+    write_coeff_line(fp, params[i][i]);
+  }
+}
+
+void PairGranPlaneHistory::write_data_all(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; ++i)
+    for (int j = i; j <= atom->ntypes; ++j) {
+      fmt::print(fp, "{} {}", i, j);
+      write_coeff_line(fp, params[i][j]);
+    }
+}
+
+double PairGranPlaneHistory::memory_usage()
+{
+  return 2.0 * nmax_stab * sizeof(double);
+}

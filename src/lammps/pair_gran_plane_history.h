@@ -1,0 +1,88 @@
+// pair_style gran/plane/history: the LAMMPS adaptor of the planedem contact law
+// (src/core/plane_contact.h). Per-contact history lives in FixNeighHistory.
+#ifndef LMP_PAIR_GRAN_PLANE_HISTORY_H
+#define LMP_PAIR_GRAN_PLANE_HISTORY_H
+
+#include "pair.h"
+
+#include "plane_contact.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixDummy;
+class FixNeighHistory;
+
+class PairGranPlaneHistory : public Pair {
+ public:
+  PairGranPlaneHistory(class LAMMPS *);
+  ~PairGranPlaneHistory() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  double single(int, int, int, int, double, double, double, double &) override;
+  void transfer_history(double *, double *, int, int) override;
+  double atom2cut(int) override;
+  double radii2cut(double, double) override;
+
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
+
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+
+  // compute pair gran/plane/history entries (pvector)
+  enum Stat { CONTACTS, TENSION, BROKEN, DISS_DAMPING, DISS_SLIP, DT_STABLE, NSTAT };
+
+ protected:
+  // settings
+  bool damping = true, cohesion = true, tangential = true, plastic = true;
+  // per type pair
+  planedem::ContactParams **params = nullptr;
+  int **explicit_flag = nullptr;    // 1 if set by pair_coeff (not mixed)
+  double *maxrad = nullptr;         // largest radius per type
+  double max_stretch = 0.0;         // largest pull-off stretch T / kn over type pairs
+  int size_history = planedem::state_size;    // doubles per contact in FixNeighHistory
+
+  std::string history_id;    // NEIGH_HISTORY_PLANE<k>, k counted within this LAMMPS instance
+  std::string dummy_id() const { return "NEIGH_HISTORY_PLANE_DUMMY" + history_id.substr(19); }
+  FixDummy *fix_dummy = nullptr;
+  FixNeighHistory *fix_history = nullptr;
+
+  // cumulative, global over ranks (identical on every rank)
+  double broken_total = 0.0, diss_damping_total = 0.0, diss_slip_total = 0.0;
+  double dt_stable = 0.0;
+  bool warned_dt = false, warned_wide = false;
+
+  // per-atom sums for the stable timestep estimate
+  int nmax_stab = 0;
+  double *stab_lambda = nullptr;    // sum over contacts of the contact's largest eigenvalue
+  double *stab_zeta = nullptr;      // largest pair damping ratio of the atom's contacts
+
+  template <class F> void eval(int eflag, int vflag);
+  template <bool D, bool C, bool T> void dispatch_slip(int eflag, int vflag);
+  template <bool D, bool C> void dispatch_tangential(int eflag, int vflag);
+  template <bool D> void dispatch_cohesion(int eflag, int vflag);
+
+  void allocate();
+  void parse_coeffs(int ilo, int ihi, int jlo, int jhi, int narg, char **arg, int first);
+  void read_potential_file(const std::string &file, const std::vector<std::string> &names);
+  planedem::ContactParams mix(const planedem::ContactParams &a,
+                              const planedem::ContactParams &b) const;
+  void reduce_statistics(double local[NSTAT]);
+  void state_of_pair(int i, int j, planedem::ContactState &state, bool &found);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

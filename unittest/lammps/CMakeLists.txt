@@ -1,0 +1,30 @@
+# Tests that drive LAMMPS (library interface) with the plugin loaded.
+add_executable(test_pair_lammps main.cpp test_pair_lammps.cpp)
+target_link_libraries(test_pair_lammps PRIVATE lammps_interface GTest::gtest)
+target_compile_definitions(test_pair_lammps PRIVATE
+  PLANEDEM_PLUGIN_PATH="${CMAKE_BINARY_DIR}/planedemplugin.so"
+  PLANEDEM_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  PLANEDEM_POTENTIALS_DIR="${PROJECT_SOURCE_DIR}/potentials")
+add_dependencies(test_pair_lammps planedemplugin)
+set(root_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+gtest_discover_tests(test_pair_lammps
+  PROPERTIES LABELS "lammps" TIMEOUT 300 ENVIRONMENT "${root_env}"
+  DISCOVERY_TIMEOUT 60)
+
+# The same bonded cluster on 1, 2 and 4 MPI ranks (oversubscribed); then the comparison.
+find_program(PYTHON3 python3 REQUIRED)
+set(cluster_out ${CMAKE_CURRENT_BINARY_DIR}/mpi_cluster)
+foreach(np 1 2 4)
+  add_test(NAME mpi_cluster_np${np}
+    COMMAND ${CMAKE_COMMAND} -E env ${root_env}
+      timeout 240 ${MPIEXEC_EXECUTABLE} --oversubscribe -np ${np}
+      ${PROJECT_SOURCE_DIR}/tools/lmp -in ${CMAKE_CURRENT_SOURCE_DIR}/cluster.lmp
+      -log ${cluster_out}/np${np}.log -screen none -var out ${cluster_out} -var tag np${np})
+  set_tests_properties(mpi_cluster_np${np} PROPERTIES LABELS "mpi" TIMEOUT 300
+    FIXTURES_SETUP mpi_cluster FIXTURES_REQUIRED mpi_cluster_dir)
+endforeach()
+add_test(NAME mpi_cluster_dir COMMAND ${CMAKE_COMMAND} -E make_directory ${cluster_out})
+set_tests_properties(mpi_cluster_dir PROPERTIES FIXTURES_SETUP mpi_cluster_dir)
+add_test(NAME mpi_cluster_compare
+  COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_cluster.py ${cluster_out} 1 2 4)
+set_tests_properties(mpi_cluster_compare PROPERTIES LABELS "mpi" FIXTURES_REQUIRED mpi_cluster)

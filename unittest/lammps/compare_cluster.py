@@ -1,0 +1,48 @@
+#!/usr/bin/env python3
+"""Compares the bonded-cluster runs on several rank counts (written by cluster.lmp):
+final unwrapped positions within 1e-10 of the box length, and the same contact and broken-bond
+counts (no bond may be lost by the decomposition)."""
+import re
+import sys
+
+BOX = 0.2
+
+
+def read_dump(path):
+    with open(path) as f:
+        lines = f.read().splitlines()
+    head = lines.index("ITEM: ATOMS id xu yu vx vy omegaz")
+    return {int(w[0]): (float(w[1]), float(w[2])) for w in (l.split() for l in lines[head + 1:])}
+
+
+def read_result(path):
+    with open(path) as f:
+        m = re.findall(r"^RESULT contacts (\S+) broken (\S+)", f.read(), re.M)
+    if not m:
+        sys.exit(f"{path}: no RESULT line")
+    return tuple(float(v) for v in m[-1])
+
+
+def main():
+    out, ranks = sys.argv[1], sys.argv[2:]
+    ref = read_dump(f"{out}/np{ranks[0]}.dump")
+    ref_counts = read_result(f"{out}/np{ranks[0]}.log")
+    worst, failed = 0.0, False
+    for np in ranks[1:]:
+        run = read_dump(f"{out}/np{np}.dump")
+        if set(run) != set(ref):
+            print(f"np{np}: atom ids differ")
+            failed = True
+            continue
+        diff = max(max(abs(a - b) for a, b in zip(ref[i], run[i])) for i in ref) / BOX
+        counts = read_result(f"{out}/np{np}.log")
+        print(f"np{np}: max position difference {diff:.3e} of the box; "
+              f"contacts/broken {counts} vs {ref_counts}")
+        worst = max(worst, diff)
+        if diff > 1e-10 or counts != ref_counts:
+            failed = True
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

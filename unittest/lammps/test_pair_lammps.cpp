@@ -1,0 +1,421 @@
+// pair_style gran/plane/history inside LAMMPS: closed forms, reproducibility, restart,
+// newton, input errors and timestep stability.
+#include "lammps_session.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <regex>
+#include <string>
+#include <vector>
+
+namespace {
+
+const std::string test_dir = PLANEDEM_TEST_DIR;
+const double kPi = 3.14159265358979323846;
+
+std::string tmpdir()
+{
+  static std::string dir;
+  if (dir.empty()) {
+    char templ[] = "/tmp/planedem-test-XXXXXX";
+    dir = mkdtemp(templ);
+  }
+  return dir;
+}
+
+// Two discs on the x axis; everything else as the deck says.
+const char *two_disc_box = R"(
+units si
+dimension 2
+atom_style sphere
+atom_modify map array
+boundary f f p
+comm_modify vel yes
+region box block -0.05 0.05 -0.05 0.05 -0.001 0.001
+create_box 1 box
+)";
+
+std::vector<std::vector<double>> read_columns(const std::string &path)
+{
+  std::vector<std::vector<double>> rows;
+  FILE *fp = fopen(path.c_str(), "r");
+  if (!fp) return rows;
+  char line[512];
+  while (fgets(line, sizeof(line), fp)) {
+    if (line[0] == '#') continue;
+    std::vector<double> row;
+    char *p = line, *end;
+    for (double v = strtod(p, &end); p != end; v = strtod(p, &end)) {
+      row.push_back(v);
+      p = end;
+    }
+    if (!row.empty()) rows.push_back(row);
+  }
+  fclose(fp);
+  return rows;
+}
+
+void load_cluster(LammpsSession &s, int steps, const std::string &newton = "on",
+                  const std::string &tag = "run")
+{
+  s.var("steps", std::to_string(steps));
+  s.var("newton", newton);
+  s.var("out", tmpdir());
+  s.var("tag", tag);
+  s.file(test_dir + "/cluster.lmp");
+}
+
+}    // namespace
+
+// Head-on collision, no damping or cohesion: the 3/2-power law's closed forms (MODEL.md).
+TEST(Collision, HeadOnMatchesThreeHalvesPowerClosedForm)
+{
+  const double r = 0.01, rho = 2600, kn = 1e11, v = 0.05;    // each disc at v: V = 2v
+  const double m = rho * kPi * r * r, mred = m / 2, V = 2 * v, kappa = 2 / r;
+  const double K = 4.0 / 3.0 * kn * std::sqrt(2 / kappa);
+  const double dmax = std::pow(5 * mred * V * V / (4 * K), 0.4);
+  const double tc = 2 * 1.4716 * dmax / V;
+  const double dt = tc / 100;
+  const std::string out = tmpdir() + "/collision.txt";
+  {
+    LammpsSession s;
+    s.cmds(two_disc_box);
+    s.cmds(fmt::format(R"(
+create_atoms 1 single {} 0 0
+create_atoms 1 single {} 0 0
+set type 1 diameter 0.02
+set type 1 density/disc {}
+velocity all set 0 0 0
+group left id 1
+velocity left set {} 0 0
+group right id 2
+velocity right set {} 0 0
+pair_style gran/plane/history damping no cohesion no tangential no
+pair_coeff 1 1 {} 0 0 0 0 0
+neighbor 0.001 bin
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+timestep {}
+variable ov equal 0.02-(x[2]-x[1])
+fix p all print 1 "$(step) ${{ov}}" file {} screen no
+run {}
+)",
+                       -r - 2.5 * V * dt / 2, r + 2.5 * V * dt / 2, rho, v, -v, kn, dt, out,
+                       160));
+  }
+  const auto rows = read_columns(out);
+  ASSERT_GT(rows.size(), 150u);
+  double maxov = 0, t_in = -1, t_out = -1;
+  for (size_t k = 1; k < rows.size(); ++k) {
+    const double a = rows[k - 1][1], b = rows[k][1];
+    maxov = std::max(maxov, b);
+    const double tk = rows[k][0] * dt;
+    if (a <= 0 && b > 0 && t_in < 0) t_in = tk - dt * b / (b - a);
+    if (a > 0 && b <= 0 && t_out < 0) t_out = tk - dt * b / (b - a);
+  }
+  ASSERT_GT(t_in, 0);
+  ASSERT_GT(t_out, t_in);
+  EXPECT_NEAR(maxov / dmax, 1.0, 0.01);
+  EXPECT_NEAR((t_out - t_in) / tc, 1.0, 0.01);
+}
+
+// Quasi-static pull-off of a bonded pair (positions prescribed): the largest tensile force.
+TEST(PullOff, LargestTensileForceMatchesClosedForm)
+{
+  const double r = 0.01, kn = 1e11, T = 1e6, kappa = 2 / r;
+  const double dmax = T / kn, nsteps = 2000, dt = 1e-6, u = dmax / (nsteps * dt);
+  const std::string out = tmpdir() + "/pulloff.txt";
+  {
+    LammpsSession s;
+    s.cmds(two_disc_box);
+    s.cmds(fmt::format(R"(
+create_atoms 1 single 0 0 0
+create_atoms 1 single 0.02 0 0
+set type 1 diameter 0.02
+set type 1 density/disc 2600
+group fixed id 1
+group mover id 2
+pair_style gran/plane/history damping no
+pair_coeff 1 1 {} {} 0 0 0.5 {}
+neighbor 0.001 bin
+timestep {}
+fix f1 fixed move linear 0 0 0
+fix f2 mover move linear {} 0 0
+fix 2 all enforce2d
+variable f1 equal fx[1]
+variable ov equal 0.02-(x[2]-x[1])
+fix p all print 1 "${{ov}} ${{f1}}" file {} screen no
+run {}
+unfix f2
+fix f2 mover move linear {} 0 0
+run {}
+)",
+                       kn, kn / 2, T, dt, -u, out, (int) nsteps, u, (int) (2.3 * nsteps)));
+  }
+  const auto rows = read_columns(out);
+  ASSERT_GT(rows.size(), 6000u);
+  double fmax = 0, at = 0;
+  for (const auto &row : rows)
+    if (row[1] > fmax) {    // force on disc 1 along +x: tension pulls it towards disc 2
+      fmax = row[1];
+      at = row[0];
+    }
+  const double closed = 4.0 / 3.0 * T * std::sqrt(T / (kn * kappa));
+  EXPECT_NEAR(fmax / closed, 1.0, 0.01);
+  EXPECT_NEAR(at, -T / (2 * kn), 0.01 * T / kn);
+  // beyond pull-off (delta < -T/kn) the bond is gone: no force
+  EXPECT_LT(rows.back()[0], -T / kn);
+  EXPECT_EQ(rows.back()[1], 0.0);
+}
+
+TEST(Reproducibility, RunZeroTwiceGivesIdenticalForces)
+{
+  std::vector<std::vector<double>> a, b, c;
+  {
+    LammpsSession s;
+    load_cluster(s, 300);
+    s.cmd("run 0");
+    a = s.atoms();
+    s.cmd("run 0");
+    b = s.atoms();
+  }
+  EXPECT_EQ(max_diff(a, b, 5, 8, 1.0), 0.0);
+  // and the forces of run 0 are those of the last step of the run before
+  {
+    LammpsSession t;
+    load_cluster(t, 300);
+    c = t.atoms();
+  }
+  double fscale = 0;
+  for (const auto &row : c)
+    if (!row.empty()) fscale = std::max(fscale, std::fabs(row[5]) + std::fabs(row[6]));
+  EXPECT_LT(max_diff(a, c, 5, 8, fscale), 1e-12);
+}
+
+TEST(Reproducibility, SplitRunAgreesWithOneRun)
+{
+  std::vector<std::vector<double>> one, two;
+  {
+    LammpsSession s;
+    load_cluster(s, 1000);
+    one = s.atoms();
+  }
+  {
+    LammpsSession s;
+    load_cluster(s, 500);
+    s.cmd("run 500");
+    two = s.atoms();
+  }
+  EXPECT_LT(max_diff(one, two, 0, 2, 0.2), 1e-12);
+}
+
+TEST(Restart, ContinuesLikeTheUninterruptedRun)
+{
+  std::vector<std::vector<double>> one, two;
+  double broken_one = 0, broken_two = 0, contacts_one = 0, contacts_two = 0;
+  const std::string file = tmpdir() + "/cluster.restart";
+  {
+    LammpsSession s;
+    load_cluster(s, 1000);
+    one = s.atoms();
+    contacts_one = s.compute_vector("cp", 0);
+    broken_one = s.compute_vector("cp", 2);
+  }
+  {
+    LammpsSession s;
+    load_cluster(s, 500);
+    s.cmd("write_restart " + file);
+  }
+  {
+    LammpsSession s;
+    s.cmds("read_restart " + file + R"(
+comm_modify vel yes
+neighbor 0.002 bin
+neigh_modify delay 0 every 1 check yes
+fix integrate all nve/sphere disc
+fix plane all enforce2d
+compute cp all pair gran/plane/history
+thermo_style custom step c_cp[1] c_cp[3]
+run 500
+)");
+    two = s.atoms();
+    contacts_two = s.compute_vector("cp", 0);
+    broken_two = s.compute_vector("cp", 2);
+  }
+  EXPECT_LT(max_diff(one, two, 0, 2, 0.2), 1e-12);
+  EXPECT_EQ(contacts_one, contacts_two);
+  EXPECT_EQ(broken_one, broken_two);
+}
+
+TEST(Newton, PairOnAndOffAgree)
+{
+  std::vector<std::vector<double>> on, off;
+  {
+    LammpsSession s;
+    load_cluster(s, 1000, "on");
+    on = s.atoms();
+  }
+  {
+    LammpsSession s;
+    load_cluster(s, 1000, "off");
+    off = s.atoms();
+  }
+  EXPECT_LT(max_diff(on, off, 0, 2, 0.2), 1e-12);
+}
+
+// A switched-off feature runs another kernel but must equal its parameters at zero.
+TEST(Features, SwitchedOffEqualsZeroParameters)
+{
+  struct Case {
+    const char *style, *coeff;
+  } cases[] = {
+      {"pair_style gran/plane/history damping no", "pair_coeff 1 1 1e10 5e9 0 0 0.5 1e5"},
+      {"pair_style gran/plane/history cohesion no", "pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5 0"},
+      {"pair_style gran/plane/history tangential no", "pair_coeff 1 1 1e10 0 0.1 0 0.5 1e5"},
+  };
+  for (const auto &c : cases) {
+    std::vector<std::vector<double>> off, zero;
+    for (int pass = 0; pass < 2; ++pass) {
+      LammpsSession s;
+      load_cluster(s, 0);
+      s.cmd(pass == 0 ? c.style : "pair_style gran/plane/history");
+      s.cmd(c.coeff);
+      s.cmd("run 400");
+      (pass == 0 ? off : zero) = s.atoms();
+    }
+    EXPECT_LT(max_diff(off, zero, 0, 5, 1.0), 1e-13) << c.style;
+  }
+}
+
+TEST(Stability, BoundedAtFourFifthsDetectedAtTwiceTheEstimate)
+{
+  double est = 0;
+  {
+    LammpsSession s;
+    load_cluster(s, 200);
+    est = s.compute_vector("cp", 5);
+    ASSERT_GT(est, 0);
+    s.cmd(fmt::format("timestep {}", 0.8 * est));
+    const double ke0 = s.equal("ke");
+    s.cmd("run 3000");
+    const double ke1 = s.equal("ke");
+    EXPECT_TRUE(std::isfinite(ke1));
+    EXPECT_LT(std::fabs(ke1 - ke0), 0.05 * ke0);
+  }
+  const std::string log = tmpdir() + "/unstable.log";
+  {
+    LammpsSession s(log);
+    load_cluster(s, 200);
+    est = s.compute_vector("cp", 5);
+    s.cmd(fmt::format("timestep {}", 2 * est));
+    try {
+      s.cmd("run 3000");
+    } catch (LAMMPS_NS::LAMMPSException &) {
+      // diverging is fine once it was announced
+    }
+  }
+  const std::string text = read_text(log);
+  EXPECT_NE(text.find("exceeds the stable timestep estimate"), std::string::npos) << text;
+}
+
+// ---------------------------------------------------------------- bad input
+
+namespace {
+
+std::string error_of(const std::string &deck)
+{
+  try {
+    LammpsSession s;
+    s.cmds(deck);
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string good_setup(const std::string &dim = "2", const std::string &style = "sphere",
+                       const std::string &vel = "yes")
+{
+  return "units si\ndimension " + dim + "\natom_style " + style +
+      "\nboundary p p p\ncomm_modify vel " + vel +
+      "\nregion box block 0 0.1 0 0.1 -0.001 0.001\ncreate_box 1 box\n"
+      "create_atoms 1 single 0.05 0.05 0\n" +
+      (style == "sphere" ? "set type 1 diameter 0.02\n" : "mass 1 1.0\n") +
+      "neighbor 0.001 bin\n";
+}
+
+const char *good_coeff = "pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5 1e5\n";
+
+}    // namespace
+
+TEST(BadInput, EndsInErrorsThatNameTheProblem)
+{
+  const std::string ps = "pair_style gran/plane/history\n";
+  EXPECT_NE(error_of(good_setup("3") + ps + good_coeff + "run 0").find("requires a 2d"),
+            std::string::npos);
+  EXPECT_NE(error_of(good_setup("2", "atomic") + ps + good_coeff + "run 0")
+                .find("requires atom attributes radius"),
+            std::string::npos);
+  EXPECT_NE(error_of(good_setup("2", "sphere", "no") + ps + good_coeff + "run 0")
+                .find("comm_modify vel yes"),
+            std::string::npos);
+  EXPECT_NE(error_of(good_setup() + ps + "pair_coeff 1 1 1e10 -5e9 0.1 0.1 0.5 1e5")
+                .find("ks must be"),
+            std::string::npos);
+  EXPECT_NE(error_of(good_setup() + ps + "pair_coeff 1 1 1e10 abc 0.1 0.1 0.5 1e5")
+                .find("abc"),
+            std::string::npos);
+  EXPECT_NE(error_of(good_setup() + "pair_style gran/plane/history frobnicate yes")
+                .find("unknown keyword frobnicate"),
+            std::string::npos);
+  EXPECT_NE(error_of(good_setup() + "pair_style gran/plane/history slip sticky")
+                .find("slip must be"),
+            std::string::npos);
+  EXPECT_NE(error_of(good_setup() + ps + "pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5")
+                .find("expected kn ks"),
+            std::string::npos);
+  EXPECT_NE(error_of(good_setup() + ps + good_coeff + "neighbor 1e-6 bin\nrun 0")
+                .find("skin"),
+            std::string::npos);
+}
+
+TEST(BadInput, PotentialFileErrorsCarryTheLineNumber)
+{
+  const std::string ps = "pair_style gran/plane/history\n";
+  EXPECT_NE(error_of(good_setup() + ps + "pair_coeff * * /nonexistent/none.plane rock")
+                .find("cannot open"),
+            std::string::npos);
+  const std::string bad = tmpdir() + "/bad.plane";
+  FILE *fp = fopen(bad.c_str(), "w");
+  fprintf(fp, "# a comment\nrock rock 1e10 5e9 0.1 0.1 0.5 1e5\nrock sand 1e10 5e9 x 0.1 0.5 1e5\n");
+  fclose(fp);
+  std::string msg = error_of(good_setup() + ps + "pair_coeff * * " + bad + " rock");
+  EXPECT_NE(msg.find("line 3"), std::string::npos) << msg;
+  const std::string trunc = tmpdir() + "/truncated.plane";
+  fp = fopen(trunc.c_str(), "w");
+  fprintf(fp, "rock rock 1e10 5e9 0.1");
+  fclose(fp);
+  msg = error_of(good_setup() + ps + "pair_coeff * * " + trunc + " rock");
+  EXPECT_NE(msg.find("line 1"), std::string::npos) << msg;
+  msg = error_of(good_setup() + ps + "pair_coeff * * " + bad + " granite");
+  EXPECT_NE(msg.find("line 3"), std::string::npos) << msg;    // file checked before lookup
+}
+
+TEST(PotentialFile, SameResultAsPairCoeff)
+{
+  const std::string pot = tmpdir() + "/ok.plane";
+  FILE *fp = fopen(pot.c_str(), "w");
+  fprintf(fp, "# name name kn ks zeta_n zeta_s mu c\nrock rock 1e10 5e9 0.1 0.1 0.5 1e5\n");
+  fclose(fp);
+  std::vector<std::vector<double>> a, b;
+  for (int pass = 0; pass < 2; ++pass) {
+    LammpsSession s;
+    load_cluster(s, 0);
+    if (pass == 1) s.cmd("pair_coeff * * " + pot + " rock");
+    s.cmd("run 300");
+    (pass == 0 ? a : b) = s.atoms();
+  }
+  EXPECT_EQ(max_diff(a, b, 0, 8, 1.0), 0.0);
+}
