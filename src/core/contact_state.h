@@ -17,11 +17,11 @@ struct ContactState {
   double theta_i = 0.0, theta_j = 0.0;              // rotations relative to the n axis, now
   double theta_i_prev = 0.0, theta_j_prev = 0.0;    // the same, one step before
   double delta = 0.0, delta_prev = 0.0;             // approach, now and one step before
-  double slip[3] = {0.0, 0.0, 0.0};    // plastic tangential slip s(x) = sum slip[k] x^k, now
+  double slip[3] = {0.0, 0.0, 0.0};         // plastic tangential slip s(x) = sum slip[k] x^k, now
   double slip_prev[3] = {0.0, 0.0, 0.0};    // the slip the current step started from
-  double width_prev = 0.0;                      // b*: region width one step before
-  double nx = 0.0, ny = 0.0;                    // n direction now
-  IntervalSet region;                           // contact region now (III of the next step)
+  double width_prev = 0.0;                  // b*: region width one step before
+  double nx = 0.0, ny = 0.0;                // n direction now
+  IntervalSet region;                       // contact region now (III of the next step)
 };
 
 // Number of doubles one ContactState occupies in a flat history array.
@@ -29,10 +29,11 @@ constexpr int state_size = 16 + 1 + 2 * IntervalSet::capacity;
 
 inline void pack(const ContactState &s, double *h)
 {
-  const double v[16] = {s.theta_i,    s.theta_j,    s.theta_i_prev, s.theta_j_prev,
-                        s.delta,      s.delta_prev, s.slip[0],      s.slip[1],
-                        s.slip[2],    s.slip_prev[0], s.slip_prev[1], s.slip_prev[2],
-                        s.width_prev, s.nx,         s.ny,           static_cast<double>(s.region.overflow)};
+  const double v[16] = {
+      s.theta_i,    s.theta_j,      s.theta_i_prev, s.theta_j_prev,
+      s.delta,      s.delta_prev,   s.slip[0],      s.slip[1],
+      s.slip[2],    s.slip_prev[0], s.slip_prev[1], s.slip_prev[2],
+      s.width_prev, s.nx,           s.ny,           static_cast<double>(s.region.overflow)};
   for (int k = 0; k < 16; ++k) h[k] = v[k];
   h[16] = s.region.n;
   for (int k = 0; k < IntervalSet::capacity; ++k) {

@@ -43,13 +43,13 @@ enum ContactFlag : int {
 };
 
 struct ContactResult {
-  double Fn = 0.0, Fs = 0.0, M = 0.0;    // resultants, force of j on i
-  double Ti = 0.0, Tj = 0.0;             // torques on i and j about their centres
-  double width = 0.0;                    // total width of the contact region
-  double tension_width = 0.0;            // the part of it where f_n < 0
-  double energy = 0.0;                   // elastic energy stored in the contact now
-  double dissipated_damping = 0.0;       // dashpot work in this step (>= 0)
-  double dissipated_slip = 0.0;          // frictional slip work in this step (>= 0)
+  double Fn = 0.0, Fs = 0.0, M = 0.0;                    // resultants, force of j on i
+  double Ti = 0.0, Tj = 0.0;                             // torques on i and j about their centres
+  double width = 0.0;                                    // total width of the contact region
+  double tension_width = 0.0;                            // the part of it where f_n < 0
+  double energy = 0.0;                                   // elastic energy stored in the contact now
+  double dissipated_damping = 0.0;                       // dashpot work in this step (>= 0)
+  double dissipated_slip = 0.0;                          // frictional slip work in this step (>= 0)
   double stiff_n = 0.0, stiff_s = 0.0, stiff_r = 0.0;    // kn*b, ks*b, kn*int x^2: timestep
   bool alive = false;     // the contact goes on (region not empty, or overlapping)
   bool broken = false;    // its region emptied now: the last piece torn off by the tensile limit
@@ -80,7 +80,10 @@ namespace detail {
     return {r[0], r[1]};
   }
 
-  inline Poly linear(double c0, double c1) { return Poly::quadratic(c0, c1, 0.0); }
+  inline Poly linear(double c0, double c1)
+  {
+    return Poly::quadratic(c0, c1, 0.0);
+  }
 
   // Adds the roots of p lying strictly inside (a, b) to pts.
   inline void add_roots(const Poly &p, double a, double b, double *pts, int &n)
@@ -132,15 +135,18 @@ namespace detail {
     double c[3] = {0, 0, 0};
     const double a00 = G[0], a01 = G[1], a02 = G[2], a11 = G[2], a12 = G[3], a22 = G[4];
     const double det3 = a00 * (a11 * a22 - a12 * a12) - a01 * (a01 * a22 - a12 * a02) +
-        a02 * (a01 * a12 - a11 * a02);
+                        a02 * (a01 * a12 - a11 * a02);
     const double det2 = a00 * a11 - a01 * a01;
     if (std::fabs(det3) > 1e-10 * G[0] * G[0] * G[0]) {
       c[0] = (S[0] * (a11 * a22 - a12 * a12) - a01 * (S[1] * a22 - a12 * S[2]) +
-              a02 * (S[1] * a12 - a11 * S[2])) / det3;
+              a02 * (S[1] * a12 - a11 * S[2])) /
+             det3;
       c[1] = (a00 * (S[1] * a22 - a12 * S[2]) - S[0] * (a01 * a22 - a12 * a02) +
-              a02 * (a01 * S[2] - S[1] * a02)) / det3;
+              a02 * (a01 * S[2] - S[1] * a02)) /
+             det3;
       c[2] = (a00 * (a11 * S[2] - S[1] * a12) - a01 * (a01 * S[2] - S[1] * a02) +
-              S[0] * (a01 * a12 - a11 * a02)) / det3;
+              S[0] * (a01 * a12 - a11 * a02)) /
+             det3;
     } else if (std::fabs(det2) > 1e-10 * G[0] * G[0]) {
       c[0] = (S[0] * a11 - a01 * S[1]) / det2;
       c[1] = (a00 * S[1] - a01 * S[0]) / det2;
@@ -189,8 +195,9 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   // u_n(x) = delta - kappa x^2 / 2 - sin(ti) x - r'_i (1 - cos ti) + sin(tj) x - r'_j (1 - cos tj)
   const Poly un = Poly::quadratic(delta - rpi * cti - rpj * ctj, stj - sti, -0.5 * kappa);
   // its change over the step: the x^2 terms cancel
-  const Poly dun = linear((delta - rpi * cti - rpj * ctj) - (s.delta_prev - rpi0 * cti0 - rpj0 * ctj0),
-                          (stj - sti) - (stj0 - sti0));
+  const Poly dun =
+      linear((delta - rpi * cti - rpj * ctj) - (s.delta_prev - rpi0 * cti0 - rpj0 * ctj0),
+             (stj - sti) - (stj0 - sti0));
 
   // b*: region width one step before; at first touch (or after the region emptied) the width
   // of the elastically compressed part now (docs/model.md, open point 1)

@@ -107,8 +107,7 @@ void PairGranPlaneHistory::settings(int narg, char **arg)
   damping = cohesion = tangential = plastic = true;
   for (int iarg = 0; iarg < narg; iarg += 2) {
     const std::string key = arg[iarg];
-    if (iarg + 1 >= narg)
-      error->all(FLERR, "Pair style {}: keyword {} needs a value", STYLE, key);
+    if (iarg + 1 >= narg) error->all(FLERR, "Pair style {}: keyword {} needs a value", STYLE, key);
     if (key == "damping")
       damping = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     else if (key == "cohesion")
@@ -242,8 +241,8 @@ void PairGranPlaneHistory::read_potential_file(const std::string &file,
     for (int k = 0; k < nv; ++k) {
       const std::string &w = words[2 + k + (k == 6 ? 1 : 0)];
       if (!utils::is_double(w))
-        error->all(FLERR, "Pair coeff {}: {} line {}: {} is not a number: {}", STYLE, file,
-                   lineno, what[k], w);
+        error->all(FLERR, "Pair coeff {}: {} line {}: {} is not a number: {}", STYLE, file, lineno,
+                   what[k], w);
       v[k] = std::stod(w);
       if (!(v[k] >= 0.0) || !std::isfinite(v[k]))
         error->all(FLERR, "Pair coeff {}: {} line {}: {} must be >= 0", STYLE, file, lineno,
@@ -322,8 +321,7 @@ void PairGranPlaneHistory::init_style()
 
   if (fix_history == nullptr) {
     auto cmd = fmt::format("{} all NEIGH_HISTORY {}", history_id, size_history);
-    fix_history =
-        dynamic_cast<FixNeighHistory *>(modify->replace_fix(dummy_id(), cmd, 1));
+    fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(dummy_id(), cmd, 1));
     fix_history->pair = this;
     fix_dummy = nullptr;
   }
@@ -530,20 +528,22 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
         f[j][1] -= fy;
         torque[j][2] += res.Tj;
       }
-      if (evflag) ev_tally_xyz(i, j, nlocal, force->newton_pair, eflag ? res.energy : 0.0, 0.0, fx, fy,
-                               0.0, -dx, -dy, 0.0);
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, force->newton_pair, eflag ? res.energy : 0.0, 0.0, fx, fy, 0.0,
+                     -dx, -dy, 0.0);
 
       // stable timestep: largest eigenvalue of this contact's two-body problem (mass-scaled),
       // summed per atom (a Gershgorin-type bound for the assembly, docs)
       const double mi = rmass[i], mj = rmass[j];
       const double Ii = 0.5 * mi * radi * radi, Ij = 0.5 * mj * radius[j] * radius[j];
-      const double rpi = radi - g.delta * radius[j] / radsum, rpj = radius[j] - g.delta * radi / radsum;
+      const double rpi = radi - g.delta * radius[j] / radsum,
+                   rpj = radius[j] - g.delta * radi / radsum;
       const double lam = res.stiff_n * (1 / mi + 1 / mj) +
-          res.stiff_s * (1 / mi + 1 / mj + rpi * rpi / Ii + rpj * rpj / Ij) +
-          res.stiff_r * (1 / Ii + 1 / Ij);
+                         res.stiff_s * (1 / mi + 1 / mj + rpi * rpi / Ii + rpj * rpj / Ij) +
+                         res.stiff_r * (1 / Ii + 1 / Ij);
       const double mred = mi * mj / (mi + mj);
-      const double zeta = F::damping ? std::max(p.zeta_n, p.zeta_s) * std::sqrt(g.mean_mass / mred)
-                                     : 0.0;
+      const double zeta =
+          F::damping ? std::max(p.zeta_n, p.zeta_s) * std::sqrt(g.mean_mass / mred) : 0.0;
       stab_lambda[i] += lam;
       stab_zeta[i] = std::max(stab_zeta[i], zeta);
       if (owns_j) {
@@ -665,9 +665,9 @@ double PairGranPlaneHistory::single(int i, int j, int itype, int jtype, double r
   if (!tangential) q.ks = 0.0;
   if (!damping) q.zeta_n = q.zeta_s = 0.0;
   if (!cohesion) q.cohesion = q.tension = 0.0;
-  const pd::ContactResult res = plastic
-      ? pd::evaluate<pd::Features<true, true, true, true>>(q, g, state)
-      : pd::evaluate<pd::Features<true, true, true, false>>(q, g, state);
+  const pd::ContactResult res =
+      plastic ? pd::evaluate<pd::Features<true, true, true, true>>(q, g, state)
+              : pd::evaluate<pd::Features<true, true, true, false>>(q, g, state);
   fforce = res.Fn / r;    // force on i along x_i - x_j
   svector[0] = res.Fn;
   svector[1] = res.Fs;
@@ -743,8 +743,8 @@ void PairGranPlaneHistory::read_restart(FILE *fp)
 
 static void write_coeff_line(FILE *fp, const pd::ContactParams &p)
 {
-  fmt::print(fp, " {:.16g} {:.16g} {:.16g} {:.16g} {:.16g} {:.16g} tension {:.16g}\n", p.kn,
-             p.ks, p.zeta_n, p.zeta_s, p.mu, p.cohesion, p.tension);
+  fmt::print(fp, " {:.16g} {:.16g} {:.16g} {:.16g} {:.16g} {:.16g} tension {:.16g}\n", p.kn, p.ks,
+             p.zeta_n, p.zeta_s, p.mu, p.cohesion, p.tension);
 }
 
 void PairGranPlaneHistory::write_data(FILE *fp)

@@ -49,9 +49,9 @@ class PairGranPlaneHistory : public Pair {
   bool damping = true, cohesion = true, tangential = true, plastic = true;
   // per type pair
   planedem::ContactParams **params = nullptr;
-  int **explicit_flag = nullptr;    // 1 if set by pair_coeff (not mixed)
-  double *maxrad = nullptr;         // largest radius per type
-  double max_stretch = 0.0;         // largest pull-off stretch T / kn over type pairs
+  int **explicit_flag = nullptr;              // 1 if set by pair_coeff (not mixed)
+  double *maxrad = nullptr;                   // largest radius per type
+  double max_stretch = 0.0;                   // largest pull-off stretch T / kn over type pairs
   int size_history = planedem::state_size;    // doubles per contact in FixNeighHistory
 
   std::string history_id;    // NEIGH_HISTORY_PLANE<k>, k counted within this LAMMPS instance

@@ -14,14 +14,14 @@ static Pair *gran_plane_history_creator(LAMMPS *lmp)
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {
-  auto register_plugin = (lammpsplugin_regfunc) regfunc;
+  auto register_plugin = (lammpsplugin_regfunc)regfunc;
   lammpsplugin_t plugin;
   plugin.version = LAMMPS_VERSION;
   plugin.style = "pair";
   plugin.name = "gran/plane/history";
   plugin.info = "planedem 0.1: 2D plane contact with cohesion (gran/plane/history)";
   plugin.author = "planedem developers";
-  plugin.creator.v1 = (lammpsplugin_factory1 *) &gran_plane_history_creator;
+  plugin.creator.v1 = (lammpsplugin_factory1 *)&gran_plane_history_creator;
   plugin.handle = handle;
   (*register_plugin)(&plugin, lmp);
 }

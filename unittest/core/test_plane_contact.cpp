@@ -59,7 +59,10 @@ ContactParams params(double kn, double ks = 0.0, double mu = 0.0, double c = 0.0
   return p;
 }
 
-double rel(double a, double b) { return std::fabs(a - b) / std::max(std::fabs(b), 1e-300); }
+double rel(double a, double b)
+{
+  return std::fabs(a - b) / std::max(std::fabs(b), 1e-300);
+}
 
 }    // namespace
 
@@ -180,7 +183,7 @@ int compare_regions(const RegionCase &c)
 TEST(RegionRule, CompressionTensionWithinAndBeyondLimit)
 {
   RegionCase c{0.01, 0.02, 1e8, 2e3, {}};
-  for (int k = 0; k <= 10; ++k) c.steps.push_back({2e-5 * k / 10, 0, 0});    // compression
+  for (int k = 0; k <= 10; ++k) c.steps.push_back({2e-5 * k / 10, 0, 0});           // compression
   for (int k = 0; k <= 10; ++k) c.steps.push_back({2e-5 - 3e-5 * k / 10, 0, 0});    // to tension
   c.steps.push_back({-1.5e-5, 0, 0});    // within the limit: T/kn = 2e-5
   c.steps.push_back({-2.5e-5, 0, 0});    // beyond: the region empties
@@ -232,8 +235,13 @@ template <class F> void check_against_quadrature(const Scenario &sc)
     const ContactResult r = d.step(st[0], st[1], st[2]);
     if (r.width == 0.0) continue;
 
-    reference::Kinematics k{sc.ri, sc.rj, st[0], advanced.theta_i, advanced.theta_j,
-                            n > 0 ? advanced.delta_prev : 0.0, advanced.theta_i_prev,
+    reference::Kinematics k{sc.ri,
+                            sc.rj,
+                            st[0],
+                            advanced.theta_i,
+                            advanced.theta_j,
+                            n > 0 ? advanced.delta_prev : 0.0,
+                            advanced.theta_i_prev,
                             advanced.theta_j_prev};
     if (n == 0) k.ti = k.tj = 0.0;
     double b = n > 0 ? advanced.width_prev : 0.0;
@@ -269,7 +277,7 @@ template <class F> void check_against_quadrature(const Scenario &sc)
       Dd += quad(
           [&](double x) {
             const double du = reference::u_n(k, x, k.delta, k.ti, k.tj) -
-                reference::u_n(k, x, k.delta0, k.ti0, k.tj0);
+                              reference::u_n(k, x, k.delta0, k.ti0, k.tj0);
             return law.eta_n * du * du / law.dt;
           },
           a, e);
@@ -284,7 +292,7 @@ template <class F> void check_against_quadrature(const Scenario &sc)
         Dd += quad(
             [&](double x) {
               const double du = reference::u_s(k, x, k.delta, k.ti, k.tj) -
-                  reference::u_s(k, x, k.delta0, k.ti0, k.tj0);
+                                reference::u_s(k, x, k.delta0, k.ti0, k.tj0);
               return law.eta_s * du * du / law.dt;
             },
             a, e);
@@ -427,7 +435,7 @@ TEST(Symmetry, SwappedViewGivesTheSameContact)
   const double ri = 0.01, rj = 0.025;
   const ContactParams p = params(1e8, 6e7, 0.4, 800, 2e3, 0.3, 0.3);
   Driver<Full> a(p, ri, rj), b(p, rj, ri);
-  const double steps[][3] = {{0, 0, 0},         {1e-5, 3e-4, -1e-4}, {2e-5, 3e-4, 2e-4},
+  const double steps[][3] = {{0, 0, 0},           {1e-5, 3e-4, -1e-4}, {2e-5, 3e-4, 2e-4},
                              {2e-5, -5e-4, 1e-4}, {5e-6, 1e-4, -6e-4}, {-4e-6, 2e-4, 2e-4}};
   for (const auto &st : steps) {
     const ContactResult ra = a.step(st[0], st[1], st[2]);

@@ -28,8 +28,7 @@ struct LammpsSession {
   explicit LammpsSession(const std::string &log = "none")
   {
     logfile = log;
-    const char *argv[] = {"planedem-test", "-log", logfile.c_str(), "-screen", "none",
-                          "-nocite"};
+    const char *argv[] = {"planedem-test", "-log", logfile.c_str(), "-screen", "none", "-nocite"};
     lmp = std::make_unique<LAMMPS_NS::LAMMPS>(6, const_cast<char **>(argv), MPI_COMM_WORLD);
     cmd(std::string("plugin load ") + PLANEDEM_PLUGIN_PATH);
   }
@@ -79,9 +78,14 @@ struct LammpsSession {
       const int xbox = (atom->image[i] & IMGMASK) - IMGMAX;
       const int ybox = (atom->image[i] >> IMGBITS & IMGMASK) - IMGMAX;
       const double *L = lmp->domain->prd;
-      out[atom->tag[i]] = {atom->x[i][0] + xbox * L[0], atom->x[i][1] + ybox * L[1],
-                           atom->v[i][0], atom->v[i][1], atom->omega[i][2],
-                           atom->f[i][0], atom->f[i][1], atom->torque[i][2]};
+      out[atom->tag[i]] = {atom->x[i][0] + xbox * L[0],
+                           atom->x[i][1] + ybox * L[1],
+                           atom->v[i][0],
+                           atom->v[i][1],
+                           atom->omega[i][2],
+                           atom->f[i][0],
+                           atom->f[i][1],
+                           atom->torque[i][2]};
     }
     return out;
   }
@@ -101,7 +105,7 @@ inline double max_diff(const std::vector<std::vector<double>> &a,
 {
   double m = 0.0;
   for (size_t i = 0; i < a.size(); ++i)
-    for (int c = c0; c < c1 && c < (int) a[i].size(); ++c)
+    for (int c = c0; c < c1 && c < (int)a[i].size(); ++c)
       m = std::max(m, std::fabs(a[i][c] - b[i][c]) / scale);
   return m;
 }

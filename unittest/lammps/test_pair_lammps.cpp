@@ -102,8 +102,7 @@ variable ov equal 0.02-(x[2]-x[1])
 fix p all print 1 "$(step) ${{ov}}" file {} screen no
 run {}
 )",
-                       -r - 2.5 * V * dt / 2, r + 2.5 * V * dt / 2, rho, v, -v, kn, dt, out,
-                       160));
+                       -r - 2.5 * V * dt / 2, r + 2.5 * V * dt / 2, rho, v, -v, kn, dt, out, 160));
   }
   const auto rows = read_columns(out);
   ASSERT_GT(rows.size(), 150u);
@@ -152,7 +151,7 @@ unfix f2
 fix f2 mover move linear {} 0 0
 run {}
 )",
-                       kn, kn / 2, T, dt, -u, out, (int) nsteps, u, (int) (2.3 * nsteps)));
+                       kn, kn / 2, T, dt, -u, out, (int)nsteps, u, (int)(2.3 * nsteps)));
   }
   const auto rows = read_columns(out);
   ASSERT_GT(rows.size(), 6000u);
@@ -339,11 +338,11 @@ std::string good_setup(const std::string &dim = "2", const std::string &style = 
                        const std::string &vel = "yes")
 {
   return "units si\ndimension " + dim + "\natom_style " + style +
-      "\nboundary p p p\ncomm_modify vel " + vel +
-      "\nregion box block 0 0.1 0 0.1 -0.001 0.001\ncreate_box 1 box\n"
-      "create_atoms 1 single 0.05 0.05 0\n" +
-      (style == "sphere" ? "set type 1 diameter 0.02\n" : "mass 1 1.0\n") +
-      "neighbor 0.001 bin\n";
+         "\nboundary p p p\ncomm_modify vel " + vel +
+         "\nregion box block 0 0.1 0 0.1 -0.001 0.001\ncreate_box 1 box\n"
+         "create_atoms 1 single 0.05 0.05 0\n" +
+         (style == "sphere" ? "set type 1 diameter 0.02\n" : "mass 1 1.0\n") +
+         "neighbor 0.001 bin\n";
 }
 
 const char *good_coeff = "pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5 1e5\n";
@@ -361,23 +360,21 @@ TEST(BadInput, EndsInErrorsThatNameTheProblem)
   EXPECT_NE(error_of(good_setup("2", "sphere", "no") + ps + good_coeff + "run 0")
                 .find("comm_modify vel yes"),
             std::string::npos);
-  EXPECT_NE(error_of(good_setup() + ps + "pair_coeff 1 1 1e10 -5e9 0.1 0.1 0.5 1e5")
-                .find("ks must be"),
-            std::string::npos);
-  EXPECT_NE(error_of(good_setup() + ps + "pair_coeff 1 1 1e10 abc 0.1 0.1 0.5 1e5")
-                .find("abc"),
+  EXPECT_NE(
+      error_of(good_setup() + ps + "pair_coeff 1 1 1e10 -5e9 0.1 0.1 0.5 1e5").find("ks must be"),
+      std::string::npos);
+  EXPECT_NE(error_of(good_setup() + ps + "pair_coeff 1 1 1e10 abc 0.1 0.1 0.5 1e5").find("abc"),
             std::string::npos);
   EXPECT_NE(error_of(good_setup() + "pair_style gran/plane/history frobnicate yes")
                 .find("unknown keyword frobnicate"),
             std::string::npos);
-  EXPECT_NE(error_of(good_setup() + "pair_style gran/plane/history slip sticky")
-                .find("slip must be"),
-            std::string::npos);
-  EXPECT_NE(error_of(good_setup() + ps + "pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5")
-                .find("expected kn ks"),
-            std::string::npos);
-  EXPECT_NE(error_of(good_setup() + ps + good_coeff + "neighbor 1e-6 bin\nrun 0")
-                .find("skin"),
+  EXPECT_NE(
+      error_of(good_setup() + "pair_style gran/plane/history slip sticky").find("slip must be"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(good_setup() + ps + "pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5").find("expected kn ks"),
+      std::string::npos);
+  EXPECT_NE(error_of(good_setup() + ps + good_coeff + "neighbor 1e-6 bin\nrun 0").find("skin"),
             std::string::npos);
 }
 
@@ -389,7 +386,8 @@ TEST(BadInput, PotentialFileErrorsCarryTheLineNumber)
             std::string::npos);
   const std::string bad = tmpdir() + "/bad.plane";
   FILE *fp = fopen(bad.c_str(), "w");
-  fprintf(fp, "# a comment\nrock rock 1e10 5e9 0.1 0.1 0.5 1e5\nrock sand 1e10 5e9 x 0.1 0.5 1e5\n");
+  fprintf(fp,
+          "# a comment\nrock rock 1e10 5e9 0.1 0.1 0.5 1e5\nrock sand 1e10 5e9 x 0.1 0.5 1e5\n");
   fclose(fp);
   std::string msg = error_of(good_setup() + ps + "pair_coeff * * " + bad + " rock");
   EXPECT_NE(msg.find("line 3"), std::string::npos) << msg;
