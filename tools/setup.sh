@@ -125,7 +125,8 @@ grep -q "Simulator - $LAMMPS_VERSION_STRING" <<<"$lmphelp" ||
 for p in $LAMMPS_PACKAGES; do
   grep -A2 "^Installed packages:" <<<"$lmphelp" | grep -qw -- "$p" || die "$lmpbuild/lmp lacks package $p"
 done
-ldd "$lmpbuild/lmp" | grep -q "$lmpbuild/liblammps" || die "$lmpbuild/lmp does not load its own liblammps"
+lmplibs=$(ldd "$lmpbuild/lmp")    # (not piped into grep -q: SIGPIPE under pipefail)
+grep -q "$lmpbuild/liblammps" <<<"$lmplibs" || die "$lmpbuild/lmp does not load its own liblammps"
 
 # ---------------------------------------------------------------- planedem build
 build="${PLANEDEM_BUILD:-$repo/build}"

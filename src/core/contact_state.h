@@ -19,7 +19,7 @@ struct ContactState {
   double delta = 0.0, delta_prev = 0.0;             // approach, now and one step before
   double slip[3] = {0.0, 0.0, 0.0};         // plastic tangential slip s(x) = sum slip[k] x^k, now
   double slip_prev[3] = {0.0, 0.0, 0.0};    // the slip the current step started from
-  double width_prev = 0.0;                  // b*: region width one step before
+  double width_prev = 0.0;                  // b*: region width one step before; -1 at first touch
   double nx = 0.0, ny = 0.0;                // n direction now
   IntervalSet region;                       // contact region now (III of the next step)
 };
@@ -98,6 +98,7 @@ inline ContactState first_touch(double nx, double ny, double delta_prev)
   ContactState s;
   s.nx = nx;
   s.ny = ny;
+  s.width_prev = -1.0;
   s.delta = delta_prev;
   s.delta_prev = delta_prev;
   return s;

@@ -81,6 +81,19 @@ struct IntervalSet {
     for (int k = 0; k < m; ++k) piece[k] = out[k];
   }
 
+  // Calls f(lo, hi) for each piece of `a` minus this set.
+  template <class Fn> void for_each_outside(const Interval &a, Fn &&f) const
+  {
+    double lo = a.lo;
+    for (int k = 0; k < n && lo < a.hi; ++k) {
+      if (piece[k].hi <= lo) continue;
+      if (piece[k].lo >= a.hi) break;
+      if (piece[k].lo > lo) f(lo, piece[k].lo);
+      lo = std::max(lo, piece[k].hi);
+    }
+    if (lo < a.hi) f(lo, a.hi);
+  }
+
   // mirror x -> -x (the view from the other element of the pair)
   void mirror()
   {

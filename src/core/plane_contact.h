@@ -43,13 +43,17 @@ enum ContactFlag : int {
 };
 
 struct ContactResult {
-  double Fn = 0.0, Fs = 0.0, M = 0.0;                    // resultants, force of j on i
-  double Ti = 0.0, Tj = 0.0;                             // torques on i and j about their centres
-  double width = 0.0;                                    // total width of the contact region
-  double tension_width = 0.0;                            // the part of it where f_n < 0
-  double energy = 0.0;                                   // elastic energy stored in the contact now
-  double dissipated_damping = 0.0;                       // dashpot work in this step (>= 0)
-  double dissipated_slip = 0.0;                          // frictional slip work in this step (>= 0)
+  double Fn = 0.0, Fs = 0.0, M = 0.0;    // resultants, force of j on i
+  double Ti = 0.0, Tj = 0.0;             // torques on i and j about their centres
+  double width = 0.0;                    // total width of the contact region
+  double tension_width = 0.0;            // the part of it where f_n < 0
+  double energy = 0.0;                   // elastic energy stored in the contact now
+  double dissipated_damping = 0.0;       // dashpot work in this step (>= 0)
+  double dissipated_slip = 0.0;          // frictional slip work in this step (>= 0)
+  // Normal spring energy that left the contact with the parts of the region dropped in this
+  // step (bond breakage, shrinking), minus that of the parts added (which appear with their
+  // springs already strained): closes the energy balance of central contacts (docs).
+  double released = 0.0;
   double stiff_n = 0.0, stiff_s = 0.0, stiff_r = 0.0;    // kn*b, ks*b, kn*int x^2: timestep
   bool alive = false;     // the contact goes on (region not empty, or overlapping)
   bool broken = false;    // its region emptied now: the last piece torn off by the tensile limit
@@ -199,11 +203,31 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
       linear((delta - rpi * cti - rpj * ctj) - (s.delta_prev - rpi0 * cti0 - rpj0 * ctj0),
              (stj - sti) - (stj0 - sti0));
 
-  // b*: region width one step before; at first touch (or after the region emptied) the width
-  // of the elastically compressed part now (docs/model.md, open point 1)
-  double bstar = s.width_prev;
-  if (!(bstar > 0.0)) bstar = detail::superlevel(un, 0.0).width();
+  // b*: region width one step before. Without one (first touch, or the region emptied), the
+  // width that is consistent with its own damping: b = width{k_n u_n + eta(b) du_n/dt >= 0}
+  // (docs/model.md, open point 1). A plain "elastic width" there would give eta ~ 1/sqrt(b)
+  // from a tiny b, a force spike and a flicker of the width over the next steps.
   const double m = g.mean_mass;
+  double bstar = s.width_prev;
+  if (!(bstar > 0.0)) {
+    bstar = detail::superlevel(un, 0.0).width();
+    if constexpr (F::damping) {
+      if (p.zeta_n > 0.0 && g.dt > 0.0) {
+        const double c_eta = p.zeta_n * 2.0 * std::sqrt(m * p.kn) / g.dt;
+        auto excess = [&](double b) {    // width(b) - b, decreasing where the pair approaches
+          return detail::superlevel(p.kn * un + (c_eta / std::sqrt(b)) * dun, 0.0).width() - b;
+        };
+        double lo = 1e-12 * rmin, hi = 2.0 * rmin;
+        if (excess(lo) > 0.0 && excess(hi) < 0.0) {
+          for (int it = 0; it < 60; ++it) {    // bisection in log b: relative 1e-5 or better
+            const double mid = std::sqrt(lo * hi);
+            (excess(mid) > 0.0 ? lo : hi) = mid;
+          }
+          bstar = std::sqrt(lo * hi);
+        }
+      }
+    }
+  }
   double eta_n_dt = 0.0, eta_s_dt = 0.0;    // eta / dt
   if constexpr (F::damping) {
     if (bstar > 0.0 && g.dt > 0.0) {
@@ -215,7 +239,13 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   const Poly fn = p.kn * un + dashpot_n;
 
   // contact region: (I u III) n II = I u (III n II), since I lies inside II
-  const Interval region_I = detail::superlevel(fn, 0.0);
+  // An overlapping pair whose region emptied (width_prev == 0, not first touch) re-forms its
+  // region only while the elements approach: while they separate, the dashpot tension that
+  // emptied it would empty it again, and the lagged damping law would make the region flicker
+  // on and off from step to step (docs/model.md, open point 8).
+  const bool dormant = s.width_prev == 0.0 && s.region.empty();
+  const bool regrow = !dormant || dun(0.0) > 0.0;
+  const Interval region_I = regrow ? detail::superlevel(fn, 0.0) : Interval{};
   const bool had_region = !s.region.empty();
   IntervalSet R;
   if constexpr (F::cohesion) {
@@ -232,6 +262,18 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   }
   if (R.overflow) out.flags |= region_overflow;
   R.overflow += s.region.overflow;
+  {
+    const Poly un0 = un - dun;    // u_n one step before
+    const Poly e_before = un0 * un0, e_now = un * un;
+    double released = 0.0;
+    for (int k = 0; k < s.region.n; ++k)
+      R.for_each_outside(s.region.piece[k],
+                         [&](double a, double b) { released += e_before.integral(a, b); });
+    for (int k = 0; k < R.n; ++k)
+      s.region.for_each_outside(R.piece[k],
+                                [&](double a, double b) { released -= e_now.integral(a, b); });
+    out.released = 0.5 * p.kn * released;
+  }
   s.region = R;
 
   // normal resultants and energies

@@ -434,7 +434,7 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
   const int nclear = force->newton_pair ? nall : nlocal;
   for (int i = 0; i < nclear; ++i) stab_lambda[i] = stab_zeta[i] = 0.0;
 
-  double stat[NSTAT] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  double stat[NSTAT] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   int **firsttouch = fix_history->firstflag;
   double **firsthist = fix_history->firstvalue;
   const int inum = list->inum;
@@ -501,7 +501,14 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
       // a pair seen from both sides (newton off, ghost j) counts half on each side
       const bool owns_j = force->newton_pair || j < nlocal;
       const double w = owns_j ? 1.0 : 0.5;
-      if (advancing) {
+      if (!advancing) {
+        // setup: a pair that touches now starts its contact here (nothing is advanced; the
+        // first step accumulates from this state, and run 0 again re-evaluates it)
+        if (!touch[jj] && res.alive) {
+          pd::pack(state, hist);
+          touch[jj] = 1;
+        }
+      } else {
         if (res.alive) {
           pd::pack(state, hist);
           touch[jj] = 1;
@@ -512,6 +519,7 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
         if (res.broken) stat[BROKEN] += w;
         stat[DISS_DAMPING] += w * res.dissipated_damping;
         stat[DISS_SLIP] += w * res.dissipated_slip;
+        stat[RELEASED] += w * res.released;
       }
       if (!res.alive) continue;
       if (res.width > 0.0) stat[CONTACTS] += w;
@@ -567,12 +575,14 @@ void PairGranPlaneHistory::reduce_statistics(double local[NSTAT])
       const double z = stab_zeta[i];
       dtmin = std::min(dtmin, 2.0 / std::sqrt(stab_lambda[i]) * (std::sqrt(1 + z * z) - z));
     }
-  double global[5];
-  MPI_Allreduce(local, global, 5, MPI_DOUBLE, MPI_SUM, world);
+  // the sums travel in one reduction; DT_STABLE's slot is unused there
+  double global[NSTAT];
+  MPI_Allreduce(local, global, NSTAT, MPI_DOUBLE, MPI_SUM, world);
   MPI_Allreduce(&dtmin, &dt_stable, 1, MPI_DOUBLE, MPI_MIN, world);
   broken_total += global[BROKEN];
   diss_damping_total += global[DISS_DAMPING];
   diss_slip_total += global[DISS_SLIP];
+  released_total += global[RELEASED];
 
   const bool root = comm->me == 0;
   pvector[CONTACTS] = root ? global[CONTACTS] : 0.0;
@@ -580,6 +590,7 @@ void PairGranPlaneHistory::reduce_statistics(double local[NSTAT])
   pvector[BROKEN] = root ? broken_total : 0.0;
   pvector[DISS_DAMPING] = root ? diss_damping_total : 0.0;
   pvector[DISS_SLIP] = root ? diss_slip_total : 0.0;
+  pvector[RELEASED] = root ? released_total : 0.0;
   pvector[DT_STABLE] = (root && std::isfinite(dt_stable)) ? dt_stable : 0.0;
 
   if (std::isfinite(dt_stable) && update->dt > dt_stable && !warned_dt) {
@@ -649,9 +660,18 @@ double PairGranPlaneHistory::single(int i, int j, int itype, int jtype, double r
   pd::ContactState state;
   bool found = false;
   state_of_pair(i, j, state, found);
-  if (!found) return 0.0;
-
   const double r = std::sqrt(rsq);
+  if (!found) {
+    // not in the history (yet): an overlapping pair is a contact at first touch, as compute()
+    // evaluates it (e.g. during setup, when history is not written)
+    const double radsum = atom->radius[i] + atom->radius[j];
+    if (r >= radsum) return 0.0;
+    double **x = atom->x, **v = atom->v;
+    const double nx = (x[j][0] - x[i][0]) / r, ny = (x[j][1] - x[i][1]) / r;
+    const double vn = (v[j][0] - v[i][0]) * nx + (v[j][1] - v[i][1]) * ny;
+    state = pd::first_touch(nx, ny, radsum - r + vn * update->dt);
+  }
+
   pd::PairGeometry g;
   g.ri = atom->radius[i];
   g.rj = atom->radius[j];
@@ -683,20 +703,20 @@ void PairGranPlaneHistory::write_restart_settings(FILE *fp)
 {
   int flags[4] = {damping, cohesion, tangential, plastic};
   fwrite(flags, sizeof(int), 4, fp);
-  double totals[3] = {broken_total, diss_damping_total, diss_slip_total};
-  fwrite(totals, sizeof(double), 3, fp);
+  double totals[4] = {broken_total, diss_damping_total, diss_slip_total, released_total};
+  fwrite(totals, sizeof(double), 4, fp);
 }
 
 void PairGranPlaneHistory::read_restart_settings(FILE *fp)
 {
   int flags[4] = {1, 1, 1, 1};
-  double totals[3] = {0, 0, 0};
+  double totals[4] = {0, 0, 0, 0};
   if (comm->me == 0) {
     utils::sfread(FLERR, flags, sizeof(int), 4, fp, nullptr, error);
-    utils::sfread(FLERR, totals, sizeof(double), 3, fp, nullptr, error);
+    utils::sfread(FLERR, totals, sizeof(double), 4, fp, nullptr, error);
   }
   MPI_Bcast(flags, 4, MPI_INT, 0, world);
-  MPI_Bcast(totals, 3, MPI_DOUBLE, 0, world);
+  MPI_Bcast(totals, 4, MPI_DOUBLE, 0, world);
   damping = flags[0];
   cohesion = flags[1];
   tangential = flags[2];
@@ -704,6 +724,7 @@ void PairGranPlaneHistory::read_restart_settings(FILE *fp)
   broken_total = totals[0];
   diss_damping_total = totals[1];
   diss_slip_total = totals[2];
+  released_total = totals[3];
 }
 
 void PairGranPlaneHistory::write_restart(FILE *fp)

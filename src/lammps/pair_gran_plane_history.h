@@ -42,7 +42,7 @@ class PairGranPlaneHistory : public Pair {
   double memory_usage() override;
 
   // compute pair gran/plane/history entries (pvector)
-  enum Stat { CONTACTS, TENSION, BROKEN, DISS_DAMPING, DISS_SLIP, DT_STABLE, NSTAT };
+  enum Stat { CONTACTS, TENSION, BROKEN, DISS_DAMPING, DISS_SLIP, DT_STABLE, RELEASED, NSTAT };
 
  protected:
   // settings
@@ -61,6 +61,7 @@ class PairGranPlaneHistory : public Pair {
 
   // cumulative, global over ranks (identical on every rank)
   double broken_total = 0.0, diss_damping_total = 0.0, diss_slip_total = 0.0;
+  double released_total = 0.0;
   double dt_stable = 0.0;
   bool warned_dt = false, warned_wide = false;
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -224,8 +225,10 @@ struct Scenario {
   std::vector<std::array<double, 3>> steps;
 };
 
-template <class F> void check_against_quadrature(const Scenario &sc)
+// Returns the largest |released| seen, so that callers can check the check was not vacuous.
+template <class F> double check_against_quadrature(const Scenario &sc)
 {
+  double most_released = 0.0;
   Driver<F> d(params(sc.kn, sc.ks, sc.mu, sc.c, sc.T, sc.zn, sc.zs), sc.ri, sc.rj, 0.7, 1e-4);
   for (size_t n = 0; n < sc.steps.size(); ++n) {
     const auto &st = sc.steps[n];
@@ -245,12 +248,10 @@ template <class F> void check_against_quadrature(const Scenario &sc)
                             advanced.theta_j_prev};
     if (n == 0) k.ti = k.tj = 0.0;
     double b = n > 0 ? advanced.width_prev : 0.0;
-    if (!(b > 0)) {    // first touch: width of the elastically compressed part now
-      const double kappa = (sc.ri + sc.rj) / (sc.ri * sc.rj);
-      const double u0 = reference::u_n(k, 0.0, k.delta, k.ti, k.tj);
-      const double s1 = std::sin(k.tj) - std::sin(k.ti);
-      const double disc = s1 * s1 + 2 * kappa * u0;
-      b = disc > 0 ? 2 * std::sqrt(disc) / kappa : 0.0;
+    if (!(b > 0)) {
+      // no previous region: the core uses the width consistent with its own damping, which is
+      // then the width of the region it returns (FirstTouch.* checks that property)
+      b = r.width;
     }
     reference::Law law{sc.kn, sc.ks, 0.0, 0.0, d.g.dt, sc.mu, F::cohesion ? sc.c : 0.0};
     if (F::damping && b > 0) {
@@ -305,6 +306,42 @@ template <class F> void check_against_quadrature(const Scenario &sc)
               a, e);
       }
     }
+    // normal spring energy of the parts dropped from the region (strain one step before),
+    // minus that of the parts added (strain now)
+    double released = 0.0;
+    {
+      std::vector<double> ends;
+      auto inside = [](const IntervalSet &set, double x) {
+        for (int m = 0; m < set.n; ++m)
+          if (x > set.piece[m].lo && x < set.piece[m].hi) return true;
+        return false;
+      };
+      for (const IntervalSet *set : {&advanced.region, &d.s.region})
+        for (int m = 0; m < set->n; ++m) {
+          ends.push_back(set->piece[m].lo);
+          ends.push_back(set->piece[m].hi);
+        }
+      std::sort(ends.begin(), ends.end());
+      for (size_t m = 0; m + 1 < ends.size(); ++m) {
+        const double a = ends[m], e = ends[m + 1], mid = 0.5 * (a + e);
+        if (!(e > a)) continue;
+        const bool before_in = inside(advanced.region, mid), now_in = inside(d.s.region, mid);
+        if (before_in && !now_in)
+          released += reference::quad(
+              [&](double x) {
+                const double u = reference::u_n(k, x, k.delta0, k.ti0, k.tj0);
+                return 0.5 * sc.kn * u * u;
+              },
+              a, e);
+        if (now_in && !before_in)
+          released -= reference::quad(
+              [&](double x) {
+                const double u = reference::u_n(k, x, k.delta, k.ti, k.tj);
+                return 0.5 * sc.kn * u * u;
+              },
+              a, e);
+      }
+    }
     const double scaleF = std::fabs(Fn) + std::fabs(Fs) + 1e-300;
     const double w = r.width;
     EXPECT_LT(std::fabs(r.Fn - Fn) / scaleF, 1e-6) << sc.name << " step " << n;
@@ -314,12 +351,16 @@ template <class F> void check_against_quadrature(const Scenario &sc)
     EXPECT_LT(std::fabs(r.energy - (En + Es)) / scaleE, 1e-6) << sc.name << " step " << n;
     EXPECT_LT(std::fabs(r.dissipated_damping - Dd) / scaleE, 1e-6) << sc.name << " step " << n;
     EXPECT_LT(std::fabs(r.dissipated_slip - Dslip) / scaleE, 1e-6) << sc.name << " step " << n;
+    EXPECT_LT(std::fabs(r.released - released) / (scaleE + std::fabs(released)), 1e-6)
+        << sc.name << " step " << n;
+    most_released = std::max(most_released, std::fabs(released));
     EXPECT_GE(r.dissipated_damping, 0.0);
     EXPECT_GE(r.dissipated_slip, 0.0);
     // Newton's third law is built into the resultants; angular momentum needs r'_i + r'_j = d
     const double dist = sc.ri + sc.rj - st[0];
     EXPECT_LT(std::fabs(r.Ti + r.Tj - dist * r.Fs), 1e-12 * (std::fabs(r.Fs) * dist + 1e-300));
   }
+  return most_released;
 }
 
 std::vector<Scenario> scenarios()
@@ -349,7 +390,10 @@ std::vector<Scenario> scenarios()
 
 TEST(Quadrature, PlasticSlipWithDamping)
 {
-  for (const auto &s : scenarios()) check_against_quadrature<Full>(s);
+  double released = 0.0;
+  for (const auto &s : scenarios())
+    released = std::max(released, check_against_quadrature<Full>(s));
+  EXPECT_GT(released, 0.0);    // some step dropped or added part of a region
 }
 
 TEST(Quadrature, ElasticCapWithDamping)
@@ -482,18 +526,39 @@ TEST(Symmetry, NAxisIncrementAndSwappedFrame)
 
 // ---------------------------------------------------------------- first touch, re-evaluation
 
-TEST(FirstTouch, DampingUsesTheElasticWidthAndStaysFinite)
+TEST(FirstTouch, DampingUsesTheSelfConsistentWidthAndStaysFinite)
 {
-  const double r = 0.01, kn = 1e8, zn = 0.5, m = 0.3, dt = 1e-6;
-  Driver<Full> d(params(kn, 0, 0, 0, 0, zn, 0), r, r, m, dt);
-  const double delta = 1e-9;    // the crossing step: touching state delta = 0 one step before
-  const ContactResult res = d.step(delta);
-  const double kappa = 2 / r, a = std::sqrt(2 * delta / kappa);
-  const double eta = zn * 2 * std::sqrt(m * kn / (2 * a));
-  // f_n = kn u_n + eta delta / dt is a parabola of height kn delta + eta delta / dt
-  const double h = kn * delta + eta * delta / dt, aw = std::sqrt(2 * h / (kn * kappa));
-  EXPECT_TRUE(std::isfinite(res.Fn));
-  EXPECT_LT(rel(res.Fn, 4.0 / 3.0 * h * aw), 1e-9);
+  const double r = 0.01, kn = 1e8, zn = 0.5, m = 0.3, dt = 1e-6, kappa = 2 / r;
+  for (double delta : {1e-9, 1e-7}) {
+    Driver<Full> d(params(kn, 0, 0, 0, 0, zn, 0), r, r, m, dt);
+    // the crossing step: approach delta one step before was 0
+    const ContactResult res = d.step(delta);
+    ASSERT_TRUE(std::isfinite(res.Fn));
+    // b* = the width of the region that the damping with b* produces: f_n is a parabola of
+    // height kn delta + eta delta / dt
+    const double b = res.width;
+    const double eta = zn * 2 * std::sqrt(m * kn / b);
+    const double h = kn * delta + eta * delta / dt, aw = std::sqrt(2 * h / (kn * kappa));
+    EXPECT_LT(rel(b, 2 * aw), 1e-9) << delta;
+    EXPECT_LT(rel(res.Fn, 4.0 / 3.0 * h * aw), 1e-9) << delta;
+    // the next step at the same approach rate keeps the width: no spike, no flicker
+    const ContactResult next = d.step(2 * delta);
+    EXPECT_LT(rel(next.width, res.width), 0.05) << delta;
+  }
+}
+
+TEST(Dormant, AnEmptiedRegionReformsOnlyWhileApproaching)
+{
+  // no cohesion, heavy damping: separating fast empties the region while still overlapping
+  Driver<Full> d(params(1e8, 0, 0, 0, 0, 2.0, 0), 0.01, 0.01, 0.3, 1e-6);
+  for (int k = 1; k <= 10; ++k) d.step(1e-6 * k);
+  ContactResult r = d.step(5e-7);    // pulled back fast
+  EXPECT_EQ(r.width, 0.0);
+  EXPECT_TRUE(r.alive);    // still overlapping: the contact goes on without a region
+  r = d.step(4.9e-7);      // separating slowly: stays empty
+  EXPECT_EQ(r.width, 0.0);
+  r = d.step(6e-7);    // approaching again: the region re-forms
+  EXPECT_GT(r.width, 0.0);
 }
 
 TEST(Reevaluation, SameStateSameForces)

@@ -14,17 +14,23 @@ gtest_discover_tests(test_pair_lammps
 # The same bonded cluster on 1, 2 and 4 MPI ranks (oversubscribed); then the comparison.
 find_program(PYTHON3 python3 REQUIRED)
 set(cluster_out ${CMAKE_CURRENT_BINARY_DIR}/mpi_cluster)
-foreach(np 1 2 4)
-  add_test(NAME mpi_cluster_np${np}
+foreach(run np1 np2 np4 np2off)
+  string(REGEX MATCH "[0-9]+" np ${run})
+  set(newton on)
+  if(run MATCHES "off$")
+    set(newton off)
+  endif()
+  add_test(NAME mpi_cluster_${run}
     COMMAND ${CMAKE_COMMAND} -E env ${root_env}
       timeout 240 ${MPIEXEC_EXECUTABLE} --oversubscribe -np ${np}
       ${PROJECT_SOURCE_DIR}/tools/lmp -in ${CMAKE_CURRENT_SOURCE_DIR}/cluster.lmp
-      -log ${cluster_out}/np${np}.log -screen none -var out ${cluster_out} -var tag np${np})
-  set_tests_properties(mpi_cluster_np${np} PROPERTIES LABELS "mpi" TIMEOUT 300
+      -log ${cluster_out}/${run}.log -screen none -var out ${cluster_out} -var tag ${run}
+      -var newton ${newton})
+  set_tests_properties(mpi_cluster_${run} PROPERTIES LABELS "mpi" TIMEOUT 300
     FIXTURES_SETUP mpi_cluster FIXTURES_REQUIRED mpi_cluster_dir)
 endforeach()
 add_test(NAME mpi_cluster_dir COMMAND ${CMAKE_COMMAND} -E make_directory ${cluster_out})
 set_tests_properties(mpi_cluster_dir PROPERTIES FIXTURES_SETUP mpi_cluster_dir)
 add_test(NAME mpi_cluster_compare
-  COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_cluster.py ${cluster_out} 1 2 4)
+  COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_cluster.py ${cluster_out} np1 np2 np4 np2off)
 set_tests_properties(mpi_cluster_compare PROPERTIES LABELS "mpi" FIXTURES_REQUIRED mpi_cluster)

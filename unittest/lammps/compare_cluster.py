@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Compares the bonded-cluster runs on several rank counts (written by cluster.lmp):
+"""Compares the bonded-cluster runs (cluster.lmp) on several rank counts and newton settings:
 final unwrapped positions within 1e-10 of the box length, and the same contact and broken-bond
 counts (no bond may be lost by the decomposition)."""
 import re
@@ -25,18 +25,18 @@ def read_result(path):
 
 def main():
     out, ranks = sys.argv[1], sys.argv[2:]
-    ref = read_dump(f"{out}/np{ranks[0]}.dump")
-    ref_counts = read_result(f"{out}/np{ranks[0]}.log")
+    ref = read_dump(f"{out}/{ranks[0]}.dump")
+    ref_counts = read_result(f"{out}/{ranks[0]}.log")
     worst, failed = 0.0, False
     for np in ranks[1:]:
-        run = read_dump(f"{out}/np{np}.dump")
+        run = read_dump(f"{out}/{np}.dump")
         if set(run) != set(ref):
-            print(f"np{np}: atom ids differ")
+            print(f"{np}: atom ids differ")
             failed = True
             continue
         diff = max(max(abs(a - b) for a, b in zip(ref[i], run[i])) for i in ref) / BOX
-        counts = read_result(f"{out}/np{np}.log")
-        print(f"np{np}: max position difference {diff:.3e} of the box; "
+        counts = read_result(f"{out}/{np}.log")
+        print(f"{np}: max position difference {diff:.3e} of the box; "
               f"contacts/broken {counts} vs {ref_counts}")
         worst = max(worst, diff)
         if diff > 1e-10 or counts != ref_counts:

@@ -417,3 +417,200 @@ TEST(PotentialFile, SameResultAsPairCoeff)
   }
   EXPECT_EQ(max_diff(a, b, 0, 8, 1.0), 0.0);
 }
+
+// ---------------------------------------------------------------- outputs
+
+namespace {
+
+// Two discs at rest, overlapping by `delta`, held in place.
+std::string two_discs_at_rest(double delta, const std::string &coeff)
+{
+  return std::string(two_disc_box) + fmt::format(R"(
+create_atoms 1 single 0 0 0
+create_atoms 1 single {} 0.0 0
+set type 1 diameter 0.02
+set type 1 density/disc 2600
+pair_style gran/plane/history
+{}
+neighbor 0.001 bin
+fix 2 all enforce2d
+compute cp all pair gran/plane/history
+compute pl all pair/local p1 p2 p3 p4 p5
+compute pls all reduce sum c_pl[1] c_pl[2] c_pl[3] c_pl[4] c_pl[5] inputs local
+compute press all pressure NULL virial
+thermo_style custom step pe c_pls[1] c_pls[4] c_pls[5] c_press[1]
+)",
+                                                 0.02 - delta, coeff);
+}
+
+}    // namespace
+
+TEST(Output, EnergyVirialAndPairLocalOfAStaticContact)
+{
+  const double kn = 1e10, delta = 3e-6, r = 0.01, kappa = 2 / r;
+  LammpsSession s;
+  s.cmds(two_discs_at_rest(delta, fmt::format("pair_coeff 1 1 {} 5e9 0 0 0.5 1e5", kn)));
+  s.cmd("run 0");
+  const double a = std::sqrt(2 * delta / kappa);
+  const double Fn = 4.0 / 3.0 * kn * a * delta;
+  const double E = 8.0 / 15.0 * kn * std::sqrt(2 / kappa) * std::pow(delta, 2.5);
+  EXPECT_NEAR(s.equal("pe") / E, 1.0, 1e-9);
+  EXPECT_NEAR(s.equal("c_pls[1]") / Fn, 1.0, 1e-9);         // F_n per contact
+  EXPECT_NEAR(s.equal("c_pls[4]") / (2 * a), 1.0, 1e-9);    // width
+  EXPECT_EQ(s.equal("c_pls[5]"), 0.0);                      // nothing in tension
+  EXPECT_NEAR(s.equal("fx[1]") / -Fn, 1.0, 1e-9);           // disc 1 pushed to -x
+  // virial pressure: P_xx = (x_1 - x_2) f_1x / area (2d)
+  const double area = 0.1 * 0.1, d = 0.02 - delta;
+  EXPECT_NEAR(s.equal("c_press[1]") / ((-d) * (-Fn) / area), 1.0, 1e-9);
+}
+
+TEST(Output, PairLocalSeesTensionAndComputePairCountsBrokenBonds)
+{
+  const double kn = 1e10, T = 1e5;
+  LammpsSession s;
+  s.cmds(two_discs_at_rest(T / kn, fmt::format("pair_coeff 1 1 {} 0 0 0 0 {}", kn, T)));
+  s.cmds(R"(
+group mover id 2
+fix f2 mover move linear 0.01 0 0
+timestep 1e-6
+run 1500
+)");
+  // pulled by 1.5e-5: delta = -5e-6, inside the tensile limit T/kn = 1e-5: all in tension
+  EXPECT_EQ(s.compute_vector("cp", 0), 1.0);
+  EXPECT_EQ(s.compute_vector("cp", 1), 1.0);
+  EXPECT_NEAR(s.equal("c_pls[5]"), 1.0, 1e-12);
+  EXPECT_LT(s.equal("c_pls[1]"), 0.0);
+  EXPECT_EQ(s.compute_vector("cp", 2), 0.0);
+  s.cmd("run 1000");    // delta = -1.5e-5: beyond the limit
+  EXPECT_EQ(s.compute_vector("cp", 0), 0.0);
+  EXPECT_EQ(s.compute_vector("cp", 2), 1.0);
+}
+
+TEST(Output, WriteDataRoundTripsTheCoefficients)
+{
+  const std::string data = tmpdir() + "/cluster.data";
+  std::vector<std::vector<double>> a, b;
+  {
+    LammpsSession s;
+    load_cluster(s, 0);
+    s.cmd("pair_style gran/plane/history");    // a new pair style starts without history
+    s.cmd("pair_coeff 1 1 2e10 7e9 0.2 0.3 0.4 2e5 tension 1.5e5");
+    s.cmd("run 0");
+    a = s.atoms();
+    s.cmd("write_data " + data);
+  }
+  {
+    LammpsSession s;
+    s.cmds(R"(
+units si
+dimension 2
+atom_style sphere
+atom_modify map array
+boundary p p p
+comm_modify vel yes
+pair_style gran/plane/history
+)");
+    s.cmd("read_data " + data);
+    s.cmds(R"(
+neighbor 0.002 bin
+timestep 4e-5
+fix plane all enforce2d
+run 0
+)");
+    b = s.atoms();
+  }
+  const std::string text = read_text(data);
+  EXPECT_NE(text.find("1 20000000000 7000000000 0.2 0.3 0.4 200000 tension 150000"),
+            std::string::npos)
+      << text.substr(0, 2000);
+  // the data file keeps density, not mass: masses (damping law) may differ in the last digit;
+  // it keeps no contact history either, but after run 0 all contacts are at first touch
+  double fscale = 0;
+  for (const auto &row : a)
+    if (!row.empty()) fscale = std::max(fscale, std::fabs(row[5]) + std::fabs(row[6]));
+  EXPECT_LT(max_diff(a, b, 5, 8, fscale), 1e-12);
+}
+
+// ---------------------------------------------------------------- conservation
+
+namespace {
+
+struct Totals {
+  double px, py, L, E;
+};
+
+// momentum, angular momentum about the origin (unwrapped, discs I = m r^2 / 2), energy
+Totals totals(LammpsSession &s, double pe_and_dissipation)
+{
+  auto *atom = s.lmp->atom;
+  const auto rows = s.atoms();
+  Totals t{0, 0, 0, pe_and_dissipation};
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const auto &row = rows[atom->tag[i]];
+    const double m = atom->rmass[i], r = atom->radius[i];
+    t.px += m * row[2];
+    t.py += m * row[3];
+    t.L += m * (row[0] * row[3] - row[1] * row[2]) + 0.5 * m * r * r * row[4];
+    t.E += 0.5 * m * (row[2] * row[2] + row[3] * row[3]) + 0.25 * m * r * r * row[4] * row[4];
+  }
+  return t;
+}
+
+}    // namespace
+
+TEST(Conservation, MomentumAndAngularMomentumOfTheBondedCluster)
+{
+  LammpsSession s;
+  load_cluster(s, 0);
+  s.cmd("run 0");
+  const Totals t0 = totals(s, 0);
+  s.cmd("run 1000");
+  const Totals t1 = totals(s, 0);
+  const double p = std::hypot(t0.px, t0.py);
+  EXPECT_LT(std::fabs(t1.px - t0.px) / p, 1e-12);
+  EXPECT_LT(std::fabs(t1.py - t0.py) / p, 1e-12);
+  EXPECT_LT(std::fabs(t1.L - t0.L) / std::fabs(t0.L), 1e-10);
+}
+
+// Central collisions (no rotation, where the model has an energy): kinetic + stored energy
+// + dashpot work (entry 4) + spring energy released by the region rule (entry 7) stays
+// constant up to the integrator's error, with and without a bond that breaks.
+TEST(Conservation, DissipationCountersCloseTheEnergyBalanceOfCentralCollisions)
+{
+  for (const char *c : {"0", "1e5"}) {
+    LammpsSession s;
+    s.cmds(two_disc_box);
+    s.cmds(fmt::format(R"(
+create_atoms 1 single -0.01001 0 0
+create_atoms 1 single 0.01001 0 0
+set type 1 diameter 0.02
+set type 1 density/disc 2600
+group left id 1
+group right id 2
+velocity left set 0.05 0 0 units box
+velocity right set -0.05 0 0 units box
+pair_style gran/plane/history tangential no
+pair_coeff 1 1 1e11 0 0.3 0 0 {}
+neighbor 0.001 bin
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+timestep 1e-8
+compute cp all pair gran/plane/history
+thermo_style custom step ke pe c_cp[4] c_cp[7]
+run 0
+)",
+                       c));
+    auto energy = [&]() {
+      return s.equal("ke") + s.equal("pe") + s.compute_vector("cp", 3) + s.compute_vector("cp", 6);
+    };
+    const double e0 = energy();
+    s.cmd("run 60000");
+    const double e1 = energy();
+    const double damp = s.compute_vector("cp", 3), released = s.compute_vector("cp", 6);
+    EXPECT_GT(damp, 0.1 * e0);    // meaningful only if the dashpots took a good part
+    EXPECT_EQ(s.compute_vector("cp", 0), 0.0) << "the discs must have separated";
+    EXPECT_EQ(s.compute_vector("cp", 2), c[0] == '0' ? 0.0 : 1.0);
+    EXPECT_LT(std::fabs(e1 - e0) / e0, 1e-3)
+        << "c " << c << " damping " << damp << " released " << released;
+  }
+}
