@@ -38,8 +38,16 @@ if(LAMMPS_SOURCE_DIR AND LAMMPS_BINARY_DIR)
 
   add_library(lammps_interface INTERFACE)
   target_include_directories(lammps_interface INTERFACE ${LAMMPS_SOURCE_DIR})
-  # same integer sizes as the LAMMPS build (cmake/lammps.conf: LAMMPS_SIZES=smallbig)
-  target_compile_definitions(lammps_interface INTERFACE LAMMPS_SMALLBIG)
+  # same integer sizes as the LAMMPS build: read them from cmake/lammps.conf
+  file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/lammps.conf conf_options
+       REGEX "^LAMMPS_CMAKE_OPTIONS=")
+  string(REGEX MATCH "-DLAMMPS_SIZES=([a-z]+)" _ "${conf_options}")
+  if(NOT CMAKE_MATCH_1)
+    set(CMAKE_MATCH_1 smallbig)    # LAMMPS's default
+  endif()
+  string(TOUPPER "LAMMPS_${CMAKE_MATCH_1}" lammps_sizes_define)
+  message(STATUS "planedem: LAMMPS integer sizes ${lammps_sizes_define}")
+  target_compile_definitions(lammps_interface INTERFACE ${lammps_sizes_define})
   target_link_libraries(lammps_interface INTERFACE ${LAMMPS_LIBRARY} MPI::MPI_CXX)
 
   add_library(planedemplugin MODULE

@@ -34,6 +34,7 @@ struct PairGeometry {
   double delta = 0.0;           // approach: ri + rj - centre distance
   double mean_mass = 0.0;       // m of the damping law: mean of the two masses
   double dt = 0.0;              // timestep
+  bool energy = true;           // compute the stored energy (LAMMPS: only when eflag asks)
 };
 
 enum ContactFlag : int {
@@ -287,7 +288,7 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
     out.width += b - a;
     X2 += (b * b * b - a * a * a) / 3.0;
     compressed += intersect(R.piece[k], region_I).width();
-    energy_n += un2.integral(a, b);
+    if (g.energy) energy_n += un2.integral(a, b);
     if constexpr (F::damping) diss += dn_work.integral(a, b);
   }
   out.tension_width = std::max(0.0, out.width - compressed);
@@ -338,8 +339,10 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
             f = sign * (compression ? cap_c : linear(coh, 0.0));
           }
           out.Fs += f.integral(x0, x1);
-          const Poly spring = f - dashpot_s;
-          energy_s += (spring * spring).integral(x0, x1);
+          if (g.energy) {
+            const Poly spring = f - dashpot_s;
+            energy_s += (spring * spring).integral(x0, x1);
+          }
           if constexpr (F::damping) out.dissipated_damping += ds_work.integral(x0, x1);
           if (capped) {
             if constexpr (F::plastic) {
@@ -353,9 +356,13 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
       out.energy += energy_s / (2.0 * p.ks);
       out.stiff_s = p.ks * out.width;
       if constexpr (F::plastic) {
-        double ds[3];
-        detail::project_quadratic(R, S, ds);
-        for (int k = 0; k < 3; ++k) s.slip[k] = s.slip_prev[k] + ds[k];
+        if (S[0] == 0.0 && S[1] == 0.0 && S[2] == 0.0) {    // nothing slipped: slip unchanged
+          for (int k = 0; k < 3; ++k) s.slip[k] = s.slip_prev[k];
+        } else {
+          double ds[3];
+          detail::project_quadratic(R, S, ds);
+          for (int k = 0; k < 3; ++k) s.slip[k] = s.slip_prev[k] + ds[k];
+        }
       }
     }
   }

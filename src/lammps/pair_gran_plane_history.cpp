@@ -477,6 +477,7 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
       g.delta = radsum - r;
       g.mean_mass = 0.5 * (rmass[i] + rmass[j]);
       g.dt = dt;
+      g.energy = eflag != 0;
       const pd::ContactParams &p = params[itype][jtype];
       const pd::ContactResult res = pd::evaluate<F>(p, g, state);
 
