@@ -28,6 +28,7 @@ namespace pd = planedem;
 
 static const char *const STYLE = "gran/plane/history";
 
+
 PairGranPlaneHistory::PairGranPlaneHistory(LAMMPS *lmp) : Pair(lmp)
 {
   single_enable = 1;
@@ -37,7 +38,7 @@ PairGranPlaneHistory::PairGranPlaneHistory(LAMMPS *lmp) : Pair(lmp)
   nondefault_history_transfer = 1;    // j's view: swap thetas, mirror x (swap_view)
   restartinfo = 1;
   writedata = 1;
-  comm_reverse = 2;
+  comm_reverse = 3;
 
   single_extra = 5;    // Fn, Fs, M, width, tension fraction
   svector = new double[single_extra];
@@ -76,6 +77,7 @@ PairGranPlaneHistory::~PairGranPlaneHistory()
   }
   memory->destroy(stab_lambda);
   memory->destroy(stab_zeta);
+  memory->destroy(contact_count);
 }
 
 void PairGranPlaneHistory::allocate()
@@ -105,6 +107,7 @@ void PairGranPlaneHistory::allocate()
 void PairGranPlaneHistory::settings(int narg, char **arg)
 {
   damping = cohesion = tangential = plastic = true;
+  damage = false;
   for (int iarg = 0; iarg < narg; iarg += 2) {
     const std::string key = arg[iarg];
     if (iarg + 1 >= narg) error->all(FLERR, "Pair style {}: keyword {} needs a value", STYLE, key);
@@ -114,6 +117,8 @@ void PairGranPlaneHistory::settings(int narg, char **arg)
       cohesion = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     else if (key == "tangential")
       tangential = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+    else if (key == "damage")
+      damage = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     else if (key == "slip") {
       const std::string v = arg[iarg + 1];
       if (v == "plastic")
@@ -125,6 +130,21 @@ void PairGranPlaneHistory::settings(int narg, char **arg)
     } else
       error->all(FLERR, "Pair style {}: unknown keyword {}", STYLE, key);
   }
+  if (damage) {
+    if (!domain->box_exist)
+      error->all(FLERR, "Pair style {} damage yes must come after the simulation box exists",
+                 STYLE);
+    ensure_damage_properties();
+  }
+}
+
+// Per-atom damage lives in custom properties (fix property/atom), so that dumps can name them
+// (d_damage), and they migrate with the atoms and go into restart files.
+void PairGranPlaneHistory::ensure_damage_properties()
+{
+  int flag, cols;
+  if (atom->find_custom("damage", flag, cols) < 0)
+    modify->add_fix("PLANEDEM_DAMAGE all property/atom d_damage d_bonds_max ghost no");
 }
 
 /* ---------------------------------------------------------------------- coefficients */
@@ -349,6 +369,19 @@ void PairGranPlaneHistory::init_style()
                "({:.8g}); bonds would be lost: use a skin above {:.8g} (neighbor command)",
                STYLE, max_stretch, neighbor->skin, 1.5 * max_stretch);
   warned_dt = warned_wide = false;
+
+  index_damage = index_bonds_max = -1;
+  if (damage) {
+    ensure_damage_properties();    // e.g. after read_restart
+    int flag, cols;
+    index_damage = atom->find_custom("damage", flag, cols);
+    const bool ok1 = index_damage >= 0 && flag == 1 && cols == 0;
+    index_bonds_max = atom->find_custom("bonds_max", flag, cols);
+    const bool ok2 = index_bonds_max >= 0 && flag == 1 && cols == 0;
+    if (!ok1 || !ok2)
+      error->all(FLERR, "Pair style {} damage yes needs per-atom doubles d_damage and d_bonds_max",
+                 STYLE);
+  }
 }
 
 double PairGranPlaneHistory::init_one(int i, int j)
@@ -428,11 +461,13 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
     nmax_stab = atom->nmax;
     memory->destroy(stab_lambda);
     memory->destroy(stab_zeta);
+    memory->destroy(contact_count);
     memory->create(stab_lambda, nmax_stab, "pair:stab_lambda");
     memory->create(stab_zeta, nmax_stab, "pair:stab_zeta");
+    memory->create(contact_count, nmax_stab, "pair:contact_count");
   }
   const int nclear = force->newton_pair ? nall : nlocal;
-  for (int i = 0; i < nclear; ++i) stab_lambda[i] = stab_zeta[i] = 0.0;
+  for (int i = 0; i < nclear; ++i) stab_lambda[i] = stab_zeta[i] = contact_count[i] = 0.0;
 
   double stat[NSTAT] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   int **firsttouch = fix_history->firstflag;
@@ -523,7 +558,13 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
         stat[RELEASED] += w * res.released;
       }
       if (!res.alive) continue;
-      if (res.width > 0.0) stat[CONTACTS] += w;
+      if (res.width > 0.0) {
+        stat[CONTACTS] += w;
+        if (damage) {
+          contact_count[i] += 1.0;
+          if (owns_j) contact_count[j] += 1.0;
+        }
+      }
       if (res.tension_width > 0.0) stat[TENSION] += w;
 
       // force on i: -Fn n + Fs t, t = (-ny, nx)
@@ -562,7 +603,19 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
     }
   }
   if (force->newton_pair) comm->reverse_comm(this);
+  if (damage) update_damage();
   reduce_statistics(stat);
+}
+
+// damage = 1 - (contacts now) / (most contacts the atom ever had): 0 intact, 1 detached
+void PairGranPlaneHistory::update_damage()
+{
+  double *dmg = atom->dvector[index_damage];
+  double *most = atom->dvector[index_bonds_max];
+  for (int i = 0; i < atom->nlocal; ++i) {
+    most[i] = std::max(most[i], contact_count[i]);
+    dmg[i] = most[i] > 0.0 ? 1.0 - contact_count[i] / most[i] : 0.0;
+  }
 }
 
 // Global statistics: one sum and one min reduction per step. Every rank keeps the global
@@ -610,6 +663,7 @@ int PairGranPlaneHistory::pack_reverse_comm(int n, int first, double *buf)
   for (int i = first; i < first + n; ++i) {
     buf[m++] = stab_lambda[i];
     buf[m++] = stab_zeta[i];
+    buf[m++] = contact_count[i];
   }
   return m;
 }
@@ -621,6 +675,7 @@ void PairGranPlaneHistory::unpack_reverse_comm(int n, int *list, double *buf)
     const int j = list[k];
     stab_lambda[j] += buf[m++];
     stab_zeta[j] = std::max(stab_zeta[j], buf[m++]);
+    contact_count[j] += buf[m++];
   }
 }
 
@@ -702,26 +757,27 @@ double PairGranPlaneHistory::single(int i, int j, int itype, int jtype, double r
 
 void PairGranPlaneHistory::write_restart_settings(FILE *fp)
 {
-  int flags[4] = {damping, cohesion, tangential, plastic};
-  fwrite(flags, sizeof(int), 4, fp);
+  int flags[5] = {damping, cohesion, tangential, plastic, damage};
+  fwrite(flags, sizeof(int), 5, fp);
   double totals[4] = {broken_total, diss_damping_total, diss_slip_total, released_total};
   fwrite(totals, sizeof(double), 4, fp);
 }
 
 void PairGranPlaneHistory::read_restart_settings(FILE *fp)
 {
-  int flags[4] = {1, 1, 1, 1};
+  int flags[5] = {1, 1, 1, 1, 0};
   double totals[4] = {0, 0, 0, 0};
   if (comm->me == 0) {
-    utils::sfread(FLERR, flags, sizeof(int), 4, fp, nullptr, error);
+    utils::sfread(FLERR, flags, sizeof(int), 5, fp, nullptr, error);
     utils::sfread(FLERR, totals, sizeof(double), 4, fp, nullptr, error);
   }
-  MPI_Bcast(flags, 4, MPI_INT, 0, world);
+  MPI_Bcast(flags, 5, MPI_INT, 0, world);
   MPI_Bcast(totals, 4, MPI_DOUBLE, 0, world);
   damping = flags[0];
   cohesion = flags[1];
   tangential = flags[2];
   plastic = flags[3];
+  damage = flags[4];
   broken_total = totals[0];
   diss_damping_total = totals[1];
   diss_slip_total = totals[2];
@@ -788,5 +844,5 @@ void PairGranPlaneHistory::write_data_all(FILE *fp)
 
 double PairGranPlaneHistory::memory_usage()
 {
-  return 2.0 * nmax_stab * sizeof(double);
+  return 3.0 * nmax_stab * sizeof(double);
 }

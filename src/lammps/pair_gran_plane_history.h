@@ -47,6 +47,8 @@ class PairGranPlaneHistory : public Pair {
  protected:
   // settings
   bool damping = true, cohesion = true, tangential = true, plastic = true;
+  bool damage = false;    // keep per-atom d_damage and d_bonds_max (fix property/atom)
+  int index_damage = -1, index_bonds_max = -1;
   // per type pair
   planedem::ContactParams **params = nullptr;
   int **explicit_flag = nullptr;              // 1 if set by pair_coeff (not mixed)
@@ -69,6 +71,7 @@ class PairGranPlaneHistory : public Pair {
   int nmax_stab = 0;
   double *stab_lambda = nullptr;    // sum over contacts of the contact's largest eigenvalue
   double *stab_zeta = nullptr;      // largest pair damping ratio of the atom's contacts
+  double *contact_count = nullptr;    // contacts with a non-empty region, per atom (damage)
 
   template <class F> void eval(int eflag, int vflag);
   template <bool D, bool C, bool T> void dispatch_slip(int eflag, int vflag);
@@ -81,6 +84,8 @@ class PairGranPlaneHistory : public Pair {
   planedem::ContactParams mix(const planedem::ContactParams &a,
                               const planedem::ContactParams &b) const;
   void reduce_statistics(double local[NSTAT]);
+  void update_damage();
+  void ensure_damage_properties();
   void state_of_pair(int i, int j, planedem::ContactState &state, bool &found);
 };
 

@@ -614,3 +614,34 @@ run 0
         << "c " << c << " damping " << damp << " released " << released;
   }
 }
+
+// pair_style ... damage yes: per-atom d_damage = 1 - contacts now / most contacts ever
+TEST(Output, DamagePerAtomFollowsTheBrokenBonds)
+{
+  const double kn = 1e10, T = 1e5;
+  LammpsSession s;
+  s.cmds(std::string(two_disc_box) + fmt::format(R"(
+create_atoms 1 single 0 0 0
+create_atoms 1 single {} 0.0 0
+set type 1 diameter 0.02
+set type 1 density/disc 2600
+pair_style gran/plane/history damage yes
+pair_coeff 1 1 {} 0 0 0 0 {}
+neighbor 0.001 bin
+fix 2 all enforce2d
+compute cp all pair gran/plane/history
+compute dmg all property/atom d_damage
+compute dsum all reduce sum c_dmg
+thermo_style custom step c_cp[1] c_dsum
+group mover id 2
+fix f2 mover move linear 0.01 0 0
+timestep 1e-6
+run 1000
+)",
+                                                 0.02 - T / kn, kn, T));
+  EXPECT_EQ(s.compute_vector("cp", 0), 1.0);
+  EXPECT_EQ(s.equal("c_dsum"), 0.0);    // bonded: intact
+  s.cmd("run 2000");                    // pulled beyond pull-off
+  EXPECT_EQ(s.compute_vector("cp", 2), 1.0);
+  EXPECT_EQ(s.equal("c_dsum"), 2.0);    // both discs lost their only bond
+}
