@@ -9,4 +9,5 @@ gtest_discover_tests(test_plane_contact PROPERTIES LABELS "unit")
 
 if(PLANEDEM_HAVE_LAMMPS)
   add_subdirectory(lammps)
+  add_subdirectory(examples)
 endif()

@@ -1,0 +1,31 @@
+# The example decks, run as they are (or shortened where they would take long), each checked
+# against the figure it prints. Label: examples. Python checks use Debian's python3 with ASE.
+set(root_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+set(lmp ${PROJECT_SOURCE_DIR}/tools/lmp)
+set(ex ${PROJECT_SOURCE_DIR}/examples)
+set(work ${CMAKE_CURRENT_BINARY_DIR})
+
+# collision: bonds with the default cohesion, bounces without
+add_test(NAME example_collision_bonds
+  COMMAND timeout 300 ${lmp} -in ${ex}/collision/in.collision -log none -var out ${work})
+add_test(NAME example_collision_bounces
+  COMMAND timeout 300 ${lmp} -in ${ex}/collision/in.collision -log none -var out ${work}
+          -var c 0)
+set_tests_properties(example_collision_bonds PROPERTIES
+  PASS_REGULAR_EXPRESSION "RESULT bonded contacts 1, broken bonds 0" FAIL_REGULAR_EXPRESSION "ERROR")
+set_tests_properties(example_collision_bounces PROPERTIES
+  PASS_REGULAR_EXPRESSION "RESULT bonded contacts 0," FAIL_REGULAR_EXPRESSION "ERROR")
+
+# beam: the whole deck (it stops once the crack has run through), then its outputs
+add_test(NAME example_beam_run
+  COMMAND ${CMAKE_COMMAND} -E env ${root_env}
+    timeout 600 ${lmp} -in ${ex}/beam/in.beam -log ${work}/beam.log -screen none
+    -var out ${work} -var images no)
+set_tests_properties(example_beam_run PROPERTIES WORKING_DIRECTORY ${ex}/beam
+  FIXTURES_SETUP example_beam TIMEOUT 700)
+add_test(NAME example_beam_outputs
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_beam.py ${work} ${work}/beam.log)
+set_tests_properties(example_beam_outputs PROPERTIES FIXTURES_REQUIRED example_beam)
+
+set_tests_properties(example_collision_bonds example_collision_bounces example_beam_run
+  example_beam_outputs PROPERTIES LABELS "examples")

@@ -1,0 +1,88 @@
+#!/usr/bin/env python3
+"""Checks what examples/beam writes, with readers that are not LAMMPS's own.
+
+  check_beam.py OUTDIR LOGFILE
+
+- the RESULT line: a first crack, then the crack running through (later);
+- beam.discs.dump through ASE's LAMMPS dump reader: every frame has all discs, the columns
+  that OVITO and the README promise, positions that match a plain parse of the same file;
+- the damage: the discs that lost bonds sit near midspan;
+- beam.bonds.dump: the header of a LAMMPS dump local file that OVITO's reader takes as bonds
+  (ITEM: NUMBER OF BONDS, ITEM: BONDS with the column names), atom ids that exist.
+"""
+import re
+import sys
+
+import ase.io
+
+REQUIRED = ["id", "type", "x", "y", "z", "radius", "vx", "vy", "omegaz", "fx", "fy", "tqz",
+            "d_damage"]
+BOND_COLUMNS = ["batom1", "batom2", "Fn", "Fs", "M", "width", "tension_fraction"]
+
+
+def frames(path, label):
+    """Plain parse of a LAMMPS text dump: list of (timestep, columns, rows)."""
+    out, lines, k = [], open(path).read().splitlines(), 0
+    while k < len(lines):
+        assert lines[k] == "ITEM: TIMESTEP", (path, k, lines[k])
+        step = int(lines[k + 1])
+        assert lines[k + 2] == f"ITEM: NUMBER OF {label}", (path, lines[k + 2])
+        n = int(lines[k + 3])
+        assert lines[k + 4].startswith("ITEM: BOX BOUNDS"), lines[k + 4]
+        head = lines[k + 8].split()
+        assert head[:2] == ["ITEM:", label], head
+        cols = head[2:]
+        rows = [l.split() for l in lines[k + 9:k + 9 + n]]
+        assert all(len(r) == len(cols) for r in rows)
+        out.append((step, cols, rows))
+        k += 9 + n
+    return out
+
+
+def main():
+    out, log = sys.argv[1], sys.argv[2]
+    text = open(log).read()
+    num = r"([-+0-9.eE]+)"
+    m = re.search(rf"^RESULT beam: first crack at t = {num} s .* broken through at t = {num} s", text, re.M)
+    assert m, "no RESULT line"
+    tcrack, tsep = float(m.group(1)), float(m.group(2))
+    assert tcrack > 0 and tsep > tcrack, (tcrack, tsep)
+
+    discs = frames(f"{out}/beam.discs.dump", "ATOMS")
+    cols = discs[0][1]
+    for c in REQUIRED:
+        assert c in cols, f"column {c} missing from beam.discs.dump"
+    natoms = len(discs[0][2])
+    ase_frames = ase.io.read(f"{out}/beam.discs.dump", format="lammps-dump-text", index=":")
+    assert len(ase_frames) == len(discs), (len(ase_frames), len(discs))
+    ix, iy, iid = cols.index("x"), cols.index("y"), cols.index("id")
+    for atoms, (step, _, rows) in zip(ase_frames, discs):
+        assert len(atoms) == natoms == len(rows), (step, len(atoms), natoms)
+        # ASE sorts by id
+        plain = sorted((int(r[iid]), float(r[ix]), float(r[iy])) for r in rows)
+        for (i, x, y), p in zip(plain, atoms.get_positions()):
+            assert abs(p[0] - x) < 1e-9 and abs(p[1] - y) < 1e-9, (step, i)
+
+    # the last frame: damaged beam discs sit at midspan
+    step, cols, rows = discs[-1]
+    it, idm = cols.index("type"), cols.index("d_damage")
+    damaged = [float(r[ix]) for r in rows if r[it] == "1" and float(r[idm]) > 0]
+    assert damaged, "no damaged disc in the last frame"
+    near = sum(1 for x in damaged if abs(x) < 0.05)
+    assert near >= 0.5 * len(damaged), f"{near} of {len(damaged)} damaged discs near midspan"
+
+    bonds = frames(f"{out}/beam.bonds.dump", "BONDS")
+    ids = {int(r[iid]) for r in discs[0][2]}
+    for step, bcols, rows in bonds:
+        assert bcols == BOND_COLUMNS, bcols
+        for r in rows:
+            assert int(r[0]) in ids and int(r[1]) in ids, r
+    assert len(bonds[0][2]) > natoms, "too few bonds in the first frame"
+    print(f"beam: {len(discs)} frames of {natoms} discs, {len(bonds[0][2])} bonds at first, "
+          f"crack at {tcrack:.4g} s, through at {tsep:.4g} s, {len(damaged)} damaged discs "
+          f"({near} near midspan)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
