@@ -29,3 +29,11 @@ set_tests_properties(example_beam_outputs PROPERTIES FIXTURES_REQUIRED example_b
 
 set_tests_properties(example_collision_bonds example_collision_bounces example_beam_run
   example_beam_outputs PROPERTIES LABELS "examples")
+
+# tension: with normal springs only, the modulus of a triangular lattice of central springs,
+# E = 2 K / sqrt(3) (closed form), within 3%
+add_test(NAME example_tension_lattice
+  COMMAND timeout 600 ${lmp} -in ${ex}/tension/in.tension -log none -var tangential no)
+set_tests_properties(example_tension_lattice PROPERTIES LABELS "examples" TIMEOUT 700
+  PASS_REGULAR_EXPRESSION "RESULT lattice formula for normal springs only: [^\n]* ratio (0\\.9[7-9]|1\\.0[0-2])"
+  FAIL_REGULAR_EXPRESSION "ERROR")
