@@ -37,3 +37,10 @@ add_test(NAME example_tension_lattice
 set_tests_properties(example_tension_lattice PROPERTIES LABELS "examples" TIMEOUT 700
   PASS_REGULAR_EXPRESSION "RESULT lattice formula for normal springs only: [^\n]* ratio (0\\.9[7-9]|1\\.0[0-2])"
   FAIL_REGULAR_EXPRESSION "ERROR")
+
+# collision: the sticking threshold speed against its closed form (docs/model.md), within 0.5%
+add_test(NAME example_collision_threshold
+  COMMAND timeout 300 ${lmp} -in ${ex}/collision/in.threshold -log none)
+set_tests_properties(example_collision_threshold PROPERTIES LABELS "examples"
+  PASS_REGULAR_EXPRESSION "RESULT threshold: [^\n]* ratio (0\\.99[5-9]|1\\.00[0-4])"
+  FAIL_REGULAR_EXPRESSION "ERROR")
