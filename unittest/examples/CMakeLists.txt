@@ -44,3 +44,11 @@ add_test(NAME example_collision_threshold
 set_tests_properties(example_collision_threshold PROPERTIES LABELS "examples"
   PASS_REGULAR_EXPRESSION "RESULT threshold: [^\n]* ratio (0\\.99[5-9]|1\\.00[0-4])"
   FAIL_REGULAR_EXPRESSION "ERROR")
+
+# beam, elastic: midspan deflection under a small static load against Euler-Bernoulli with
+# the modulus of examples/tension, within 15% (the issue's criterion)
+add_test(NAME example_beam_elastic
+  COMMAND timeout 600 ${lmp} -in ${ex}/beam/in.elastic -log none)
+set_tests_properties(example_beam_elastic PROPERTIES LABELS "examples" TIMEOUT 700
+  PASS_REGULAR_EXPRESSION "RESULT elastic beam: [^\n]* ratio (0\\.(8[5-9]|9[0-9])|1\\.(0[0-9]|1[0-4]))[0-9]*, broken bonds 0"
+  FAIL_REGULAR_EXPRESSION "ERROR")
