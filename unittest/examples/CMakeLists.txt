@@ -9,8 +9,12 @@ set(work ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME example_collision_bonds
   COMMAND timeout 300 ${lmp} -in ${ex}/collision/in.collision -log none -var out ${work})
 add_test(NAME example_collision_bounces
-  COMMAND timeout 300 ${lmp} -in ${ex}/collision/in.collision -log none -var out ${work}
+  COMMAND timeout 300 ${lmp} -in ${ex}/collision/in.collision -log none -var out ${work}/bounce
           -var c 0)
+add_test(NAME example_collision_bounce_dir COMMAND ${CMAKE_COMMAND} -E make_directory ${work}/bounce)
+set_tests_properties(example_collision_bounce_dir PROPERTIES FIXTURES_SETUP bounce_dir)
+set_tests_properties(example_collision_bounces PROPERTIES FIXTURES_REQUIRED bounce_dir)
+set_tests_properties(example_collision_bonds PROPERTIES FIXTURES_SETUP collision_dumps)
 set_tests_properties(example_collision_bonds PROPERTIES
   PASS_REGULAR_EXPRESSION "RESULT bonded contacts 1, broken bonds 0" FAIL_REGULAR_EXPRESSION "ERROR")
 set_tests_properties(example_collision_bounces PROPERTIES
@@ -24,7 +28,7 @@ add_test(NAME example_beam_run
 set_tests_properties(example_beam_run PROPERTIES WORKING_DIRECTORY ${ex}/beam
   FIXTURES_SETUP example_beam TIMEOUT 700)
 add_test(NAME example_beam_outputs
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_beam.py ${work} ${work}/beam.log)
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_dumps.py ${work} ${work}/beam.log)
 set_tests_properties(example_beam_outputs PROPERTIES FIXTURES_REQUIRED example_beam)
 
 set_tests_properties(example_collision_bonds example_collision_bounces example_beam_run
@@ -52,3 +56,10 @@ add_test(NAME example_beam_elastic
 set_tests_properties(example_beam_elastic PROPERTIES LABELS "examples" TIMEOUT 700
   PASS_REGULAR_EXPRESSION "RESULT elastic beam: [^\n]* ratio (0\\.(8[5-9]|9[0-9])|1\\.(0[0-9]|1[0-4]))[0-9]*, broken bonds 0"
   FAIL_REGULAR_EXPRESSION "ERROR")
+
+# collision: its dumps through the same readers (2 discs, 1 bond)
+add_test(NAME example_collision_outputs
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_dumps.py --dumps
+    ${work}/discs.dump ${work}/bonds.dump 2)
+set_tests_properties(example_collision_outputs PROPERTIES LABELS "examples"
+  FIXTURES_REQUIRED collision_dumps)

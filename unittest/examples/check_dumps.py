@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Checks what examples/beam writes, with readers that are not LAMMPS's own.
 
-  check_beam.py OUTDIR LOGFILE
+  check_dumps.py OUTDIR LOGFILE
 
 - the RESULT line: a first crack, then the crack running through (later);
 - beam.discs.dump through ASE's LAMMPS dump reader: every frame has all discs, the columns
@@ -15,8 +15,7 @@ import sys
 
 import ase.io
 
-REQUIRED = ["id", "type", "x", "y", "z", "radius", "vx", "vy", "omegaz", "fx", "fy", "tqz",
-            "d_damage"]
+REQUIRED = ["id", "type", "x", "y", "z", "radius", "vx", "vy", "omegaz", "fx", "fy", "tqz"]
 BOND_COLUMNS = ["batom1", "batom2", "Fn", "Fs", "M", "width", "tension_fraction"]
 
 
@@ -39,7 +38,44 @@ def frames(path, label):
     return out
 
 
+def check_dump_pair(particles, bonds, natoms_expected=None):
+    """Columns, counts and ids of a particle dump and its dump local of bonds; returns
+    (particle frames, bond frames)."""
+    discs = frames(particles, "ATOMS")
+    cols = discs[0][1]
+    for c in REQUIRED:
+        assert c in cols, f"column {c} missing from {particles}"
+    natoms = len(discs[0][2])
+    if natoms_expected is not None:
+        assert natoms == natoms_expected, (natoms, natoms_expected)
+    ase_frames = ase.io.read(particles, format="lammps-dump-text", index=":")
+    assert len(ase_frames) == len(discs), (len(ase_frames), len(discs))
+    ix, iy, iid = cols.index("x"), cols.index("y"), cols.index("id")
+    for atoms, (step, _, rows) in zip(ase_frames, discs):
+        assert len(atoms) == natoms == len(rows), (step, len(atoms), natoms)
+        plain = sorted((int(r[iid]), float(r[ix]), float(r[iy])) for r in rows)    # ASE sorts by id
+        for (i, x, y), p in zip(plain, atoms.get_positions()):
+            assert abs(p[0] - x) < 1e-9 and abs(p[1] - y) < 1e-9, (step, i)
+    bond_frames = frames(bonds, "BONDS")
+    ids = {int(r[iid]) for r in discs[0][2]}
+    for step, bcols, rows in bond_frames:
+        assert bcols == BOND_COLUMNS, bcols
+        for r in rows:
+            assert int(r[0]) in ids and int(r[1]) in ids, r
+    return discs, bond_frames
+
+
+def main_pair():
+    """check_dumps.py --dumps PARTICLES BONDS NATOMS: the dump checks alone."""
+    discs, bonds = check_dump_pair(sys.argv[2], sys.argv[3], int(sys.argv[4]))
+    print(f"{sys.argv[2]}: {len(discs)} frames of {sys.argv[4]} particles; "
+          f"{sys.argv[3]}: {len(bonds)} frames")
+    return 0
+
+
 def main():
+    if sys.argv[1] == "--dumps":
+        return main_pair()
     out, log = sys.argv[1], sys.argv[2]
     text = open(log).read()
     num = r"([-+0-9.eE]+)"
@@ -48,20 +84,10 @@ def main():
     tcrack, tsep = float(m.group(1)), float(m.group(2))
     assert tcrack > 0 and tsep > tcrack, (tcrack, tsep)
 
-    discs = frames(f"{out}/beam.discs.dump", "ATOMS")
-    cols = discs[0][1]
-    for c in REQUIRED:
-        assert c in cols, f"column {c} missing from beam.discs.dump"
+    discs, bonds = check_dump_pair(f"{out}/beam.discs.dump", f"{out}/beam.bonds.dump")
+    assert "d_damage" in discs[0][1], "column d_damage missing from beam.discs.dump"
     natoms = len(discs[0][2])
-    ase_frames = ase.io.read(f"{out}/beam.discs.dump", format="lammps-dump-text", index=":")
-    assert len(ase_frames) == len(discs), (len(ase_frames), len(discs))
-    ix, iy, iid = cols.index("x"), cols.index("y"), cols.index("id")
-    for atoms, (step, _, rows) in zip(ase_frames, discs):
-        assert len(atoms) == natoms == len(rows), (step, len(atoms), natoms)
-        # ASE sorts by id
-        plain = sorted((int(r[iid]), float(r[ix]), float(r[iy])) for r in rows)
-        for (i, x, y), p in zip(plain, atoms.get_positions()):
-            assert abs(p[0] - x) < 1e-9 and abs(p[1] - y) < 1e-9, (step, i)
+    ix = discs[0][1].index("x")
 
     # the last frame: damaged beam discs sit at midspan
     step, cols, rows = discs[-1]
@@ -71,12 +97,6 @@ def main():
     near = sum(1 for x in damaged if abs(x) < 0.05)
     assert near >= 0.5 * len(damaged), f"{near} of {len(damaged)} damaged discs near midspan"
 
-    bonds = frames(f"{out}/beam.bonds.dump", "BONDS")
-    ids = {int(r[iid]) for r in discs[0][2]}
-    for step, bcols, rows in bonds:
-        assert bcols == BOND_COLUMNS, bcols
-        for r in rows:
-            assert int(r[0]) in ids and int(r[1]) in ids, r
     assert len(bonds[0][2]) > natoms, "too few bonds in the first frame"
     print(f"beam: {len(discs)} frames of {natoms} discs, {len(bonds[0][2])} bonds at first, "
           f"crack at {tcrack:.4g} s, through at {tsep:.4g} s, {len(damaged)} damaged discs "
