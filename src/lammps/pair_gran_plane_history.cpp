@@ -28,7 +28,6 @@ namespace pd = planedem;
 
 static const char *const STYLE = "gran/plane/history";
 
-
 PairGranPlaneHistory::PairGranPlaneHistory(LAMMPS *lmp) : Pair(lmp)
 {
   single_enable = 1;
@@ -149,42 +148,48 @@ void PairGranPlaneHistory::ensure_damage_properties()
 
 /* ---------------------------------------------------------------------- coefficients */
 
-// kn ks zeta_n zeta_s mu c [tension T], starting at arg[first]
-void PairGranPlaneHistory::parse_coeffs(int ilo, int ihi, int jlo, int jhi, int narg, char **arg,
-                                        int first)
+// Parses "kn ks zeta_n zeta_s mu c [tension T]"; returns what is wrong, or "" (pair_coeff
+// arguments and potential-file lines share it, each adding where the words came from).
+static std::string parse_params(const std::vector<std::string> &w, pd::ContactParams &p)
 {
-  if (narg - first != 6 && narg - first != 8)
-    error->all(FLERR, "Pair coeff {}: expected kn ks zeta_n zeta_s mu c [tension T], got {} values",
-               STYLE, narg - first);
-  static const char *const names[] = {"kn", "ks", "zeta_n", "zeta_s", "mu", "c"};
-  double v[6];
-  for (int k = 0; k < 6; ++k) {
-    v[k] = utils::numeric(FLERR, arg[first + k], false, lmp);
+  if (w.size() != 6 && w.size() != 8)
+    return fmt::format("expected kn ks zeta_n zeta_s mu c [tension T], found {} values", w.size());
+  static const char *const names[] = {"kn", "ks", "zeta_n", "zeta_s", "mu", "c", "tension"};
+  double v[7];
+  for (int k = 0; k < 7; ++k) {
+    if (k == 6 && w.size() == 6) {
+      v[6] = v[5];    // the tensile strength defaults to the cohesion
+      break;
+    }
+    if (k == 6 && w[6] != "tension")
+      return fmt::format("unknown keyword {} (expected tension)", w[6]);
+    const std::string &word = w[k == 6 ? 7 : k];
+    if (!utils::is_double(word)) return fmt::format("{} is not a number: {}", names[k], word);
+    v[k] = std::stod(word);
     if (!(v[k] >= 0.0) || !std::isfinite(v[k]))
-      error->all(FLERR, "Pair coeff {}: {} must be a finite number >= 0, not {}", STYLE, names[k],
-                 arg[first + k]);
+      return fmt::format("{} must be a finite number >= 0, not {}", names[k], word);
   }
-  if (!(v[0] > 0.0)) error->all(FLERR, "Pair coeff {}: kn must be > 0", STYLE);
-  pd::ContactParams p;
+  if (!(v[0] > 0.0)) return "kn must be > 0";
   p.kn = v[0];
   p.ks = v[1];
   p.zeta_n = v[2];
   p.zeta_s = v[3];
   p.mu = v[4];
   p.cohesion = v[5];
-  p.tension = v[5];
-  if (narg - first == 8) {
-    if (strcmp(arg[first + 6], "tension") != 0)
-      error->all(FLERR, "Pair coeff {}: unknown keyword {} (expected tension)", STYLE,
-                 arg[first + 6]);
-    p.tension = utils::numeric(FLERR, arg[first + 7], false, lmp);
-    if (!(p.tension >= 0.0) || !std::isfinite(p.tension))
-      error->all(FLERR, "Pair coeff {}: tension must be a finite number >= 0, not {}", STYLE,
-                 arg[first + 7]);
-  }
+  p.tension = v[6];
+  return "";
+}
+
+// pair_coeff I J kn ks zeta_n zeta_s mu c [tension T]: the values start at arg[first]
+void PairGranPlaneHistory::parse_coeffs(int ilo, int ihi, int jlo, int jhi, int narg, char **arg,
+                                        int first)
+{
+  pd::ContactParams p;
+  const std::string why = parse_params(std::vector<std::string>(arg + first, arg + narg), p);
+  if (!why.empty()) error->all(FLERR, "Pair coeff {}: {}", STYLE, why);
   int count = 0;
-  for (int i = ilo; i <= ihi; ++i)
-    for (int j = std::max(jlo, i); j <= jhi; ++j) {
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = std::max(jlo, i); j <= jhi; j++) {
       params[i][j] = params[j][i] = p;
       setflag[i][j] = 1;
       explicit_flag[i][j] = explicit_flag[j][i] = 1;
@@ -250,37 +255,13 @@ void PairGranPlaneHistory::read_potential_file(const std::string &file,
     std::string line = utils::trim_comment(raw);
     auto words = utils::split_words(line);
     if (words.empty()) continue;
-    if (words.size() != 8 && words.size() != 10)
-      error->all(FLERR,
-                 "Pair coeff {}: {} line {}: expected name_a name_b kn ks zeta_n zeta_s mu c "
-                 "[tension T], found {} words",
-                 STYLE, file, lineno, words.size());
-    double v[7];
-    static const char *const what[] = {"kn", "ks", "zeta_n", "zeta_s", "mu", "c", "tension"};
-    const int nv = words.size() == 10 ? 7 : 6;
-    for (int k = 0; k < nv; ++k) {
-      const std::string &w = words[2 + k + (k == 6 ? 1 : 0)];
-      if (!utils::is_double(w))
-        error->all(FLERR, "Pair coeff {}: {} line {}: {} is not a number: {}", STYLE, file, lineno,
-                   what[k], w);
-      v[k] = std::stod(w);
-      if (!(v[k] >= 0.0) || !std::isfinite(v[k]))
-        error->all(FLERR, "Pair coeff {}: {} line {}: {} must be >= 0", STYLE, file, lineno,
-                   what[k]);
-    }
-    if (words.size() == 10 && words[8] != "tension")
-      error->all(FLERR, "Pair coeff {}: {} line {}: unknown keyword {} (expected tension)", STYLE,
-                 file, lineno, words[8]);
-    if (!(v[0] > 0.0))
-      error->all(FLERR, "Pair coeff {}: {} line {}: kn must be > 0", STYLE, file, lineno);
+    if (words.size() < 2)
+      error->all(FLERR, "Pair coeff {}: {} line {}: expected name_a name_b and coefficients", STYLE,
+                 file, lineno);
     pd::ContactParams p;
-    p.kn = v[0];
-    p.ks = v[1];
-    p.zeta_n = v[2];
-    p.zeta_s = v[3];
-    p.mu = v[4];
-    p.cohesion = v[5];
-    p.tension = nv == 7 ? v[6] : v[5];
+    const std::string why =
+        parse_params(std::vector<std::string>(words.begin() + 2, words.end()), p);
+    if (!why.empty()) error->all(FLERR, "Pair coeff {}: {} line {}: {}", STYLE, file, lineno, why);
     table[{words[0], words[1]}] = p;
     table[{words[1], words[0]}] = p;
   }

@@ -69,8 +69,8 @@ class PairGranPlaneHistory : public Pair {
 
   // per-atom sums for the stable timestep estimate
   int nmax_stab = 0;
-  double *stab_lambda = nullptr;    // sum over contacts of the contact's largest eigenvalue
-  double *stab_zeta = nullptr;      // largest pair damping ratio of the atom's contacts
+  double *stab_lambda = nullptr;      // sum over contacts of the contact's largest eigenvalue
+  double *stab_zeta = nullptr;        // largest pair damping ratio of the atom's contacts
   double *contact_count = nullptr;    // contacts with a non-empty region, per atom (damage)
 
   template <class F> void eval(int eflag, int vflag);
