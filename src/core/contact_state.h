@@ -21,11 +21,14 @@ struct ContactState {
   double slip_prev[3] = {0.0, 0.0, 0.0};    // the slip the current step started from
   double width_prev = 0.0;                  // b*: region width one step before; -1 at first touch
   double nx = 0.0, ny = 0.0;                // n direction now
-  IntervalSet region;                       // contact region now (III of the next step)
+  // Set by evaluate() when the next advance() re-anchors the contact plane (a contact with
+  // no part in tension, see plane_contact.h); the slip shift keeps its tangential state.
+  double reanchor = 0.0, reanchor_slip0 = 0.0, reanchor_slip1 = 0.0;
+  IntervalSet region;    // contact region now (III of the next step)
 };
 
 // Number of doubles one ContactState occupies in a flat history array.
-constexpr int state_size = 16 + 1 + 2 * IntervalSet::capacity;
+constexpr int state_size = 19 + 1 + 2 * IntervalSet::capacity;
 
 inline void pack(const ContactState &s, double *h)
 {
@@ -35,10 +38,13 @@ inline void pack(const ContactState &s, double *h)
       s.slip[2],    s.slip_prev[0], s.slip_prev[1], s.slip_prev[2],
       s.width_prev, s.nx,           s.ny,           static_cast<double>(s.region.overflow)};
   for (int k = 0; k < 16; ++k) h[k] = v[k];
-  h[16] = s.region.n;
+  h[16] = s.reanchor;
+  h[17] = s.reanchor_slip0;
+  h[18] = s.reanchor_slip1;
+  h[19] = s.region.n;
   for (int k = 0; k < IntervalSet::capacity; ++k) {
-    h[17 + 2 * k] = k < s.region.n ? s.region.piece[k].lo : 0.0;
-    h[18 + 2 * k] = k < s.region.n ? s.region.piece[k].hi : 0.0;
+    h[20 + 2 * k] = k < s.region.n ? s.region.piece[k].lo : 0.0;
+    h[21 + 2 * k] = k < s.region.n ? s.region.piece[k].hi : 0.0;
   }
 }
 
@@ -59,9 +65,12 @@ inline ContactState unpack(const double *h)
   s.nx = h[13];
   s.ny = h[14];
   s.region.overflow = static_cast<int>(h[15]);
-  const int n = static_cast<int>(h[16]);
+  s.reanchor = h[16];
+  s.reanchor_slip0 = h[17];
+  s.reanchor_slip1 = h[18];
+  const int n = static_cast<int>(h[19]);
   s.region.n = (n >= 0 && n <= IntervalSet::capacity) ? n : 0;
-  for (int k = 0; k < s.region.n; ++k) s.region.piece[k] = {h[17 + 2 * k], h[18 + 2 * k]};
+  for (int k = 0; k < s.region.n; ++k) s.region.piece[k] = {h[20 + 2 * k], h[21 + 2 * k]};
   return s;
 }
 
@@ -78,6 +87,7 @@ inline void swap_view(ContactState &s)
   s.theta_j_prev = t;
   s.slip[1] = -s.slip[1];
   s.slip_prev[1] = -s.slip_prev[1];
+  s.reanchor_slip1 = -s.reanchor_slip1;
   s.nx = -s.nx;
   s.ny = -s.ny;
   s.region.mirror();
@@ -108,6 +118,14 @@ inline ContactState first_touch(double nx, double ny, double delta_prev)
 // the elements over the step, (nx, ny) the new n direction.
 inline void advance(ContactState &s, double rot_i, double rot_j, double nx, double ny)
 {
+  if (s.reanchor != 0.0) {
+    // the plane restarts at the current n axis: no accumulated rotation, and the tangential
+    // displacement that the rotations carried moves into the slip (same elastic state)
+    s.theta_i = s.theta_j = 0.0;
+    s.slip[0] -= s.reanchor_slip0;
+    s.slip[1] -= s.reanchor_slip1;
+    s.reanchor = s.reanchor_slip0 = s.reanchor_slip1 = 0.0;
+  }
   const double dphi = n_axis_increment(s.nx, s.ny, nx, ny);
   s.theta_i_prev = s.theta_i;
   s.theta_j_prev = s.theta_j;

@@ -371,6 +371,17 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   out.Tj = -out.M + rpj * out.Fs;
   out.alive = !R.empty() || delta > 0.0;
   out.broken = had_region && R.empty() && F::cohesion && p.tension > 0.0;
+
+  // Rotations are remembered only by contacts that hold some tension (bonds). A contact with
+  // no part in tension is re-anchored by the next advance(): its plane restarts at the new n
+  // axis, so rolling and sliding discs keep the geometric gap of circles instead of the
+  // r'(1 - cos theta) separation of faces glued to turning elements (docs/model.md).
+  s.reanchor = 0.0;
+  if (out.tension_width == 0.0 && (ti != 0.0 || tj != 0.0)) {
+    s.reanchor = 1.0;
+    s.reanchor_slip0 = -(rpi * sti + rpj * stj);    // u_s now: a + b x
+    s.reanchor_slip1 = cti - ctj;
+  }
   return out;
 }
 

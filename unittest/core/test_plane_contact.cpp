@@ -161,10 +161,8 @@ int compare_regions(const RegionCase &c)
     const auto &st = c.steps[n];
     const ContactResult r = d.step(st[0], st[1], st[2]);
     k.delta = st[0];
-    if (n > 0) {
-      k.ti += st[1];
-      k.tj += st[2];
-    }
+    k.ti = d.s.theta_i;    // the rotations the law used in this step (re-anchoring included)
+    k.tj = d.s.theta_j;
     grid.step([&](double x) { return reference::f_n(k, law, x); }, c.T);
     const auto pieces = grid.pieces();
     EXPECT_NEAR(r.width, grid.width(), 4 * grid.h()) << "step " << n;
@@ -588,4 +586,43 @@ TEST(Validity, TooWideIsClippedAndReported)
   const ContactResult r = d.step(0.011);    // a = sqrt(2 delta / kappa) > r
   EXPECT_TRUE(r.flags & too_wide);
   EXPECT_LE(r.width, 0.02 + 1e-15);
+}
+
+// ---------------------------------------------------------------- re-anchoring
+
+TEST(Reanchor, UnbondedContactRestartsItsPlaneAndKeepsItsForces)
+{
+  // a compressed, cohesionless contact; disc i turns on its own in small steps (rolling);
+  // friction high enough that no point slips
+  const double r = 0.01, kn = 1e8, ks = 4e7, mu = 1e3, delta = 2e-5, kappa = 2 / r;
+  const double dth = 4e-5;
+  const int n = 20;
+  Driver<Undamped> d(params(kn, ks, mu), r, r);
+  d.step(delta);
+  ContactResult res;
+  for (int k = 0; k < n; ++k) res = d.step(delta, dth, 0.0);
+  // only the last increment is remembered: the plane restarted at every step
+  EXPECT_NEAR(d.s.theta_i, dth, 1e-15);
+  EXPECT_NE(d.s.reanchor, 0.0);
+  // the normal gap stays the geometric one: the 3/2-power law (up to one step's rotation)
+  const double Fn0 = 4.0 / 3.0 * kn * std::sqrt(2 / kappa) * std::pow(delta, 1.5);
+  EXPECT_LT(rel(res.Fn, Fn0), 1e-3);
+  // the tangential spring accumulates all increments through the slip transfer: below the
+  // cap, F_s = ks * width * (-r' * n * dth) (to first order in the angle)
+  const double rp = r - delta / 2;
+  const double expect = ks * res.width * (-rp * n * dth);
+  EXPECT_LT(rel(res.Fs, expect), 1e-3) << res.Fs << " " << expect;
+}
+
+TEST(Reanchor, ABondInTensionKeepsItsRotations)
+{
+  const double r = 0.01, kn = 1e8, T = 1e5;
+  Driver<Undamped> d(params(kn, 0.0, 0.0, T, T), r, r);
+  for (int k = 0; k <= 10; ++k) d.step(2e-5 * k / 10);
+  for (int k = 0; k < 20; ++k) {
+    const ContactResult res = d.step(-2e-6, 0.01, -0.01);    // bent, in tension
+    ASSERT_GT(res.tension_width, 0.0);
+    EXPECT_EQ(d.s.reanchor, 0.0);
+  }
+  EXPECT_NEAR(d.s.theta_i, 0.2, 1e-12);
 }
