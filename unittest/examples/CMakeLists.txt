@@ -63,3 +63,14 @@ add_test(NAME example_collision_outputs
     ${work}/discs.dump ${work}/bonds.dump 2)
 set_tests_properties(example_collision_outputs PROPERTIES LABELS "examples"
   FIXTURES_REQUIRED collision_dumps)
+
+# brazilian: the specimen splits along the loaded diameter, through the centre; its dumps
+add_test(NAME example_brazilian_run
+  COMMAND timeout 600 ${lmp} -in ${ex}/brazilian/in.brazilian -log ${work}/brazilian.log
+    -screen none -var out ${work} -var images no)
+set_tests_properties(example_brazilian_run PROPERTIES FIXTURES_SETUP example_brazilian TIMEOUT 700)
+add_test(NAME example_brazilian_outputs
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_dumps.py --brazilian ${work}
+    ${work}/brazilian.log)
+set_tests_properties(example_brazilian_outputs PROPERTIES FIXTURES_REQUIRED example_brazilian)
+set_tests_properties(example_brazilian_run example_brazilian_outputs PROPERTIES LABELS "examples")

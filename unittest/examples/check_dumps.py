@@ -73,9 +73,30 @@ def main_pair():
     return 0
 
 
+def main_brazilian():
+    """check_dumps.py --brazilian OUTDIR LOGFILE: split along the loaded diameter, and dumps."""
+    out, log = sys.argv[2], sys.argv[3]
+    num = r"([-+0-9.eE]+)"
+    m = re.search(rf"^RESULT brazilian: peak load {num} N/m, tensile strength 2P/\(pi D\) = {num} "
+                  rf"Pa, broken bonds {num}, damaged discs {num}, of which near the loaded "
+                  rf"diameter {num} and near the centre {num}", open(log).read(), re.M)
+    assert m, "no RESULT line"
+    peak, sigma, broken, damaged, axial, central = (float(g) for g in m.groups())
+    assert peak > 0 and sigma > 0 and broken > 10, m.group(0)
+    assert axial >= 0.8 * damaged, f"only {axial} of {damaged} damaged discs near the diameter"
+    assert central > 0, "the crack does not pass the centre"
+    discs, bonds = check_dump_pair(f"{out}/brazilian.discs.dump", f"{out}/brazilian.bonds.dump")
+    print(f"brazilian: peak {peak:.4g} N/m, strength {sigma:.4g} Pa, {axial:.0f} of {damaged:.0f} "
+          f"damaged discs along the loaded diameter, {central:.0f} at the centre; "
+          f"{len(discs)} dump frames")
+    return 0
+
+
 def main():
     if sys.argv[1] == "--dumps":
         return main_pair()
+    if sys.argv[1] == "--brazilian":
+        return main_brazilian()
     out, log = sys.argv[1], sys.argv[2]
     text = open(log).read()
     num = r"([-+0-9.eE]+)"
