@@ -27,11 +27,6 @@ struct ContactState {
   IntervalSet region;    // contact region now (III of the next step)
 };
 
-// Rotation (rad) of an element against the n axis beyond which even a bond (a contact with a
-// part in tension) is re-anchored: the faces-glued-to-elements kinematics holds for small
-// turns only, and a bond turned further rolls its region off the element (docs/model.md).
-constexpr double bond_turn_limit = 0.1;
-
 // Number of doubles one ContactState occupies in a flat history array.
 constexpr int state_size = 19 + 1 + 2 * IntervalSet::capacity;
 

@@ -377,8 +377,7 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   // axis, so rolling and sliding discs keep the geometric gap of circles instead of the
   // r'(1 - cos theta) separation of faces glued to turning elements (docs/model.md).
   s.reanchor = 0.0;
-  const bool turned_far = std::fabs(ti) > bond_turn_limit || std::fabs(tj) > bond_turn_limit;
-  if ((out.tension_width == 0.0 || turned_far) && (ti != 0.0 || tj != 0.0)) {
+  if (out.tension_width == 0.0 && (ti != 0.0 || tj != 0.0)) {
     s.reanchor = 1.0;
     s.reanchor_slip0 = -(rpi * sti + rpj * stj);    // u_s now: a + b x
     s.reanchor_slip1 = cti - ctj;

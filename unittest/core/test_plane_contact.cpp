@@ -614,23 +614,15 @@ TEST(Reanchor, UnbondedContactRestartsItsPlaneAndKeepsItsForces)
   EXPECT_LT(rel(res.Fs, expect), 1e-3) << res.Fs << " " << expect;
 }
 
-TEST(Reanchor, ABondInTensionKeepsItsRotationsUpToTheTurnLimit)
+TEST(Reanchor, ABondInTensionKeepsItsRotations)
 {
   const double r = 0.01, kn = 1e8, T = 1e5;
   Driver<Undamped> d(params(kn, 0.0, 0.0, T, T), r, r);
   for (int k = 0; k <= 10; ++k) d.step(2e-5 * k / 10);
-  const double dth = 0.004;
-  for (int k = 0; k < 20; ++k) {    // bent, in tension, up to 0.08 rad
-    const ContactResult res = d.step(-2e-6, dth, -dth);
+  for (int k = 0; k < 20; ++k) {
+    const ContactResult res = d.step(-2e-6, 0.01, -0.01);    // bent, in tension
     ASSERT_GT(res.tension_width, 0.0);
     EXPECT_EQ(d.s.reanchor, 0.0);
   }
-  EXPECT_NEAR(d.s.theta_i, 20 * dth, 1e-12);
-  // beyond bond_turn_limit the bond is re-anchored too
-  int k = 0;
-  for (; k < 10 && d.s.reanchor == 0.0; ++k) d.step(-2e-6, dth, -dth);
-  ASSERT_NE(d.s.reanchor, 0.0);
-  EXPECT_GT(d.s.theta_i, bond_turn_limit);
-  d.step(-2e-6, dth, -dth);
-  EXPECT_NEAR(d.s.theta_i, dth, 1e-12);
+  EXPECT_NEAR(d.s.theta_i, 0.2, 1e-12);
 }

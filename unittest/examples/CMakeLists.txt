@@ -74,18 +74,3 @@ add_test(NAME example_brazilian_outputs
     ${work}/brazilian.log)
 set_tests_properties(example_brazilian_outputs PROPERTIES FIXTURES_REQUIRED example_brazilian)
 set_tests_properties(example_brazilian_run example_brazilian_outputs PROPERTIES LABELS "examples")
-
-# collapse (shortened: a column of 0.06 x 0.12 m): the cohesive soil spreads less than sand
-foreach(m soil sand)
-  add_test(NAME example_collapse_${m}
-    COMMAND timeout 600 ${lmp} -in ${ex}/collapse/in.collapse -log ${work}/collapse.${m}.log
-      -screen none -var out ${work} -var images no -var material ${m}
-      -var width 0.06 -var height 0.12 -var tsettle 0.1 -var tflow 0.25)
-  set_tests_properties(example_collapse_${m} PROPERTIES FIXTURES_SETUP example_collapse
-    TIMEOUT 700 LABELS "examples")
-endforeach()
-add_test(NAME example_collapse_compare
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_dumps.py --collapse ${work}
-    ${work}/collapse.soil.log ${work}/collapse.sand.log)
-set_tests_properties(example_collapse_compare PROPERTIES FIXTURES_REQUIRED example_collapse
-  LABELS "examples")

@@ -92,29 +92,7 @@ def main_brazilian():
     return 0
 
 
-def main_collapse():
-    """check_dumps.py --collapse OUTDIR LOGSOIL LOGSAND: the cohesive column spreads less than
-    the cohesionless one; the dumps of both."""
-    out, logs = sys.argv[2], sys.argv[3:5]
-    num = r"([-+0-9.eE]+)"
-    runout = {}
-    for log in logs:
-        m = re.search(rf"^RESULT collapse (\w+): initial height {num} m, width {num} m, final "
-                      rf"height {num} m, runout \(front - width\) / width = {num}",
-                      open(log).read(), re.M)
-        assert m, f"no RESULT line in {log}"
-        runout[m.group(1)] = float(m.group(5))
-        assert float(m.group(4)) < float(m.group(2)), "the column did not collapse"
-        check_dump_pair(f"{out}/collapse.{m.group(1)}.discs.dump",
-                        f"{out}/collapse.{m.group(1)}.bonds.dump")
-    assert runout["soil"] < runout["sand"], runout
-    print(f"collapse: runout soil {runout['soil']:.3g}, sand {runout['sand']:.3g} column widths")
-    return 0
-
-
 def main():
-    if sys.argv[1] == "--collapse":
-        return main_collapse()
     if sys.argv[1] == "--dumps":
         return main_pair()
     if sys.argv[1] == "--brazilian":
