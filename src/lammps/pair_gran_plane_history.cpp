@@ -15,7 +15,6 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "tokenizer.h"
 #include "update.h"
 #include "utils.h"
 
@@ -27,6 +26,15 @@ using namespace LAMMPS_NS;
 namespace pd = planedem;
 
 static const char *const STYLE = "gran/plane/history";
+
+// A contact that starts now: one step before, the pair approached at its current normal
+// relative speed (docs/model.md, first touch).
+static pd::ContactState new_contact(double **v, int i, int j, double nx, double ny, double delta,
+                                    double dt)
+{
+  const double vn = (v[j][0] - v[i][0]) * nx + (v[j][1] - v[i][1]) * ny;    // > 0 apart
+  return pd::first_touch(nx, ny, delta + vn * dt);
+}
 
 PairGranPlaneHistory::PairGranPlaneHistory(LAMMPS *lmp) : Pair(lmp)
 {
@@ -479,9 +487,7 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
       const double nx = dx / r, ny = dy / r;
       pd::ContactState state;
       if (!touch[jj]) {
-        // one step before, the pair approached at its current normal relative speed
-        const double vn = (v[j][0] - v[i][0]) * nx + (v[j][1] - v[i][1]) * ny;    // > 0 apart
-        state = pd::first_touch(nx, ny, radsum - r + vn * dt);
+        state = new_contact(v, i, j, nx, ny, radsum - r, dt);
       } else {
         state = pd::unpack(hist);
         if (advancing) pd::advance(state, omega[i][2] * dt, omega[j][2] * dt, nx, ny);
@@ -703,10 +709,9 @@ double PairGranPlaneHistory::single(int i, int j, int itype, int jtype, double r
     // evaluates it (e.g. during setup, when history is not written)
     const double radsum = atom->radius[i] + atom->radius[j];
     if (r >= radsum) return 0.0;
-    double **x = atom->x, **v = atom->v;
+    double **x = atom->x;
     const double nx = (x[j][0] - x[i][0]) / r, ny = (x[j][1] - x[i][1]) / r;
-    const double vn = (v[j][0] - v[i][0]) * nx + (v[j][1] - v[i][1]) * ny;
-    state = pd::first_touch(nx, ny, radsum - r + vn * update->dt);
+    state = new_contact(atom->v, i, j, nx, ny, radsum - r, update->dt);
   }
 
   pd::PairGeometry g;
