@@ -17,28 +17,33 @@ struct ContactState {
   double theta_i = 0.0, theta_j = 0.0;              // rotations relative to the n axis, now
   double theta_i_prev = 0.0, theta_j_prev = 0.0;    // the same, one step before
   double delta = 0.0, delta_prev = 0.0;             // approach, now and one step before
-  // Tangential offset s(x) = sum slip[k] x^k: the plastic slip, plus the tangential
-  // displacement that re-anchoring took over from the rotations (so u_s - s is elastic).
+  // The point of the plane (x) that the region and the offsets are expanded about: they are
+  // stored in t = x - origin, which stays within the region's extent (advance() moves it with
+  // the region), so that a narrow region far from the line of centres keeps well-scaled
+  // coefficients.
+  double origin = 0.0;
+  // Tangential offset s = sum slip[k] t^k: the plastic slip, plus the tangential displacement
+  // that re-anchoring took over from the rotations (so u_s - s is elastic).
   double slip[3] = {0.0, 0.0, 0.0};         // now
   double slip_prev[3] = {0.0, 0.0, 0.0};    // the offset the current step started from
-  // Normal offset N(x) = sum normal[k] x^k added to u_n: the normal displacement a bond
-  // carried when it was re-anchored after rolling (zero for other contacts).
+  // Normal offset N = sum normal[k] t^k added to u_n: the normal displacement a bond carried
+  // when it was re-anchored after rolling (zero for other contacts).
   double normal[3] = {0.0, 0.0, 0.0};
   double width_prev = 0.0;      // b*: region width one step before; -1 at first touch
   double nx = 0.0, ny = 0.0;    // n direction now
   // Set by evaluate() when the next advance() re-anchors the contact plane (plane_contact.h):
-  // the new reference, i.e. the rotations, offsets and the shift of the region that keep the
-  // displacements of the contact's material points.
+  // the new reference, i.e. the rotations, offsets (in t) and the move of the material along
+  // the plane that keep the displacements of the contact's material points.
   double reanchor = 0.0, reanchor_ti = 0.0, reanchor_tj = 0.0, reanchor_shift = 0.0;
   double reanchor_slip[3] = {0.0, 0.0, 0.0}, reanchor_normal[3] = {0.0, 0.0, 0.0};
-  IntervalSet region;    // contact region now (III of the next step)
+  IntervalSet region;    // contact region now (III of the next step), in t
 };
 
 // Number of doubles one ContactState occupies in a flat history array.
-constexpr int state_size = 28 + 2 + 2 * IntervalSet::capacity;
+constexpr int state_size = 29 + 1 + 2 * IntervalSet::capacity;
 
-// History layout: the 28 scalars in the order of PLANEDEM_CONTACT_FIELDS, then the region
-// (overflow, number of pieces, pieces). One list serves both directions: they cannot disagree.
+// History layout: the 29 scalars in the order of PLANEDEM_CONTACT_FIELDS, then the region
+// (number of pieces, pieces). One list serves both directions: they cannot disagree.
 // clang-format off
 #define PLANEDEM_CONTACT_FIELDS(F)                                                              \
   F(0, theta_i) F(1, theta_j) F(2, theta_i_prev) F(3, theta_j_prev) F(4, delta)                 \
@@ -47,7 +52,7 @@ constexpr int state_size = 28 + 2 + 2 * IntervalSet::capacity;
   F(15, width_prev) F(16, nx) F(17, ny) F(18, reanchor) F(19, reanchor_ti) F(20, reanchor_tj)  \
   F(21, reanchor_shift) F(22, reanchor_slip[0]) F(23, reanchor_slip[1])                         \
   F(24, reanchor_slip[2]) F(25, reanchor_normal[0]) F(26, reanchor_normal[1])                   \
-  F(27, reanchor_normal[2])
+  F(27, reanchor_normal[2]) F(28, origin)
 // clang-format on
 
 inline void pack(const ContactState &s, double *h)
@@ -55,7 +60,6 @@ inline void pack(const ContactState &s, double *h)
 #define PLANEDEM_PACK(k, field) h[k] = s.field;
   PLANEDEM_CONTACT_FIELDS(PLANEDEM_PACK)
 #undef PLANEDEM_PACK
-  h[28] = static_cast<double>(s.region.overflow);
   h[29] = s.region.n;
   for (int k = 0; k < IntervalSet::capacity; ++k) {
     h[30 + 2 * k] = k < s.region.n ? s.region.piece[k].lo : 0.0;
@@ -69,13 +73,36 @@ inline ContactState unpack(const double *h)
 #define PLANEDEM_UNPACK(k, field) s.field = h[k];
   PLANEDEM_CONTACT_FIELDS(PLANEDEM_UNPACK)
 #undef PLANEDEM_UNPACK
-  s.region.overflow = static_cast<int>(h[28]);
   const int n = static_cast<int>(h[29]);
   s.region.n = (n >= 0 && n <= IntervalSet::capacity) ? n : 0;
   for (int k = 0; k < s.region.n; ++k) s.region.piece[k] = {h[30 + 2 * k], h[31 + 2 * k]};
   return s;
 }
 #undef PLANEDEM_CONTACT_FIELDS
+
+// q(t) := q(t + d) for quadratic coefficients q: the same profile expanded about a point d
+// further along the plane.
+inline void recentre(double q[3], double d)
+{
+  q[0] += (q[1] + q[2] * d) * d;
+  q[1] += 2.0 * q[2] * d;
+}
+
+// The contact region in plane coordinates x (the state keeps it in t = x - origin).
+inline IntervalSet region_in_plane(const ContactState &s)
+{
+  IntervalSet r = s.region;
+  r.shift(s.origin);
+  return r;
+}
+
+// Coefficients of an offset (slip or normal) in powers of x rather than t: for tests and
+// output only (that form is what the local frame exists to avoid).
+inline void offset_in_plane(const ContactState &s, const double q[3], double out[3])
+{
+  for (int k = 0; k < 3; ++k) out[k] = q[k];
+  recentre(out, -s.origin);
+}
 
 // The same contact seen from element j: theta_i and theta_j trade places (both are measured
 // against the n axis, and reversing n does not change them), n reverses, and x -> -x mirrors
@@ -97,6 +124,7 @@ inline void swap_view(ContactState &s)
   s.reanchor_shift = -s.reanchor_shift;
   s.reanchor_slip[1] = -s.reanchor_slip[1];
   s.reanchor_normal[1] = -s.reanchor_normal[1];
+  s.origin = -s.origin;
   s.nx = -s.nx;
   s.ny = -s.ny;
   s.region.mirror();
@@ -128,8 +156,8 @@ inline ContactState first_touch(double nx, double ny, double delta_prev)
 inline void advance(ContactState &s, double rot_i, double rot_j, double nx, double ny)
 {
   if (s.reanchor != 0.0) {
-    // the plane restarts from the reference evaluate() prepared (plane_contact.h): rotations,
-    // offsets, and the region moved with the material along the plane
+    // the plane restarts from the reference evaluate() prepared (plane_contact.h): rotations
+    // and offsets, and the material (region and offsets, kept in t) moved along the plane
     s.theta_i = s.reanchor_ti;
     s.theta_j = s.reanchor_tj;
     for (int k = 0; k < 3; ++k) {
@@ -137,8 +165,19 @@ inline void advance(ContactState &s, double rot_i, double rot_j, double nx, doub
       s.normal[k] = s.reanchor_normal[k];
       s.reanchor_slip[k] = s.reanchor_normal[k] = 0.0;
     }
-    s.region.shift(s.reanchor_shift);
+    s.origin += s.reanchor_shift;
     s.reanchor = s.reanchor_ti = s.reanchor_tj = s.reanchor_shift = 0.0;
+  }
+  // keep the frame on the region: once its centre drifted past its own half-width, re-expand
+  // region and offsets about the centre (exact for quadratics)
+  if (!s.region.empty()) {
+    const double c = 0.5 * (s.region.lo() + s.region.hi());
+    if (std::fabs(c) > 0.5 * (s.region.hi() - s.region.lo())) {
+      s.origin += c;
+      s.region.shift(-c);
+      recentre(s.slip, c);
+      recentre(s.normal, c);
+    }
   }
   const double dphi = n_axis_increment(s.nx, s.ny, nx, ny);
   s.theta_i_prev = s.theta_i;

@@ -21,8 +21,6 @@ struct IntervalSet {
   static constexpr int capacity = 4;
   int n = 0;    // number of pieces, sorted by lo, pairwise disjoint, none empty
   Interval piece[capacity];
-  // Pieces dropped because a union needed more than `capacity` (documented approximation).
-  int overflow = 0;
 
   bool empty() const { return n == 0; }
   double width() const
@@ -45,21 +43,22 @@ struct IntervalSet {
     n = m;
   }
 
-  // this := this united with one interval (merging pieces that touch it)
-  void unite_with(Interval b)
+  // this := this united with one interval (merging pieces that touch it). Returns true when
+  // the union needed more than `capacity` pieces: the narrowest piece other than the one that
+  // holds b is then dropped (b is the compressed part I, which the region must keep).
+  bool unite_with(Interval b)
   {
-    if (b.empty()) return;
+    if (b.empty()) return false;
     Interval out[capacity + 1];
-    int m = 0;
-    bool placed = false;
+    int m = 0, held = -1;
     for (int k = 0; k < n; ++k) {
       const Interval &c = piece[k];
       if (c.hi < b.lo) {
         out[m++] = c;
       } else if (b.hi < c.lo) {
-        if (!placed) {
+        if (held < 0) {
+          held = m;
           out[m++] = b;
-          placed = true;
         }
         out[m++] = c;
       } else {
@@ -67,18 +66,22 @@ struct IntervalSet {
         b.hi = std::max(b.hi, c.hi);
       }
     }
-    if (!placed) out[m++] = b;
+    if (held < 0) {
+      held = m;
+      out[m++] = b;
+    }
+    bool overflowed = false;
     if (m > capacity) {
-      // drop the narrowest piece: the region keeps its extent and loses the least contact
-      int drop = 0;
-      for (int k = 1; k < m; ++k)
-        if (out[k].width() < out[drop].width()) drop = k;
+      int drop = held == 0 ? 1 : 0;
+      for (int k = 0; k < m; ++k)
+        if (k != held && out[k].width() < out[drop].width()) drop = k;
       for (int k = drop; k + 1 < m; ++k) out[k] = out[k + 1];
       --m;
-      ++overflow;
+      overflowed = true;
     }
     n = m;
     for (int k = 0; k < m; ++k) piece[k] = out[k];
+    return overflowed;
   }
 
   // Calls f(lo, hi) for each piece of `a` minus this set.

@@ -77,7 +77,7 @@ namespace detail {
     return 2.0 * s * s;
   }
 
-  // {x : p(x) >= level} for a concave quadratic p (c[2] < 0): one interval or empty.
+  // {t : p(t) >= level} for a concave quadratic p (c[2] < 0): one interval or empty.
   inline Interval superlevel(const Poly &p, double level)
   {
     double r[2];
@@ -90,7 +90,7 @@ namespace detail {
     return Poly::quadratic(c0, c1, 0.0);
   }
 
-  // Adds the roots of p lying strictly inside (a, b) to pts.
+  // Adds the roots of the quadratic p lying strictly inside (a, b) to pts.
   inline void add_roots(const Poly &p, double a, double b, double *pts, int &n)
   {
     double r[2];
@@ -99,9 +99,18 @@ namespace detail {
       if (r[m] > a && r[m] < b) pts[n++] = r[m];
   }
 
+  // Gauss-Legendre with 3 points: exact for integrands of degree <= 5. Every integrand of the
+  // law is a product of two quadratics (or x times one), evaluated point-wise in the local
+  // coordinate: no expanded products, no antiderivatives taken far from the region.
+  template <class Fn> inline double gauss3(double a, double b, Fn &&f)
+  {
+    const double c = 0.5 * (a + b), h = 0.5 * (b - a), z = 0.7745966692414834 * h;
+    return h * ((5.0 / 9.0) * (f(c - z) + f(c + z)) + (8.0 / 9.0) * f(c));
+  }
+
   // The point-wise slip increment is stored as its least-squares projection onto quadratics
   // over the region (docs/model.md, open point 3). Moments are taken in the scaled coordinate
-  // xi = (x - centre) / half-extent of the region, which keeps the normal equations well
+  // xi = (t - centre) / half-extent of the region, which keeps the normal equations well
   // conditioned whatever the region's size and position.
   inline void scaled_frame(const IntervalSet &R, double &centre, double &half)
   {
@@ -109,19 +118,21 @@ namespace detail {
     half = 0.5 * (R.hi() - R.lo());
   }
 
-  // S[k] += integral over [x0, x1] of xi^k p(x) dx
-  inline void add_moments(const Poly &p, double x0, double x1, const IntervalSet &R, double S[3])
+  // S[k] += integral over [t0, t1] of xi^k p(t) dt
+  inline void add_moments(const Poly &p, double t0, double t1, const IntervalSet &R, double S[3])
   {
     double centre, half;
     scaled_frame(R, centre, half);
-    const Poly xi = linear(-centre / half, 1.0 / half);
-    const Poly p1 = xi * p;    // p has degree <= 2, so these stay within degree 4
-    S[0] += p.integral(x0, x1);
-    S[1] += p1.integral(x0, x1);
-    S[2] += (xi * p1).integral(x0, x1);
+    const double inv = 1.0 / half;
+    S[0] += gauss3(t0, t1, [&](double t) { return p(t); });
+    S[1] += gauss3(t0, t1, [&](double t) { return (t - centre) * inv * p(t); });
+    S[2] += gauss3(t0, t1, [&](double t) {
+      const double xi = (t - centre) * inv;
+      return xi * xi * p(t);
+    });
   }
 
-  // Least-squares quadratic (coefficients of 1, x, x^2) from the moments S of add_moments.
+  // Least-squares quadratic (coefficients of 1, t, t^2) from the moments S of add_moments.
   inline void project_quadratic(const IntervalSet &R, const double S[3], double out[3])
   {
     out[0] = out[1] = out[2] = 0.0;
@@ -129,12 +140,15 @@ namespace detail {
     double centre, half;
     scaled_frame(R, centre, half);
     if (!(half > 0.0)) return;
-    const Poly xi = linear(-centre / half, 1.0 / half);
-    double G[5] = {0, 0, 0, 0, 0};    // G[k] = integral of xi^k over R
-    Poly xk = linear(1.0, 0.0);
-    for (int k = 0; k < 5; ++k) {
-      for (int m = 0; m < R.n; ++m) G[k] += xk.integral(R.piece[m].lo, R.piece[m].hi);
-      if (k < 4) xk = xi * xk;
+    double G[5] = {0, 0, 0, 0, 0};    // G[k] = integral of xi^k over R, in closed form
+    for (int m = 0; m < R.n; ++m) {
+      const double a = (R.piece[m].lo - centre) / half, b = (R.piece[m].hi - centre) / half;
+      double pa = a, pb = b;
+      for (int k = 0; k < 5; ++k) {
+        G[k] += (pb - pa) * half / (k + 1);
+        pa *= a;
+        pb *= b;
+      }
     }
     // solve [G0 G1 G2; G1 G2 G3; G2 G3 G4] c = S, falling back to lower degrees when singular
     double c[3] = {0, 0, 0};
@@ -158,21 +172,65 @@ namespace detail {
     } else if (G[0] > 0.0) {
       c[0] = S[0] / G[0];
     }
-    // back to powers of x: xi = (x - centre) / half
+    // back to powers of t: xi = (t - centre) / half (centre is within the region's extent of
+    // t = 0, so this stays well conditioned)
     const double u = 1.0 / half, v = -centre / half;
     out[0] = c[0] + c[1] * v + c[2] * v * v;
     out[1] = c[1] * u + 2.0 * c[2] * u * v;
     out[2] = c[2] * u * u;
   }
 
+  // The width b* the damping of this step is taken from. The paper's rule is the region's
+  // width one step before (lagged). Without one (first touch, an emptied region), or where the
+  // lagged width is far below the region it would produce, b* is the width consistent with its
+  // own damping: a root of excess(b) = width{f_n(b) >= 0} - b (docs/model.md, open point 1).
+  // excess is positive for small b (a stiff dashpot) and <= 0 at the largest width the plane
+  // allows (2 r_min), but not always monotone (a turning sliver can give three roots): the
+  // root taken is the first one above the lagged width, the width the region grows into from
+  // the step before. Found by a scan over a geometric grid, then bisection in log b.
+  template <class WidthFor>
+  inline double consistent_width(WidthFor &&width_for, double lagged, double rmin, bool &found)
+  {
+    double lo = std::max(lagged, 1e-12 * rmin);
+    const double top = 2.0 * rmin;
+    found = false;
+    if (!(width_for(lo) - lo > 0.0)) return 0.0;
+    double hi = lo;
+    while (hi < top) {
+      const double next = std::min(top, hi * 3.1622776601683795);
+      if (width_for(next) - next <= 0.0) {
+        hi = next;
+        found = true;
+        break;
+      }
+      lo = hi = next;
+    }
+    if (!found) return top;    // width_for <= top always: only reached through round-off
+    for (int it = 0; it < 50 && hi > lo * (1.0 + 1e-12); ++it) {
+      const double mid = std::sqrt(lo * hi);
+      (width_for(mid) - mid > 0.0 ? lo : hi) = mid;
+    }
+    return std::sqrt(lo * hi);
+  }
+
 }    // namespace detail
+
+// the x-independent part of u_s for the given turns
+inline double s0_of(double rpi, double rpj, double sin_i, double sin_j)
+{
+  return -(rpi * sin_i + rpj * sin_j);
+}
 
 // One evaluation of the law. `s` holds the step before (see advance()) on entry and the
 // current step on return: region, slip and delta. Calling it again with the same inputs and
 // the returned state gives the same result (the region rule is idempotent).
+//
+// Everything on the plane is computed in the local coordinate t = x - s.origin (the region and
+// the offsets are stored in it).
 template <class F>
 ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactState &s)
 {
+  using detail::gauss3;
   using detail::linear;
   using detail::one_minus_cos;
   ContactResult out;
@@ -181,6 +239,7 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   const double kappa = sum / (ri * rj);
   const double rmin = std::min(ri, rj);
   const double delta = g.delta;
+  const double xo = s.origin;
   s.delta = delta;
 
   // plane position, now and one step before
@@ -198,51 +257,51 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   const double cti0 = one_minus_cos(ti0), ctj0 = one_minus_cos(tj0);
 
   // u_n(x) = delta - kappa x^2 / 2 - sin(ti) x - r'_i (1 - cos ti) + sin(tj) x - r'_j (1 - cos tj)
-  //          + N(x)   (the normal offset of a re-anchored bond; constant over the step)
-  const Poly un = Poly::quadratic(delta - rpi * cti - rpj * ctj + s.normal[0],
-                                  stj - sti + s.normal[1], -0.5 * kappa + s.normal[2]);
-  // its change over the step: the x^2 terms cancel
-  const Poly dun =
-      linear((delta - rpi * cti - rpj * ctj) - (s.delta_prev - rpi0 * cti0 - rpj0 * ctj0),
-             (stj - sti) - (stj0 - sti0));
+  //          + N   (the normal offset of a re-anchored bond; constant over the step)
+  // in t = x - xo; its change over the step, where the x^2 terms cancel
+  const double n0 = delta - rpi * cti - rpj * ctj, n1 = stj - sti;
+  const double d0 = n0 - (s.delta_prev - rpi0 * cti0 - rpj0 * ctj0), d1 = n1 - (stj0 - sti0);
+  const Poly un = Poly::quadratic(n0 + (n1 - 0.5 * kappa * xo) * xo + s.normal[0],
+                                  n1 - kappa * xo + s.normal[1], -0.5 * kappa + s.normal[2]);
+  const Poly dun = linear(d0 + d1 * xo, d1);
+  const Interval plane = {-rmin - xo, rmin - xo};    // |x| <= r_min, in t
 
-  // b*: region width one step before. Without one (first touch, or the region emptied), the
-  // width that is consistent with its own damping: b = width{k_n u_n + eta(b) du_n/dt >= 0}
-  // (docs/model.md, open point 1). A plain "elastic width" there would give eta ~ 1/sqrt(b)
-  // from a tiny b, a force spike and a flicker of the width over the next steps.
+  // An overlapping pair whose region emptied (width_prev == 0, not first touch) re-forms its
+  // region only while the elements approach: while they separate, the dashpot tension that
+  // emptied it would empty it again, and the lagged damping law would make the region flicker
+  // on and off from step to step (docs/model.md, open point 8).
+  const bool dormant = s.width_prev == 0.0 && s.region.empty();
+  const bool regrow = !dormant || dun(-xo) > 0.0;
+
+  // b* (docs/model.md, open point 1; detail::consistent_width)
   const double m = g.mean_mass;
   double bstar = s.width_prev;
   double elastic = -1.0;    // width of {u_n >= 0}, found once when first needed
   auto elastic_width = [&]() {
-    if (elastic < 0.0) elastic = detail::superlevel(un, 0.0).width();
+    if (elastic < 0.0) elastic = intersect(detail::superlevel(un, 0.0), plane).width();
     return elastic;
   };
   if constexpr (F::damping) {
-    if (p.zeta_n > 0.0 && g.dt > 0.0) {
+    if (p.zeta_n > 0.0 && g.dt > 0.0 && regrow) {
       const double c_eta = p.zeta_n * 2.0 * std::sqrt(m * p.kn) / g.dt;
-      auto width_for = [&](double b) {    // width of {f_n >= 0} with eta from b
-        return detail::superlevel(p.kn * un + (c_eta / std::sqrt(b)) * dun, 0.0).width();
+      auto width_for = [&](double b) {    // width of {f_n >= 0} on the plane, eta from b
+        return intersect(detail::superlevel(p.kn * un + (c_eta / std::sqrt(b)) * dun, 0.0), plane)
+            .width();
       };
-      // A region that shrank to a sliver gives a lagged b* so small that its dashpot alone
-      // would compress points across an open gap and widen the region many times in one step
-      // (seen: a torn bond 1e-8 m wide turned into 2 mm of compression and 3e4 N/m). Where no
-      // point of the face is elastically compressed and the lagged width would more than
-      // double the region, use the self-consistent width instead, as at first touch.
-      const bool open_face = !(elastic_width() > 0.0);
-      const bool lagged_ok = bstar > 0.0 && !(open_face && width_for(bstar) > 2.0 * bstar);
+      // The lagged width stands unless it is far below the region it produces: more than ten
+      // times (a torn sliver pushed back into compression: eta ~ b*^-1/2 from b* = 1e-8 m gave
+      // 2600 times the force of a fresh contact), or more than twice where no point of the
+      // face is elastically compressed (a sliver turning across an open gap).
+      bool lagged_ok = bstar > 0.0;
+      if (lagged_ok) {
+        const double produced = width_for(bstar);
+        lagged_ok = !(produced > 10.0 * bstar ||
+                      (produced > 2.0 * bstar && !(elastic_width() > 0.0)));
+      }
       if (!lagged_ok) {
-        const double lagged = bstar;
-        bstar = elastic_width();
-        auto excess = [&](double b) { return width_for(b) - b; };    // decreasing in b
-        double lo = 1e-12 * rmin, hi = 2.0 * rmin;
-        if (excess(lo) > 0.0 && excess(hi) < 0.0) {
-          for (int it = 0; it < 60; ++it) {    // bisection in log b: relative 1e-5 or better
-            const double mid = std::sqrt(lo * hi);
-            (excess(mid) > 0.0 ? lo : hi) = mid;
-          }
-          bstar = std::sqrt(lo * hi);
-        }
-        bstar = std::max(bstar, lagged);
+        bool found = false;
+        const double b = detail::consistent_width(width_for, std::max(bstar, 0.0), rmin, found);
+        bstar = found ? std::max(b, bstar) : elastic_width();
       }
     }
   }
@@ -258,57 +317,54 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   const Poly fn = p.kn * un + dashpot_n;
 
   // contact region: (I u III) n II = I u (III n II), since I lies inside II
-  // An overlapping pair whose region emptied (width_prev == 0, not first touch) re-forms its
-  // region only while the elements approach: while they separate, the dashpot tension that
-  // emptied it would empty it again, and the lagged damping law would make the region flicker
-  // on and off from step to step (docs/model.md, open point 8).
-  const bool dormant = s.width_prev == 0.0 && s.region.empty();
-  const bool regrow = !dormant || dun(0.0) > 0.0;
   const Interval region_I = regrow ? detail::superlevel(fn, 0.0) : Interval{};
   const bool had_region = !s.region.empty();
   IntervalSet R;
+  bool overflowed = false;
   if constexpr (F::cohesion) {
     R = s.region;
-    R.overflow = 0;
     R.intersect_with(detail::superlevel(fn, -p.tension));
-    R.unite_with(region_I);
+    overflowed = R.unite_with(region_I);
   } else {
     R.unite_with(region_I);
   }
-  if (R.lo() < -rmin || R.hi() > rmin) {
+  if (R.lo() < plane.lo || R.hi() > plane.hi) {
     out.flags |= too_wide;
-    R.intersect_with({-rmin, rmin});
+    R.intersect_with(plane);
   }
-  if (R.overflow) out.flags |= region_overflow;
-  R.overflow += s.region.overflow;
+  if (overflowed) out.flags |= region_overflow;
   {
-    const Poly un0 = un - dun;    // u_n one step before
-    const Poly e_before = un0 * un0, e_now = un * un;
+    // normal spring energy of the parts dropped (strain one step before) minus that of the
+    // parts added (strain now)
+    const Poly un0 = un - dun;
     double released = 0.0;
     for (int k = 0; k < s.region.n; ++k)
-      R.for_each_outside(s.region.piece[k],
-                         [&](double a, double b) { released += e_before.integral(a, b); });
+      R.for_each_outside(s.region.piece[k], [&](double a, double b) {
+        released += gauss3(a, b, [&](double t) { return un0(t) * un0(t); });
+      });
     for (int k = 0; k < R.n; ++k)
-      s.region.for_each_outside(R.piece[k],
-                                [&](double a, double b) { released -= e_now.integral(a, b); });
+      s.region.for_each_outside(R.piece[k], [&](double a, double b) {
+        released -= gauss3(a, b, [&](double t) { return un(t) * un(t); });
+      });
     out.released = 0.5 * p.kn * released;
   }
   s.region = R;
 
-  // normal resultants and energies
-  const Poly fn_x = times_x(fn);
-  const Poly un2 = un * un, dn_work = dashpot_n * dun;
-  double X2 = 0.0, compressed = 0.0, energy_n = 0.0, diss = 0.0;
+  // normal resultants and energies; M = int f_n x dx = int f_n t dt + xo F_n
+  double Mt = 0.0, X2 = 0.0, compressed = 0.0, energy_n = 0.0, diss = 0.0;
   for (int k = 0; k < R.n; ++k) {
     const double a = R.piece[k].lo, b = R.piece[k].hi;
-    out.Fn += fn.integral(a, b);
-    out.M += fn_x.integral(a, b);
+    out.Fn += gauss3(a, b, [&](double t) { return fn(t); });
+    Mt += gauss3(a, b, [&](double t) { return fn(t) * t; });
     out.width += b - a;
-    X2 += (b * b * b - a * a * a) / 3.0;
+    const double xa = a + xo, xb = b + xo;
+    X2 += (xb * xb * xb - xa * xa * xa) / 3.0;
     compressed += intersect(R.piece[k], region_I).width();
-    if (g.energy) energy_n += un2.integral(a, b);
-    if constexpr (F::damping) diss += dn_work.integral(a, b);
+    if (g.energy) energy_n += gauss3(a, b, [&](double t) { return un(t) * un(t); });
+    if constexpr (F::damping)
+      diss += gauss3(a, b, [&](double t) { return dashpot_n(t) * dun(t); });
   }
+  out.M = Mt + xo * out.Fn;
   out.tension_width = std::max(0.0, out.width - compressed);
   out.energy = 0.5 * p.kn * energy_n;
   out.dissipated_damping = diss;
@@ -318,54 +374,76 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   // tangential: u_s(x) = (1 - cos ti) x - r'_i sin ti - (1 - cos tj) x - r'_j sin tj
   if constexpr (F::tangential) {
     if (p.ks > 0.0) {
-      const Poly us = linear(-(rpi * sti + rpj * stj), cti - ctj);
-      const Poly us0 = linear(-(rpi0 * sti0 + rpj0 * stj0), cti0 - ctj0);
-      const Poly dus = us - us0;
+      const double s0 = -(rpi * sti + rpj * stj), s1 = cti - ctj;
+      const double s00 = -(rpi0 * sti0 + rpj0 * stj0), s10 = cti0 - ctj0;
+      const Poly dus = linear((s0 - s00) + (s1 - s10) * xo, s1 - s10);
       const Poly dashpot_s = eta_s_dt * dus;
-      // the offset holds what re-anchoring moved out of the rotations, plus plastic slip
-      const Poly slip = Poly::quadratic(s.slip_prev[0], s.slip_prev[1], s.slip_prev[2]);
-      const Poly trial = p.ks * (us - slip) + dashpot_s;
+      // spring trial: the offset holds what re-anchoring moved out of the rotations, plus the
+      // plastic slip
+      const Poly spring_trial =
+          p.ks * (linear(s0 + s1 * xo, s1) -
+                  Poly::quadratic(s.slip_prev[0], s.slip_prev[1], s.slip_prev[2]));
       const double coh = F::cohesion ? p.cohesion : 0.0;
-      const Poly cap_c = linear(coh, 0.0) + p.mu * fn;    // cap where f_n > 0
-      const Poly ds_work = dashpot_s * dus;
+      const Poly coh_p = linear(coh, 0.0);
+      const Poly cap_c = coh_p + p.mu * fn;    // cap where f_n > 0
+      // slip plastic: the spring is held at the cap point by point and the dashpot acts only
+      // within it, f_s = clamp(clamp(spring) + dashpot), so a point that slid keeps its spring
+      // at the cap when the motion stops. slip elastic (the paper's literal rule): f_s =
+      // clamp(spring + dashpot), nothing remembered.
+      const Poly total = spring_trial + dashpot_s;
       double S[3] = {0.0, 0.0, 0.0}, energy_s = 0.0;    // moments of the slip increment
       for (int k = 0; k < R.n; ++k) {
         const double a = R.piece[k].lo, b = R.piece[k].hi;
-        // break points: f_n = 0 and |trial| = cap on either side
-        double pts[16];
+        // break points: f_n = 0 and every crossing of a branch of the clamps
+        double pts[34];
         int np = 0;
         pts[np++] = a;
         detail::add_roots(fn, a, b, pts, np);
-        detail::add_roots(trial - cap_c, a, b, pts, np);
-        detail::add_roots(trial + cap_c, a, b, pts, np);
-        detail::add_roots(trial - linear(coh, 0.0), a, b, pts, np);
-        detail::add_roots(trial + linear(coh, 0.0), a, b, pts, np);
+        for (const Poly *cap : {&cap_c, &coh_p}) {
+          detail::add_roots(total - *cap, a, b, pts, np);
+          detail::add_roots(total + *cap, a, b, pts, np);
+          if constexpr (F::plastic) {
+            detail::add_roots(spring_trial - *cap, a, b, pts, np);
+            detail::add_roots(spring_trial + *cap, a, b, pts, np);
+            if constexpr (F::damping) {
+              detail::add_roots(dashpot_s + 2.0 * *cap, a, b, pts, np);
+              detail::add_roots(dashpot_s - 2.0 * *cap, a, b, pts, np);
+            }
+          }
+        }
+        if constexpr (F::plastic && F::damping) detail::add_roots(dashpot_s, a, b, pts, np);
         pts[np++] = b;
         std::sort(pts, pts + np);
         for (int q = 0; q + 1 < np; ++q) {
-          const double x0 = pts[q], x1 = pts[q + 1];
-          if (!(x1 > x0)) continue;
-          const double xm = 0.5 * (x0 + x1);
-          const bool compression = fn(xm) > 0.0;
-          const double cap = compression ? cap_c(xm) : coh;
-          const double tm = trial(xm);
-          Poly f = trial;
-          const bool capped = std::fabs(tm) > cap;
-          if (capped) {
-            const double sign = tm > 0.0 ? 1.0 : -1.0;
-            f = sign * (compression ? cap_c : linear(coh, 0.0));
+          const double t0 = pts[q], t1 = pts[q + 1];
+          if (!(t1 > t0)) continue;
+          const double tm = 0.5 * (t0 + t1);
+          const Poly &cap = fn(tm) > 0.0 ? cap_c : coh_p;
+          const double capm = cap(tm);
+          auto clamp = [&](const Poly &v) {    // the branch of clamp(v, -cap, cap) on (t0, t1)
+            const double vm = v(tm);
+            return vm > capm ? cap : (vm < -capm ? -1.0 * cap : v);
+          };
+          Poly spring, f;
+          if constexpr (F::plastic) {
+            spring = clamp(spring_trial);
+            f = clamp(spring + dashpot_s);
+          } else {
+            f = clamp(total);
+            spring = f - dashpot_s;
           }
-          out.Fs += f.integral(x0, x1);
-          if (g.energy) {
-            const Poly spring = f - dashpot_s;
-            energy_s += (spring * spring).integral(x0, x1);
+          out.Fs += gauss3(t0, t1, [&](double t) { return f(t); });
+          if (g.energy) energy_s += gauss3(t0, t1, [&](double t) { return spring(t) * spring(t); });
+          if constexpr (F::damping) {
+            // the dashpot's work: all of it in the literal mode, the part within the cap here
+            const Poly &damper = F::plastic ? f - spring : dashpot_s;
+            out.dissipated_damping += gauss3(t0, t1, [&](double t) { return damper(t) * dus(t); });
           }
-          if constexpr (F::damping) out.dissipated_damping += ds_work.integral(x0, x1);
-          if (capped) {
-            if constexpr (F::plastic) {
-              const Poly dslip = (1.0 / p.ks) * (trial - f);    // point-wise slip increment
-              out.dissipated_slip += (f * dslip).integral(x0, x1);
-              detail::add_moments(dslip, x0, x1, R, S);
+          if constexpr (F::plastic) {
+            const Poly dslip = (1.0 / p.ks) * (spring_trial - spring);    // point-wise slip
+            if (dslip.c[0] != 0.0 || dslip.c[1] != 0.0 || dslip.c[2] != 0.0) {
+              out.dissipated_slip += gauss3(t0, t1, [&](double t) { return spring(t) * dslip(t); });
+              detail::add_moments(dslip, t0, t1, R, S);
             }
           }
         }
@@ -403,7 +481,8 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   // - A bond whose faces have rolled (kept turn times r') past the width of its region has
   //   rolled off the material that formed it: its reference moves to the material's present
   //   place. Rotations restart at zero, the normal displacement they carried goes into N,
-  //   and region, N and slip move along the plane with the material.
+  //   and region, N and slip move along the plane with the material (in t they stay put and
+  //   the origin moves).
   // The tangential displacement of every dropped turn moves into the slip offset.
   s.reanchor = 0.0;
   const bool has_normal = s.normal[0] != 0.0 || s.normal[1] != 0.0 || s.normal[2] != 0.0;
@@ -423,12 +502,12 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
       s.reanchor_ti = keep_i;
       s.reanchor_tj = keep_j;
       // slip offset less the tangential displacement the dropped turns carried:
-      // u_s(ti, tj) - u_s(keep_i, keep_j), with u_s = a + b x
+      // u_s(ti, tj) - u_s(keep_i, keep_j), with u_s = a + b x = (a + b xo) + b t
       const double ski = std::sin(keep_i), skj = std::sin(keep_j);
       const double cki = one_minus_cos(keep_i), ckj = one_minus_cos(keep_j);
-      Poly slip =
-          Poly::quadratic(s.slip[0], s.slip[1], s.slip[2]) -
-          linear(-(rpi * sti + rpj * stj) + (rpi * ski + rpj * skj), (cti - ctj) - (cki - ckj));
+      const double ca = s0_of(rpi, rpj, sti, stj) - s0_of(rpi, rpj, ski, skj);
+      const double cb = (cti - ctj) - (cki - ckj);
+      Poly slip = Poly::quadratic(s.slip[0], s.slip[1], s.slip[2]) - linear(ca + cb * xo, cb);
       // without a region there is no tangential spring: nothing to keep
       if (R.empty()) slip = Poly();
       // a bond keeps its normal offset, other contacts drop it
@@ -439,13 +518,13 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
         const double bi = bent_i, bj = bent_j;
         // material at old x is now at x + shift: the mean tangential move of the two faces
         shift = 0.5 * (rpi * std::sin(bi) - rpj * std::sin(bj));
-        // N_new(x) = q(x - shift) + kappa x^2 / 2, with q = u_n - delta in the old labels
-        // (kept turns only: the common turn's parting of the faces is not carried)
-        const Poly q =
-            Poly::quadratic(-rpi * one_minus_cos(bi) - rpj * one_minus_cos(bj) + s.normal[0],
-                            std::sin(bj) - std::sin(bi) + s.normal[1], -0.5 * kappa + s.normal[2]);
-        normal = shifted(q, shift) + Poly::quadratic(0.0, 0.0, 0.5 * kappa);
-        slip = shifted(slip, shift);
+        // N_new(x) = q(x - shift) + kappa x^2 / 2, q = u_n - delta in the old labels (kept
+        // turns only: the common turn's parting of the faces is not carried), written in the
+        // new local coordinate t' = x - (xo + shift): the kappa terms leave a linear part
+        const double A = -rpi * one_minus_cos(bi) - rpj * one_minus_cos(bj);
+        const double B = std::sin(bj) - std::sin(bi);
+        normal = Poly::quadratic(A + B * xo + kappa * (xo + 0.5 * shift) * shift + s.normal[0],
+                                 B + kappa * shift + s.normal[1], s.normal[2]);
       }
       for (int k = 0; k < 3; ++k) {
         s.reanchor_slip[k] = slip.c[k];

@@ -39,7 +39,11 @@ inline double u_s(const Kinematics &k, double x, double delta, double ti, double
 
 struct Law {
   double kn, ks, eta_n, eta_s, dt, mu, coh;
-  double slip0 = 0.0, slip1 = 0.0, slip2 = 0.0;    // slip the step starts from
+  // slip the step starts from: slip0 + slip1 t + slip2 t^2, t = x - slip_origin
+  double slip0 = 0.0, slip1 = 0.0, slip2 = 0.0, slip_origin = 0.0;
+  // plastic slip: the spring is clamped to the cap and the dashpot acts within it
+  // (f_s = clamp(clamp(spring) + dashpot)); otherwise the paper's clamp(spring + dashpot)
+  bool plastic = false;
 };
 
 inline double f_n(const Kinematics &k, const Law &l, double x)
@@ -54,10 +58,15 @@ inline double shear_dashpot(const Kinematics &k, const Law &l, double x)
   return l.eta_s * (u_s(k, x, k.delta, k.ti, k.tj) - u_s(k, x, k.delta0, k.ti0, k.tj0)) / l.dt;
 }
 
+inline double spring_trial(const Kinematics &k, const Law &l, double x)
+{
+  const double t = x - l.slip_origin;
+  return l.ks * (u_s(k, x, k.delta, k.ti, k.tj) - (l.slip0 + l.slip1 * t + l.slip2 * t * t));
+}
+
 inline double shear_trial(const Kinematics &k, const Law &l, double x)
 {
-  return l.ks * (u_s(k, x, k.delta, k.ti, k.tj) - (l.slip0 + l.slip1 * x + l.slip2 * x * x)) +
-         shear_dashpot(k, l, x);
+  return spring_trial(k, l, x) + shear_dashpot(k, l, x);
 }
 
 inline double shear_cap(const Kinematics &k, const Law &l, double x)
@@ -66,10 +75,21 @@ inline double shear_cap(const Kinematics &k, const Law &l, double x)
   return fn > 0 ? l.coh + l.mu * fn : l.coh;
 }
 
+// the spring force after the cap (f_s less its dashpot part)
+inline double shear_spring(const Kinematics &k, const Law &l, double x);
+
 inline double f_s(const Kinematics &k, const Law &l, double x)
 {
   const double cap = shear_cap(k, l, x);
+  if (l.plastic) return std::clamp(shear_spring(k, l, x) + shear_dashpot(k, l, x), -cap, cap);
   return std::clamp(shear_trial(k, l, x), -cap, cap);
+}
+
+inline double shear_spring(const Kinematics &k, const Law &l, double x)
+{
+  const double cap = shear_cap(k, l, x);
+  if (l.plastic) return std::clamp(spring_trial(k, l, x), -cap, cap);
+  return f_s(k, l, x) - shear_dashpot(k, l, x);
 }
 
 // Midpoint rule with n points per interval.

@@ -165,21 +165,23 @@ int compare_regions(const RegionCase &c)
     k.delta = st[0];
     k.ti = d.s.theta_i;    // the rotations the law used in this step (re-anchoring included)
     k.tj = d.s.theta_j;
-    const double *N = d.s.normal;    // and the normal offset of a bond that rolled off
+    double N[3];    // and the normal offset of a bond that rolled off
+    offset_in_plane(d.s, d.s.normal, N);
     grid.step(
         [&](double x) {
           return reference::f_n(k, law, x) + c.kn * (N[0] + N[1] * x + N[2] * x * x);
         },
         c.T);
     const auto pieces = grid.pieces();
+    const IntervalSet region = region_in_plane(d.s);
     EXPECT_NEAR(r.width, grid.width(), 4 * grid.h()) << "step " << n;
-    EXPECT_EQ(d.s.region.n, static_cast<int>(pieces.size())) << "step " << n;
-    if (d.s.region.n == static_cast<int>(pieces.size()))
-      for (int m = 0; m < d.s.region.n; ++m) {
-        EXPECT_NEAR(d.s.region.piece[m].lo, pieces[m].first, 2 * grid.h()) << n << " " << m;
-        EXPECT_NEAR(d.s.region.piece[m].hi, pieces[m].second, 2 * grid.h()) << n << " " << m;
+    EXPECT_EQ(region.n, static_cast<int>(pieces.size())) << "step " << n;
+    if (region.n == static_cast<int>(pieces.size()))
+      for (int m = 0; m < region.n; ++m) {
+        EXPECT_NEAR(region.piece[m].lo, pieces[m].first, 2 * grid.h()) << n << " " << m;
+        EXPECT_NEAR(region.piece[m].hi, pieces[m].second, 2 * grid.h()) << n << " " << m;
       }
-    most = std::max(most, d.s.region.n);
+    most = std::max(most, region.n);
   }
   return most;
 }
@@ -259,6 +261,7 @@ template <class F> double check_against_quadrature(const Scenario &sc)
       b = r.width;
     }
     reference::Law law{sc.kn, sc.ks, 0.0, 0.0, d.g.dt, sc.mu, F::cohesion ? sc.c : 0.0};
+    law.plastic = F::plastic;
     if (F::damping && b > 0) {
       law.eta_n = sc.zn * 2 * std::sqrt(d.g.mean_mass * sc.kn / b);
       law.eta_s = sc.zs * 2 * std::sqrt(d.g.mean_mass * sc.ks / b);
@@ -267,9 +270,11 @@ template <class F> double check_against_quadrature(const Scenario &sc)
     law.slip0 = advanced.slip_prev[0];
     law.slip1 = advanced.slip_prev[1];
     law.slip2 = advanced.slip_prev[2];
+    law.slip_origin = advanced.origin;
+    const IntervalSet region_now = region_in_plane(d.s), region_before = region_in_plane(advanced);
     double Fn = 0, M = 0, Fs = 0, En = 0, Es = 0, Dd = 0, Dslip = 0;
-    for (int m = 0; m < d.s.region.n; ++m) {
-      const double a = d.s.region.piece[m].lo, e = d.s.region.piece[m].hi;
+    for (int m = 0; m < region_now.n; ++m) {
+      const double a = region_now.piece[m].lo, e = region_now.piece[m].hi;
       using reference::quad;
       Fn += quad([&](double x) { return reference::f_n(k, law, x); }, a, e);
       M += quad([&](double x) { return x * reference::f_n(k, law, x); }, a, e);
@@ -290,22 +295,26 @@ template <class F> double check_against_quadrature(const Scenario &sc)
         Fs += quad([&](double x) { return reference::f_s(k, law, x); }, a, e);
         Es += quad(
             [&](double x) {
-              const double spring = reference::f_s(k, law, x) - reference::shear_dashpot(k, law, x);
+              const double spring = reference::shear_spring(k, law, x);
               return 0.5 * spring * spring / sc.ks;
             },
             a, e);
+        // dashpot work: all of it in the literal mode, the part within the cap when plastic
         Dd += quad(
             [&](double x) {
               const double du = reference::u_s(k, x, k.delta, k.ti, k.tj) -
                                 reference::u_s(k, x, k.delta0, k.ti0, k.tj0);
-              return law.eta_s * du * du / law.dt;
+              const double damper =
+                  F::plastic ? reference::f_s(k, law, x) - reference::shear_spring(k, law, x)
+                             : law.eta_s * du / law.dt;
+              return damper * du;
             },
             a, e);
         if (F::plastic)
           Dslip += quad(
               [&](double x) {
-                const double f = reference::f_s(k, law, x);
-                return f * (reference::shear_trial(k, law, x) - f) / sc.ks;
+                const double spring = reference::shear_spring(k, law, x);
+                return spring * (reference::spring_trial(k, law, x) - spring) / sc.ks;
               },
               a, e);
       }
@@ -320,7 +329,7 @@ template <class F> double check_against_quadrature(const Scenario &sc)
           if (x > set.piece[m].lo && x < set.piece[m].hi) return true;
         return false;
       };
-      for (const IntervalSet *set : {&advanced.region, &d.s.region})
+      for (const IntervalSet *set : {&region_before, &region_now})
         for (int m = 0; m < set->n; ++m) {
           ends.push_back(set->piece[m].lo);
           ends.push_back(set->piece[m].hi);
@@ -329,7 +338,7 @@ template <class F> double check_against_quadrature(const Scenario &sc)
       for (size_t m = 0; m + 1 < ends.size(); ++m) {
         const double a = ends[m], e = ends[m + 1], mid = 0.5 * (a + e);
         if (!(e > a)) continue;
-        const bool before_in = inside(advanced.region, mid), now_in = inside(d.s.region, mid);
+        const bool before_in = inside(region_before, mid), now_in = inside(region_now, mid);
         if (before_in && !now_in)
           released += reference::quad(
               [&](double x) {
@@ -504,6 +513,7 @@ TEST(Symmetry, SwappedViewGivesTheSameContact)
     t.ny = b.s.ny;
     EXPECT_NEAR(t.theta_i, b.s.theta_i, 1e-15);
     EXPECT_NEAR(t.theta_j, b.s.theta_j, 1e-15);
+    EXPECT_NEAR(t.origin, b.s.origin, 1e-15);
     for (int k = 0; k < 3; ++k)
       EXPECT_NEAR(t.slip[k], b.s.slip[k], 1e-9 * (std::fabs(b.s.slip[k]) + 1e-12)) << k;
     ASSERT_EQ(t.region.n, b.s.region.n);
@@ -768,7 +778,7 @@ TEST(Reanchor, ABondThatRolledOffItsWidthMovesWithItsMaterial)
   EXPECT_LT(rpi * std::fabs(d.s.theta_i), res.width + rpi * dti);    // by less than a step
   const double m = 0.5 * (rpi * std::sin(d.s.theta_i) - rpj * std::sin(d.s.theta_j));
   EXPECT_NEAR(d.s.reanchor_shift, m, 1e-15);
-  const IntervalSet before = d.s.region;
+  const IntervalSet before = region_in_plane(d.s);
   // the same configuration from the new reference: no further turn, same approach
   const ContactResult again = d.step(delta, 0.0, 0.0);
   EXPECT_EQ(d.s.theta_i, 0.0);
@@ -778,9 +788,10 @@ TEST(Reanchor, ABondThatRolledOffItsWidthMovesWithItsMaterial)
   EXPECT_LT(rel(again.Fn, res.Fn), 1e-9);
   EXPECT_LT(rel(again.Fs, res.Fs), 1e-9);
   EXPECT_LT(rel(again.energy, res.energy), 1e-9);
-  ASSERT_EQ(d.s.region.n, before.n);
-  EXPECT_NEAR(d.s.region.lo(), before.lo() + m, 1e-12);
-  EXPECT_NEAR(d.s.region.hi(), before.hi() + m, 1e-12);
+  const IntervalSet after = region_in_plane(d.s);
+  ASSERT_EQ(after.n, before.n);
+  EXPECT_NEAR(after.lo(), before.lo() + m, 1e-12);
+  EXPECT_NEAR(after.hi(), before.hi() + m, 1e-12);
   EXPECT_LT(std::fabs(again.M - (res.M + m * res.Fn)), 1e-9 * std::fabs(res.Fn) * res.width);
   // and it goes on rolling from there
   const ContactResult next = d.step(delta, dti, -dti * rpi / rpj);
@@ -789,11 +800,13 @@ TEST(Reanchor, ABondThatRolledOffItsWidthMovesWithItsMaterial)
   // pressed for a moment so hard that no point is in tension, it stays a bond: it keeps its
   // normal offset and its turns, so its forces and stored energy stay continuous (up to the
   // common turn that the new r' leaves: 7e-6 rad here)
-  const double N1 = d.s.normal[1];
+  double N_before[3], N_after[3];
+  offset_in_plane(d.s, d.s.normal, N_before);
   const ContactResult pressed = d.step(2e-4, 0.0, 0.0);
   ASSERT_EQ(pressed.tension_width, 0.0);
   const ContactResult again2 = d.step(2e-4, 0.0, 0.0);
-  EXPECT_EQ(d.s.normal[1], N1);
+  offset_in_plane(d.s, d.s.normal, N_after);
+  EXPECT_NEAR(N_after[1], N_before[1], 1e-12 * std::fabs(N_before[1]));
   EXPECT_NEAR(d.s.theta_i, dti, 1e-5);
   EXPECT_LT(rel(again2.Fn, pressed.Fn), 1e-7);
   EXPECT_LT(std::fabs(again2.M - pressed.M), 1e-7 * std::fabs(pressed.Fn) * pressed.width);
