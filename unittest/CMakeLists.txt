@@ -7,7 +7,18 @@ target_include_directories(test_plane_contact PRIVATE core)
 target_link_libraries(test_plane_contact PRIVATE planedem_core GTest::gtest_main)
 gtest_discover_tests(test_plane_contact PROPERTIES LABELS "unit")
 
+add_executable(test_law_under_stress core/test_law_under_stress.cpp)
+target_include_directories(test_law_under_stress PRIVATE core)
+target_link_libraries(test_law_under_stress PRIVATE planedem_core GTest::gtest_main)
+gtest_discover_tests(test_law_under_stress PROPERTIES LABELS "unit")
+
 if(PLANEDEM_HAVE_LAMMPS)
   add_subdirectory(lammps)
   add_subdirectory(examples)
 endif()
+
+# --- fuzz driver of the core (a short seeded run; see unittest/core/fuzz_contact.cpp)
+add_executable(fuzz_contact core/fuzz_contact.cpp)
+target_link_libraries(fuzz_contact PRIVATE planedem_core)
+add_test(NAME fuzz_contact_short COMMAND fuzz_contact --evaluations 200000 --seed 1)
+set_tests_properties(fuzz_contact_short PROPERTIES LABELS "unit" TIMEOUT 300)

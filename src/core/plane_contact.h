@@ -47,6 +47,7 @@ struct ContactResult {
   double Fn = 0.0, Fs = 0.0, M = 0.0;    // resultants, force of j on i
   double Ti = 0.0, Tj = 0.0;             // torques on i and j about their centres
   double width = 0.0;                    // total width of the contact region
+  double damping_width = 0.0;            // b* the dashpots of this step were taken from
   double tension_width = 0.0;            // the part of it where f_n < 0
   double energy = 0.0;                   // elastic energy stored in the contact now
   double dissipated_damping = 0.0;       // dashpot work in this step (>= 0)
@@ -313,6 +314,7 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
       eta_s_dt = p.zeta_s * 2.0 * std::sqrt(m * p.ks / bstar) / g.dt;
     }
   }
+  out.damping_width = eta_n_dt > 0.0 || eta_s_dt > 0.0 ? bstar : 0.0;
   const Poly dashpot_n = eta_n_dt * dun;
   const Poly fn = p.kn * un + dashpot_n;
 
