@@ -458,7 +458,7 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
   const int nclear = force->newton_pair ? nall : nlocal;
   for (int i = 0; i < nclear; ++i) stab_lambda[i] = stab_zeta[i] = contact_count[i] = 0.0;
 
-  double stat[NSTAT] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  double stat[NSTAT] = {};
   int **firsttouch = fix_history->firstflag;
   double **firsthist = fix_history->firstvalue;
   const int inum = list->inum;
@@ -540,6 +540,7 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
           for (int k = 0; k < dnum; ++k) hist[k] = 0.0;
         }
         if (res.broken) stat[BROKEN] += w;
+        if (res.flags & pd::region_overflow) stat[OVERFLOW] += w;
         stat[DISS_DAMPING] += w * res.dissipated_damping;
         stat[DISS_SLIP] += w * res.dissipated_slip;
         stat[RELEASED] += w * res.released;
@@ -624,6 +625,7 @@ void PairGranPlaneHistory::reduce_statistics(double local[NSTAT])
   diss_damping_total += global[DISS_DAMPING];
   diss_slip_total += global[DISS_SLIP];
   released_total += global[RELEASED];
+  overflow_total += global[OVERFLOW];
 
   const bool root = comm->me == 0;
   pvector[CONTACTS] = root ? global[CONTACTS] : 0.0;
@@ -633,6 +635,17 @@ void PairGranPlaneHistory::reduce_statistics(double local[NSTAT])
   pvector[DISS_SLIP] = root ? diss_slip_total : 0.0;
   pvector[RELEASED] = root ? released_total : 0.0;
   pvector[DT_STABLE] = (root && std::isfinite(dt_stable)) ? dt_stable : 0.0;
+  pvector[OVERFLOW] = root ? overflow_total : 0.0;
+
+  if (overflow_total > 0.0 && !warned_overflow) {
+    warned_overflow = true;
+    if (root)
+      error->warning(FLERR,
+                     "Pair {}: a contact region needed more than {} pieces and its narrowest "
+                     "piece in tension was dropped (compute pair entry 8 counts these); the "
+                     "compressed part is always kept",
+                     STYLE, pd::IntervalSet::capacity);
+  }
 
   if (std::isfinite(dt_stable) && update->dt > dt_stable && !warned_dt) {
     warned_dt = true;

@@ -42,7 +42,17 @@ class PairGranPlaneHistory : public Pair {
   double memory_usage() override;
 
   // compute pair gran/plane/history entries (pvector)
-  enum Stat { CONTACTS, TENSION, BROKEN, DISS_DAMPING, DISS_SLIP, DT_STABLE, RELEASED, NSTAT };
+  enum Stat {
+    CONTACTS,
+    TENSION,
+    BROKEN,
+    DISS_DAMPING,
+    DISS_SLIP,
+    DT_STABLE,
+    RELEASED,
+    OVERFLOW,
+    NSTAT
+  };
 
  protected:
   // settings
@@ -64,6 +74,8 @@ class PairGranPlaneHistory : public Pair {
   // cumulative, global over ranks (identical on every rank)
   double broken_total = 0.0, diss_damping_total = 0.0, diss_slip_total = 0.0;
   double released_total = 0.0;
+  double overflow_total = 0.0;    // region pieces dropped (not in restart files)
+  bool warned_overflow = false;
   double dt_stable = 0.0;
   bool warned_dt = false, warned_wide = false;
 

@@ -486,6 +486,40 @@ run 1500
   EXPECT_EQ(s.compute_vector("cp", 2), 1.0);
 }
 
+// A disc pressed on a fixed disc slides round it at the friction cap (fix move rotate), then
+// stops: static friction holds the spring at the cap, in the direction of sliding. Before the
+// cap held the spring, the dashpot that acted while sliding was left out of the spring, and
+// the force fell to 0.1 of the cap at 0.1 m/s and reversed to -1.0 of it at 1 m/s.
+TEST(Friction, AfterSlidingStopsTheForceStaysAtTheCap)
+{
+  const double kn = 1e10, delta = 3e-6, mu = 0.5;
+  for (double speed : {0.1, 1.0}) {
+    LammpsSession s;
+    s.cmds(two_discs_at_rest(delta, fmt::format("pair_coeff 1 1 {} 5e9 0 0.3 {} 0", kn, mu)));
+    const double omega = speed / 0.01;    // the contact point of disc 2 slides at omega * r_1
+    s.cmds(fmt::format(R"(
+group mover id 2
+fix turn mover move rotate 0 0 0 0 0 1 {}
+timestep 1e-6
+run 2000
+)",
+                       2 * kPi / omega));
+    const double Fn = s.equal("c_pls[1]"), Fs_sliding = s.equal("c_pls[2]");
+    ASSERT_GT(Fn, 0.0);
+    EXPECT_NEAR(std::fabs(Fs_sliding) / (mu * Fn), 1.0, 1e-6) << speed;
+    s.cmds(R"(
+unfix turn
+velocity all set 0 0 0
+set atom 2 omega 0 0 0
+run 20
+)");
+    // within the tilt that the turn of each sliding step gives u_n (sin(omega dt) x): the cap
+    // itself moves by that much when the turn stops (2e-4 at 0.1 m/s, 2e-3 at 1 m/s)
+    const double Fs_stopped = s.equal("c_pls[2]");
+    EXPECT_NEAR(Fs_stopped / Fs_sliding, 1.0, 5e-3) << speed;
+  }
+}
+
 TEST(Output, WriteDataRoundTripsTheCoefficients)
 {
   const std::string data = tmpdir() + "/cluster.data";
