@@ -296,8 +296,8 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
       bool lagged_ok = bstar > 0.0;
       if (lagged_ok) {
         const double produced = width_for(bstar);
-        lagged_ok = !(produced > 10.0 * bstar ||
-                      (produced > 2.0 * bstar && !(elastic_width() > 0.0)));
+        lagged_ok =
+            !(produced > 10.0 * bstar || (produced > 2.0 * bstar && !(elastic_width() > 0.0)));
       }
       if (!lagged_ok) {
         bool found = false;
@@ -363,8 +363,7 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
     X2 += (xb * xb * xb - xa * xa * xa) / 3.0;
     compressed += intersect(R.piece[k], region_I).width();
     if (g.energy) energy_n += gauss3(a, b, [&](double t) { return un(t) * un(t); });
-    if constexpr (F::damping)
-      diss += gauss3(a, b, [&](double t) { return dashpot_n(t) * dun(t); });
+    if constexpr (F::damping) diss += gauss3(a, b, [&](double t) { return dashpot_n(t) * dun(t); });
   }
   out.M = Mt + xo * out.Fn;
   out.tension_width = std::max(0.0, out.width - compressed);

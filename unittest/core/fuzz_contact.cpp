@@ -119,8 +119,9 @@ void check_evaluation(const Trajectory &t, const PairGeometry &g, const ContactS
                       ContactState &s, const ContactResult &r, bool with_reference, Check &c)
 {
   const double scaleF = std::fabs(r.Fn) + std::fabs(r.Fs) + 1e-300;
-  const double outs[] = {r.Fn,     r.Fs,    r.M, r.Ti, r.Tj, r.energy, r.dissipated_damping,
-                         r.dissipated_slip, r.released, r.width};
+  const double outs[] = {
+      r.Fn,       r.Fs,   r.M, r.Ti, r.Tj, r.energy, r.dissipated_damping, r.dissipated_slip,
+      r.released, r.width};
   for (double v : outs)
     if (!std::isfinite(v)) c.fail("non-finite output", v, 0);
   if (!finite_state(s)) c.fail("non-finite state", 0, 0);
@@ -130,7 +131,8 @@ void check_evaluation(const Trajectory &t, const PairGeometry &g, const ContactS
 
   // angular momentum
   const double dist = t.ri + t.rj - g.delta;
-  if (std::fabs(r.Ti + r.Tj - dist * r.Fs) > 1e-12 * (std::fabs(r.Fs) * dist + std::fabs(r.M)) + 1e-300)
+  if (std::fabs(r.Ti + r.Tj - dist * r.Fs) >
+      1e-12 * (std::fabs(r.Fs) * dist + std::fabs(r.M)) + 1e-300)
     c.fail("angular momentum", r.Ti + r.Tj, dist * r.Fs);
 
   // idempotence
@@ -153,7 +155,8 @@ void check_evaluation(const Trajectory &t, const PairGeometry &g, const ContactS
     const double tol = 1e-7 * (scaleF + r.width * (t.p.kn * 1e-12));
     if (std::fabs(rj.Fn - r.Fn) > tol) c.fail("swap Fn", rj.Fn, r.Fn);
     if (std::fabs(rj.Fs - r.Fs) > tol) c.fail("swap Fs", rj.Fs, r.Fs);
-    const double ext = std::max(std::fabs(region_in_plane(s).lo()), std::fabs(region_in_plane(s).hi()));
+    const double ext =
+        std::max(std::fabs(region_in_plane(s).lo()), std::fabs(region_in_plane(s).hi()));
     if (std::fabs(rj.M + r.M) > tol * (ext + r.width)) c.fail("swap M", -rj.M, r.M);
   }
 
@@ -230,7 +233,8 @@ void run(const Trajectory &t, std::mt19937_64 &rng, const Options &opt, Tally &t
   bool ok = true;
   const double rmin = std::min(t.ri, t.rj);
   for (int k = 0; k < t.steps && tally.evaluations < opt.evaluations; ++k) {
-    const double delta = std::min(t.d0 + t.amp * std::sin(t.w * k + t.ph) + t.drift * k, 0.3 * rmin);
+    const double delta =
+        std::min(t.d0 + t.amp * std::sin(t.w * k + t.ph) + t.drift * k, 0.3 * rmin);
     const double dti = t.rot_common + 0.5 * t.rot_rel + t.rot_noise * N(rng);
     const double dtj = t.rot_common - 0.5 * t.rot_rel + t.rot_noise * N(rng);
     if (!started) {
@@ -263,11 +267,14 @@ void dispatch(const Trajectory &t, std::mt19937_64 &rng, const Options &o, Tally
 {
   switch (t.features) {
 #define PLANEDEM_CASE(n)                                                                           \
-  case n: dispatch4<(n & 1) != 0, (n & 2) != 0, (n & 4) != 0, (n & 8) != 0>(t, rng, o, tally); break;
-    PLANEDEM_CASE(0) PLANEDEM_CASE(1) PLANEDEM_CASE(2) PLANEDEM_CASE(3) PLANEDEM_CASE(4)
-    PLANEDEM_CASE(5) PLANEDEM_CASE(6) PLANEDEM_CASE(7) PLANEDEM_CASE(8) PLANEDEM_CASE(9)
-    PLANEDEM_CASE(10) PLANEDEM_CASE(11) PLANEDEM_CASE(12) PLANEDEM_CASE(13) PLANEDEM_CASE(14)
-    PLANEDEM_CASE(15)
+  case n:                                                                                          \
+    dispatch4<(n & 1) != 0, (n & 2) != 0, (n & 4) != 0, (n & 8) != 0>(t, rng, o, tally);           \
+    break;
+    PLANEDEM_CASE(0)
+    PLANEDEM_CASE(1) PLANEDEM_CASE(2) PLANEDEM_CASE(3) PLANEDEM_CASE(4) PLANEDEM_CASE(5)
+        PLANEDEM_CASE(6) PLANEDEM_CASE(7) PLANEDEM_CASE(8) PLANEDEM_CASE(9) PLANEDEM_CASE(10)
+            PLANEDEM_CASE(11) PLANEDEM_CASE(12) PLANEDEM_CASE(13) PLANEDEM_CASE(14)
+                PLANEDEM_CASE(15)
 #undef PLANEDEM_CASE
   }
 }
@@ -285,7 +292,8 @@ int main(int argc, char **argv)
     else if (!std::strcmp(argv[a], "--reference-every"))
       opt.reference_every = std::max(1, std::atoi(argv[a + 1]));
     else {
-      std::fprintf(stderr, "usage: %s [--evaluations N] [--seed S] [--reference-every K]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--evaluations N] [--seed S] [--reference-every K]\n",
+                   argv[0]);
       return 2;
     }
   }

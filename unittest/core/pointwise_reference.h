@@ -19,7 +19,7 @@ struct Input {
   real delta, ti, tj, delta0, ti0, tj0;
   // offsets (slip at the start of the step, normal offset), in powers of t = x - origin
   real origin, slip[3], normal[3];
-  real bstar;    // the damping width the core used (0: no damping)
+  real bstar;                                   // the damping width the core used (0: no damping)
   std::vector<std::pair<real, real>> pieces;    // the region, in plane coordinates x
 };
 
@@ -37,7 +37,9 @@ inline real offset(const real c[3], real t)
 inline Output integrate(const Input &in, int per_piece = 4096)
 {
   const real sum = in.ri + in.rj, kappa = sum / (in.ri * in.rj);
-  auto rp = [&](real delta, bool i) { return i ? in.ri - delta * in.rj / sum : in.rj - delta * in.ri / sum; };
+  auto rp = [&](real delta, bool i) {
+    return i ? in.ri - delta * in.rj / sum : in.rj - delta * in.ri / sum;
+  };
   auto u_n = [&](real x, real delta, real ti, real tj) {
     return delta - kappa * x * x / 2 - std::sin(ti) * x - rp(delta, true) * (1 - std::cos(ti)) +
            std::sin(tj) * x - rp(delta, false) * (1 - std::cos(tj)) +

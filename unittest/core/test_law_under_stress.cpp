@@ -175,8 +175,8 @@ TEST(LocalFrame, ASliverFarFromTheLineOfCentresMatchesThePointwiseLaw)
   // and wanders. Undamped, so that plastic slip is the same under every cap formulation: this
   // checks the numerics of offsets stored and integrated far from x = 0, to round-off.
   const double ri = 0.003, rj = 0.039, kn = 5e5, T = kn * 0.01, w = 1e-7, x0 = 2.5e-3;
-  Driver<Features<false, true, true, true>> d(params(kn, 2.5e5, 0.5, T, T, 0.0, 0.0), ri, rj,
-                                               0.05, 1e-4);
+  Driver<Features<false, true, true, true>> d(params(kn, 2.5e5, 0.5, T, T, 0.0, 0.0), ri, rj, 0.05,
+                                              1e-4);
   d.s = first_touch(1.0, 0.0, -1e-3);
   d.s.delta = -1e-3;
   d.s.width_prev = w;
@@ -295,7 +295,8 @@ TEST(DampingWidth, TheRootTakenIsTheFirstAboveTheLaggedWidth)
     // the width {f_n >= 0} for a damping width b, independently: f_n = A + B x + C x^2
     const double kappa = 2 / r, rp = r - delta / 2, rp0 = r - delta0 / 2;
     const double un0 = delta - 2 * rp * (1 - std::cos(th)), un1 = -2 * std::sin(th);
-    const double dn0 = un0 - (delta0 - 2 * rp0 * (1 - std::cos(th0))), dn1 = un1 + 2 * std::sin(th0);
+    const double dn0 = un0 - (delta0 - 2 * rp0 * (1 - std::cos(th0))),
+                 dn1 = un1 + 2 * std::sin(th0);
     auto width = [&](double b) {
       const double e = zn * 2 * std::sqrt(m * kn / b) / dt;
       const double A = kn * un0 + e * dn0, B = kn * un1 + e * dn1, C = -0.5 * kn * kappa;
