@@ -488,16 +488,22 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   s.reanchor = 0.0;
   const bool has_normal = s.normal[0] != 0.0 || s.normal[1] != 0.0 || s.normal[2] != 0.0;
   if (ti != 0.0 || tj != 0.0 || has_normal) {
+    // every contact with a region keeps its relative turn within the roll window: the paper's
+    // moment of the distributed normal force, which bends bonds and resists rolling
+    const bool turns = !R.empty();
     // a bond: a pair that can hold tension and has a region, compressed or not (a bond that
     // is fully compressed for a moment keeps its bending)
-    const bool bond = F::cohesion && p.tension > 0.0 && !R.empty();
-    // a bond's turns without the common one: the relative turn that bends (and rolls) it
+    const bool bond = F::cohesion && p.tension > 0.0 && turns;
+    // the turns without the common one: the relative turn that bends (and rolls) the contact
     const double common = (rpi * ti + rpj * tj) / (rpi + rpj);
     const double bent_i = ti - common, bent_j = tj - common;
-    // how far the faces rolled: r'_i bent_i = -r'_j bent_j
-    const bool rolled_off = bond && std::fabs(rpi * bent_i) > out.width;
-    const double keep_i = bond && !rolled_off ? bent_i : 0.0;
-    const double keep_j = bond && !rolled_off ? bent_j : 0.0;
+    // how far the faces rolled: r'_i bent_i = -r'_j bent_j. Past the region's width, a bond
+    // moves its reference with its material; a contact that cannot hold tension restarts its
+    // plane (the material rolling in arrives undeformed: carrying the offset to it made the
+    // normal force of a disc rolling for 20 rad grow 200 times)
+    const bool rolled_off = turns && std::fabs(rpi * bent_i) > out.width;
+    const double keep_i = turns && !rolled_off ? bent_i : 0.0;
+    const double keep_j = turns && !rolled_off ? bent_j : 0.0;
     if (keep_i != ti || keep_j != tj || (!bond && has_normal)) {
       s.reanchor = 1.0;
       s.reanchor_ti = keep_i;
@@ -514,7 +520,7 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
       // a bond keeps its normal offset, other contacts drop it
       Poly normal = bond ? Poly::quadratic(s.normal[0], s.normal[1], s.normal[2]) : Poly();
       double shift = 0.0;
-      if (rolled_off) {
+      if (rolled_off && bond) {
         // the turns being dropped are the bent ones (the common turn is gone already)
         const double bi = bent_i, bj = bent_j;
         // material at old x is now at x + shift: the mean tangential move of the two faces

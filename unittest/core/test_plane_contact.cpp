@@ -683,10 +683,10 @@ TEST(Validity, TooWideIsClippedAndReported)
 
 // ---------------------------------------------------------------- re-anchoring
 
-TEST(Reanchor, UnbondedContactRestartsItsPlaneAndKeepsItsForces)
+TEST(Reanchor, UnbondedContactDropsItsCommonTurnAndKeepsItsForces)
 {
-  // a compressed, cohesionless contact; disc i turns on its own in small steps (rolling);
-  // friction high enough that no point slips
+  // a compressed, cohesionless contact; disc i turns on its own in small steps (half common
+  // turn, half relative turn); friction high enough that no point slips
   const double r = 0.01, kn = 1e8, ks = 4e7, mu = 1e3, delta = 2e-5, kappa = 2 / r;
   const double dth = 4e-5;
   const int n = 20;
@@ -694,10 +694,10 @@ TEST(Reanchor, UnbondedContactRestartsItsPlaneAndKeepsItsForces)
   d.step(delta);
   ContactResult res;
   for (int k = 0; k < n; ++k) res = d.step(delta, dth, 0.0);
-  // only the last increment is remembered: the plane restarted at every step
-  EXPECT_NEAR(d.s.theta_i, dth, 1e-15);
-  EXPECT_NE(d.s.reanchor, 0.0);
-  // the normal gap stays the geometric one: the 3/2-power law (up to one step's rotation)
+  // the common turn is dropped every step, the relative turn kept (within the roll window)
+  EXPECT_NEAR(d.s.theta_i + d.s.theta_j, dth, 1e-15);    // only the last increment's common
+  EXPECT_NEAR(d.s.theta_i - d.s.theta_j, n * dth, 1e-12);
+  // the normal force stays the 3/2-power value (the relative turn only tilts u_n)
   const double Fn0 = 4.0 / 3.0 * kn * std::sqrt(2 / kappa) * std::pow(delta, 1.5);
   EXPECT_LT(rel(res.Fn, Fn0), 1e-3);
   // the tangential spring accumulates all increments through the slip transfer: below the
@@ -705,6 +705,45 @@ TEST(Reanchor, UnbondedContactRestartsItsPlaneAndKeepsItsForces)
   const double rp = r - delta / 2;
   const double expect = ks * res.width * (-rp * n * dth);
   EXPECT_LT(rel(res.Fs, expect), 1e-3) << res.Fs << " " << expect;
+}
+
+TEST(Rolling, AnUnbondedDiscRollingOnAnotherFeelsThePapersMomentAndStaysStable)
+{
+  // disc i rolls without slip on disc j (r'_i dti = -r'_j dtj) at a fixed approach, for 20
+  // rad. Without tension the region is {u_n >= 0}, a parabola's superlevel set with vertex
+  // x* = (sin tj - sin ti) / kappa and height delta' = u_n(x*): F_n = (4/3) kn a' delta' with
+  // a' = sqrt(2 delta' / kappa), and M = F_n x*, which opposes the rolling. Past the region's
+  // width the plane restarts (fresh material rolls in), so the moment is a sawtooth bounded
+  // by about 2 F_n a, and F_n stays that of the gap of circles.
+  const double ri = 0.01, rj = 0.02, kn = 1e9, delta = 2e-5, kappa = (ri + rj) / (ri * rj);
+  Driver<Undamped> d(params(kn, 5e8, 0.5), ri, rj);
+  d.step(delta);
+  const double rpi = ri - delta * rj / (ri + rj), rpj = rj - delta * ri / (ri + rj);
+  const double dti = 1e-4, a = std::sqrt(2 * delta / kappa);
+  const double Fn0 = 4.0 / 3.0 * kn * a * delta;
+  int restarts = 0;
+  double sum_m = 0.0, most_m = 0.0, prev_m = 0.0;
+  const int n = 200000;
+  for (int k = 0; k < n; ++k) {
+    const ContactResult res = d.step(delta, dti, -dti * rpi / rpj);
+    const double ti = d.s.theta_i, tj = d.s.theta_j;
+    const double xs = (std::sin(tj) - std::sin(ti)) / kappa;
+    const double un_peak = delta - 0.5 * kappa * xs * xs - std::sin(ti) * xs -
+                           rpi * (1 - std::cos(ti)) + std::sin(tj) * xs - rpj * (1 - std::cos(tj));
+    const double ap = std::sqrt(2 * un_peak / kappa);
+    ASSERT_LT(rel(res.Fn, 4.0 / 3.0 * kn * ap * un_peak), 1e-9) << k;
+    ASSERT_LT(std::fabs(res.M - res.Fn * xs), 1e-9 * res.Fn * a) << k;
+    ASSERT_LT(rel(res.Fn, Fn0), 1e-2) << k;    // stable: the gap of circles, to 1%
+    EXPECT_LE(res.M, 1e-12 * Fn0 * a);         // opposes rolling (i turns counter-clockwise)
+    if (std::fabs(res.M) < 0.5 * std::fabs(prev_m)) ++restarts;
+    prev_m = res.M;
+    sum_m += res.M;
+    most_m = std::max(most_m, -res.M);
+  }
+  EXPECT_GT(restarts, 50);
+  EXPECT_LT(most_m, 2.1 * Fn0 * a);
+  // the mean moment: half the sawtooth's peak, about F_n a
+  EXPECT_NEAR(-sum_m / n / (Fn0 * a), 1.0, 0.1);
 }
 
 TEST(Reanchor, ASlidingBondKeepsItsGapAndItsRelativeTurn)
