@@ -29,6 +29,11 @@ struct ContactState {
   // Normal offset N = sum normal[k] t^k added to u_n: the normal displacement a bond carried
   // when it was re-anchored after rolling (zero for other contacts).
   double normal[3] = {0.0, 0.0, 0.0};
+  // The turn of both faces that re-anchoring took out of the rotations (the common turn),
+  // kept as an angle: u_s is the paper's at the total turns theta + common (u_n at theta
+  // alone), so a path below the cap that returns to where it started leaves no force. Moved
+  // into the offset when the whole face slides (plane_contact.h).
+  double common = 0.0;
   double width_prev = 0.0;      // b*: region width one step before; -1 at first touch
   double nx = 0.0, ny = 0.0;    // n direction now
   // Set by evaluate() when the next advance() re-anchors the contact plane (plane_contact.h):
@@ -36,13 +41,14 @@ struct ContactState {
   // the plane that keep the displacements of the contact's material points.
   double reanchor = 0.0, reanchor_ti = 0.0, reanchor_tj = 0.0, reanchor_shift = 0.0;
   double reanchor_slip[3] = {0.0, 0.0, 0.0}, reanchor_normal[3] = {0.0, 0.0, 0.0};
+  double reanchor_common = 0.0;
   IntervalSet region;    // contact region now (III of the next step), in t
 };
 
 // Number of doubles one ContactState occupies in a flat history array.
-constexpr int state_size = 29 + 1 + 2 * IntervalSet::capacity;
+constexpr int state_size = 31 + 1 + 2 * IntervalSet::capacity;
 
-// History layout: the 29 scalars in the order of PLANEDEM_CONTACT_FIELDS, then the region
+// History layout: the 31 scalars in the order of PLANEDEM_CONTACT_FIELDS, then the region
 // (number of pieces, pieces). One list serves both directions: they cannot disagree.
 // clang-format off
 #define PLANEDEM_CONTACT_FIELDS(F)                                                              \
@@ -52,7 +58,7 @@ constexpr int state_size = 29 + 1 + 2 * IntervalSet::capacity;
   F(15, width_prev) F(16, nx) F(17, ny) F(18, reanchor) F(19, reanchor_ti) F(20, reanchor_tj)  \
   F(21, reanchor_shift) F(22, reanchor_slip[0]) F(23, reanchor_slip[1])                         \
   F(24, reanchor_slip[2]) F(25, reanchor_normal[0]) F(26, reanchor_normal[1])                   \
-  F(27, reanchor_normal[2]) F(28, origin)
+  F(27, reanchor_normal[2]) F(28, origin) F(29, common) F(30, reanchor_common)
 // clang-format on
 
 inline void pack(const ContactState &s, double *h)
@@ -60,10 +66,10 @@ inline void pack(const ContactState &s, double *h)
 #define PLANEDEM_PACK(k, field) h[k] = s.field;
   PLANEDEM_CONTACT_FIELDS(PLANEDEM_PACK)
 #undef PLANEDEM_PACK
-  h[29] = s.region.n;
+  h[31] = s.region.n;
   for (int k = 0; k < IntervalSet::capacity; ++k) {
-    h[30 + 2 * k] = k < s.region.n ? s.region.piece[k].lo : 0.0;
-    h[31 + 2 * k] = k < s.region.n ? s.region.piece[k].hi : 0.0;
+    h[32 + 2 * k] = k < s.region.n ? s.region.piece[k].lo : 0.0;
+    h[33 + 2 * k] = k < s.region.n ? s.region.piece[k].hi : 0.0;
   }
 }
 
@@ -73,9 +79,9 @@ inline ContactState unpack(const double *h)
 #define PLANEDEM_UNPACK(k, field) s.field = h[k];
   PLANEDEM_CONTACT_FIELDS(PLANEDEM_UNPACK)
 #undef PLANEDEM_UNPACK
-  const int n = static_cast<int>(h[29]);
+  const int n = static_cast<int>(h[31]);
   s.region.n = (n >= 0 && n <= IntervalSet::capacity) ? n : 0;
-  for (int k = 0; k < s.region.n; ++k) s.region.piece[k] = {h[30 + 2 * k], h[31 + 2 * k]};
+  for (int k = 0; k < s.region.n; ++k) s.region.piece[k] = {h[32 + 2 * k], h[33 + 2 * k]};
   return s;
 }
 #undef PLANEDEM_CONTACT_FIELDS
@@ -166,7 +172,8 @@ inline void advance(ContactState &s, double rot_i, double rot_j, double nx, doub
       s.reanchor_slip[k] = s.reanchor_normal[k] = 0.0;
     }
     s.origin += s.reanchor_shift;
-    s.reanchor = s.reanchor_ti = s.reanchor_tj = s.reanchor_shift = 0.0;
+    s.common = s.reanchor_common;
+    s.reanchor = s.reanchor_ti = s.reanchor_tj = s.reanchor_shift = s.reanchor_common = 0.0;
   }
   // keep the frame on the region: once its centre drifted past its own half-width, re-expand
   // region and offsets about the centre (exact for quadratics)

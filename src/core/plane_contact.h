@@ -373,10 +373,21 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   out.stiff_r = p.kn * X2;
 
   // tangential: u_s(x) = (1 - cos ti) x - r'_i sin ti - (1 - cos tj) x - r'_j sin tj
+  bool gross_sliding = false;
   if constexpr (F::tangential) {
     if (p.ks > 0.0) {
-      const double s0 = -(rpi * sti + rpj * stj), s1 = cti - ctj;
-      const double s00 = -(rpi0 * sti0 + rpj0 * stj0), s10 = cti0 - ctj0;
+      // at the faces' total turns: the kept ones plus the common turn that re-anchoring keeps
+      // as an angle (contact_state.h), so that u_s is the paper's function of (delta, theta)
+      double ui = sti, uj = stj, ui0 = sti0, uj0 = stj0, vi = cti, vj = ctj, vi0 = cti0, vj0 = ctj0;
+      if (s.common != 0.0) {
+        const double c = s.common;
+        ui = std::sin(ti + c), uj = std::sin(tj + c), ui0 = std::sin(ti0 + c);
+        uj0 = std::sin(tj0 + c);
+        vi = one_minus_cos(ti + c), vj = one_minus_cos(tj + c), vi0 = one_minus_cos(ti0 + c);
+        vj0 = one_minus_cos(tj0 + c);
+      }
+      const double s0 = -(rpi * ui + rpj * uj), s1 = vi - vj;
+      const double s00 = -(rpi0 * ui0 + rpj0 * uj0), s10 = vi0 - vj0;
       const Poly dus = linear((s0 - s00) + (s1 - s10) * xo, s1 - s10);
       const Poly dashpot_s = eta_s_dt * dus;
       // spring trial: the offset holds what re-anchoring moved out of the rotations, plus the
@@ -393,6 +404,7 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
       // clamp(spring + dashpot), nothing remembered.
       const Poly total = spring_trial + dashpot_s;
       double S[3] = {0.0, 0.0, 0.0}, energy_s = 0.0;    // moments of the slip increment
+      gross_sliding = R.n > 0;    // every point of the region at the cap
       for (int k = 0; k < R.n; ++k) {
         const double a = R.piece[k].lo, b = R.piece[k].hi;
         // break points: f_n = 0 and every crossing of a branch of the clamps
@@ -429,9 +441,11 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
           if constexpr (F::plastic) {
             spring = clamp(spring_trial);
             f = clamp(spring + dashpot_s);
+            if (std::fabs(spring_trial(tm)) <= capm) gross_sliding = false;
           } else {
             f = clamp(total);
             spring = f - dashpot_s;
+            if (std::fabs(total(tm)) <= capm) gross_sliding = false;
           }
           out.Fs += gauss3(t0, t1, [&](double t) { return f(t); });
           if (g.energy) energy_s += gauss3(t0, t1, [&](double t) { return spring(t) * spring(t); });
@@ -487,7 +501,7 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   // The tangential displacement of every dropped turn moves into the slip offset.
   s.reanchor = 0.0;
   const bool has_normal = s.normal[0] != 0.0 || s.normal[1] != 0.0 || s.normal[2] != 0.0;
-  if (ti != 0.0 || tj != 0.0 || has_normal) {
+  if (ti != 0.0 || tj != 0.0 || has_normal || s.common != 0.0) {
     // every contact with a region keeps its relative turn within the roll window: the paper's
     // moment of the distributed normal force, which bends bonds and resists rolling
     const bool turns = !R.empty();
@@ -504,16 +518,25 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
     const bool rolled_off = turns && std::fabs(rpi * bent_i) > out.width;
     const double keep_i = turns && !rolled_off ? bent_i : 0.0;
     const double keep_j = turns && !rolled_off ? bent_j : 0.0;
-    if (keep_i != ti || keep_j != tj || (!bond && has_normal)) {
+    // the common turn goes on as an angle while some point sticks; under gross sliding (and
+    // without a tangential spring or a region) it moves into the offset
+    const double keep_common =
+        F::tangential && turns && !gross_sliding ? s.common + common : 0.0;
+    if (keep_i != ti || keep_j != tj || keep_common != s.common || (!bond && has_normal)) {
       s.reanchor = 1.0;
       s.reanchor_ti = keep_i;
       s.reanchor_tj = keep_j;
-      // slip offset less the tangential displacement the dropped turns carried:
-      // u_s(ti, tj) - u_s(keep_i, keep_j), with u_s = a + b x = (a + b xo) + b t
-      const double ski = std::sin(keep_i), skj = std::sin(keep_j);
-      const double cki = one_minus_cos(keep_i), ckj = one_minus_cos(keep_j);
-      const double ca = s0_of(rpi, rpj, sti, stj) - s0_of(rpi, rpj, ski, skj);
-      const double cb = (cti - ctj) - (cki - ckj);
+      s.reanchor_common = keep_common;
+      // slip offset less the tangential displacement that the new reference no longer
+      // carries: u_s at the total turns (ti + common, tj + common) less u_s at the new ones,
+      // with u_s = a + b x = (a + b xo) + b t (zero while the common turn is kept: the totals
+      // are the same)
+      const double ti_all = ti + s.common, tj_all = tj + s.common;
+      const double ki_all = keep_i + keep_common, kj_all = keep_j + keep_common;
+      const double ca = s0_of(rpi, rpj, std::sin(ti_all), std::sin(tj_all)) -
+                        s0_of(rpi, rpj, std::sin(ki_all), std::sin(kj_all));
+      const double cb = (one_minus_cos(ti_all) - one_minus_cos(tj_all)) -
+                        (one_minus_cos(ki_all) - one_minus_cos(kj_all));
       Poly slip = Poly::quadratic(s.slip[0], s.slip[1], s.slip[2]) - linear(ca + cb * xo, cb);
       // without a region there is no tangential spring: nothing to keep
       if (R.empty()) slip = Poly();

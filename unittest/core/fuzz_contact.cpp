@@ -198,6 +198,7 @@ void check_evaluation(const Trajectory &t, const PairGeometry &g, const ContactS
   in.ti0 = before.theta_i_prev;
   in.tj0 = before.theta_j_prev;
   in.origin = before.origin;
+  in.common = before.common;
   for (int k = 0; k < 3; ++k) {
     in.slip[k] = before.slip_prev[k];
     in.normal[k] = before.normal[k];

@@ -19,6 +19,7 @@ struct Input {
   real delta, ti, tj, delta0, ti0, tj0;
   // offsets (slip at the start of the step, normal offset), in powers of t = x - origin
   real origin, slip[3], normal[3];
+  real common = 0;    // the common turn kept as an angle: u_s is taken at theta + common
   real bstar;                                   // the damping width the core used (0: no damping)
   std::vector<std::pair<real, real>> pieces;    // the region, in plane coordinates x
 };
@@ -46,6 +47,8 @@ inline Output integrate(const Input &in, int per_piece = 4096)
            offset(in.normal, x - in.origin);
   };
   auto u_s = [&](real x, real delta, real ti, real tj) {
+    ti += in.common;    // the faces' total turns
+    tj += in.common;
     return (1 - std::cos(ti)) * x - rp(delta, true) * std::sin(ti) - (1 - std::cos(tj)) * x -
            rp(delta, false) * std::sin(tj);
   };

@@ -13,6 +13,7 @@ struct Kinematics {
   double ri, rj;
   double delta, ti, tj;       // now
   double delta0, ti0, tj0;    // one step before
+  double common = 0.0;        // the common turn the law keeps as an angle (both steps)
 };
 
 inline double r_plane_i(const Kinematics &k, double delta)
@@ -33,6 +34,8 @@ inline double u_n(const Kinematics &k, double x, double delta, double ti, double
 
 inline double u_s(const Kinematics &k, double x, double delta, double ti, double tj)
 {
+  ti += k.common;    // the faces' total turns
+  tj += k.common;
   return (1 - std::cos(ti)) * x - r_plane_i(k, delta) * std::sin(ti) - (1 - std::cos(tj)) * x -
          r_plane_j(k, delta) * std::sin(tj);
 }

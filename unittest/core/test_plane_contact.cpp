@@ -254,6 +254,7 @@ template <class F> double check_against_quadrature(const Scenario &sc)
                             advanced.theta_i_prev,
                             advanced.theta_j_prev};
     if (n == 0) k.ti = k.tj = 0.0;
+    k.common = advanced.common;
     double b = n > 0 ? advanced.width_prev : 0.0;
     if (!(b > 0)) {
       // no previous region: the core uses the width consistent with its own damping, which is
@@ -758,15 +759,9 @@ TEST(Reanchor, ASlidingBondKeepsItsGapAndItsRelativeTurn)
   const double delta = -2e-6, common = 1e-4, rel_turn = 2e-6;
   const int n = 3000;
   ContactResult res;
-  double us = 0.0;    // tangential displacement of the faces, summed step by step
   for (int k = 0; k < n; ++k) {
     res = d.step(delta, common, common + rel_turn);
     ASSERT_GT(res.tension_width, 0.0) << k;
-    const double rpi = ri - delta * rj / (ri + rj), rpj = rj - delta * ri / (ri + rj);
-    if (k == 0)
-      us += -(rpi * std::sin(d.s.theta_i) + rpj * std::sin(d.s.theta_j));
-    else
-      us += -(rpi + rpj) * common - rpj * rel_turn;
   }
   // the relative turn is kept whole, the common one dropped step by step
   EXPECT_NEAR(d.s.theta_j - d.s.theta_i, n * rel_turn, 1e-12);
@@ -781,8 +776,13 @@ TEST(Reanchor, ASlidingBondKeepsItsGapAndItsRelativeTurn)
   const double Fn0 = kn * (2 * a * (delta - lift) - kappa * a * a * a / 3);
   EXPECT_NEAR(res.width, 2 * a, 1e-9);
   EXPECT_LT(rel(res.Fn, Fn0), 1e-3) << res.Fn << " " << Fn0;
-  // every step's sliding stays in the tangential spring
+  // the sliding stays in the tangential spring: the paper's u_s at the total turns (the
+  // common turn is kept as an angle while nothing slips), uniform over the centred region
+  const double us = -(rpi * std::sin(n * common) + rpj * std::sin(n * (common + rel_turn)));
   EXPECT_LT(rel(res.Fs, ks * res.width * us), 1e-3) << res.Fs << " " << ks * res.width * us;
+  // the common turn kept as an angle, plus the one this step has not yet dropped
+  EXPECT_NEAR(d.s.common + (rpi * d.s.theta_i + rpj * d.s.theta_j) / (rpi + rpj),
+              n * (common + rpj / (rpi + rpj) * rel_turn), 1e-12);
 }
 
 TEST(Reanchor, ABondInTensionKeepsItsRotations)
