@@ -404,7 +404,7 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
       // clamp(spring + dashpot), nothing remembered.
       const Poly total = spring_trial + dashpot_s;
       double S[3] = {0.0, 0.0, 0.0}, energy_s = 0.0;    // moments of the slip increment
-      gross_sliding = R.n > 0;    // every point of the region at the cap
+      gross_sliding = R.n > 0;                          // every point of the region at the cap
       for (int k = 0; k < R.n; ++k) {
         const double a = R.piece[k].lo, b = R.piece[k].hi;
         // break points: f_n = 0 and every crossing of a branch of the clamps
@@ -520,8 +520,7 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
     const double keep_j = turns && !rolled_off ? bent_j : 0.0;
     // the common turn goes on as an angle while some point sticks; under gross sliding (and
     // without a tangential spring or a region) it moves into the offset
-    const double keep_common =
-        F::tangential && turns && !gross_sliding ? s.common + common : 0.0;
+    const double keep_common = F::tangential && turns && !gross_sliding ? s.common + common : 0.0;
     if (keep_i != ti || keep_j != tj || keep_common != s.common || (!bond && has_normal)) {
       s.reanchor = 1.0;
       s.reanchor_ti = keep_i;

@@ -754,9 +754,12 @@ double PairGranPlaneHistory::single(int i, int j, int itype, int jtype, double r
 
 /* ---------------------------------------------------------------------- restart, data */
 
+// The last flag carries the per-contact history size above bit 0 (damage), so that a file
+// written with another history layout stops at read_restart instead of being misread (files
+// written before this stamp carry 0 there).
 void PairGranPlaneHistory::write_restart_settings(FILE *fp)
 {
-  int flags[5] = {damping, cohesion, tangential, plastic, damage};
+  int flags[5] = {damping, cohesion, tangential, plastic, damage | (size_history << 1)};
   fwrite(flags, sizeof(int), 5, fp);
   double totals[4] = {broken_total, diss_damping_total, diss_slip_total, released_total};
   fwrite(totals, sizeof(double), 4, fp);
@@ -776,7 +779,14 @@ void PairGranPlaneHistory::read_restart_settings(FILE *fp)
   cohesion = flags[1];
   tangential = flags[2];
   plastic = flags[3];
-  damage = flags[4];
+  const int layout = flags[4] >> 1;
+  if (layout != size_history)
+    error->all(FLERR,
+               "Pair {}: this restart file stores {} per-contact history values, this version "
+               "{}; it cannot be read (start again from the input deck or a data file)",
+               STYLE, layout ? std::to_string(layout) : "38 or fewer (an earlier version)",
+               size_history);
+  damage = flags[4] & 1;
   broken_total = totals[0];
   diss_damping_total = totals[1];
   diss_slip_total = totals[2];

@@ -20,7 +20,7 @@ struct Input {
   // offsets (slip at the start of the step, normal offset), in powers of t = x - origin
   real origin, slip[3], normal[3];
   real common = 0;    // the common turn kept as an angle: u_s is taken at theta + common
-  real bstar;                                   // the damping width the core used (0: no damping)
+  real bstar;         // the damping width the core used (0: no damping)
   std::vector<std::pair<real, real>> pieces;    // the region, in plane coordinates x
 };
 

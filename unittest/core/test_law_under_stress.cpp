@@ -336,8 +336,8 @@ TEST(Path, AClosedLoopBelowTheCapLeavesNoTangentialForce)
   // contact and a bond.
   const double ri = 0.01, rj = 0.02, kn = 1e9, ks = 5e8, d0 = 2e-5, turn = 2e-3;
   for (double T : {0.0, 1e9}) {
-    Driver<Features<false, true, true, true>> d(params(kn, ks, 0.5, 1e9, T, 0.0, 0.0), ri, rj,
-                                                0.8, 1e-6);
+    Driver<Features<false, true, true, true>> d(params(kn, ks, 0.5, 1e9, T, 0.0, 0.0), ri, rj, 0.8,
+                                                1e-6);
     const int n = 20;
     double peak = 0.0;
     ContactResult res;
