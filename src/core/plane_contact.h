@@ -26,6 +26,9 @@ struct ContactParams {
   double mu = 0.0;          // friction coefficient
   double cohesion = 0.0;    // shear cohesion |c| >= 0
   double tension = 0.0;     // tensile strength >= 0: region II is f_n >= -tension
+  // contacts that cannot hold tension keep their relative turn within the roll window (the
+  // paper's rolling moment); false: they restart their plane every step (no rolling moment)
+  bool rolling = true;
 };
 
 // What changes from step to step for one pair.
@@ -502,12 +505,14 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   s.reanchor = 0.0;
   const bool has_normal = s.normal[0] != 0.0 || s.normal[1] != 0.0 || s.normal[2] != 0.0;
   if (ti != 0.0 || tj != 0.0 || has_normal || s.common != 0.0) {
-    // every contact with a region keeps its relative turn within the roll window: the paper's
-    // moment of the distributed normal force, which bends bonds and resists rolling
-    const bool turns = !R.empty();
+    const bool has_region = !R.empty();
     // a bond: a pair that can hold tension and has a region, compressed or not (a bond that
     // is fully compressed for a moment keeps its bending)
-    const bool bond = F::cohesion && p.tension > 0.0 && turns;
+    const bool bond = F::cohesion && p.tension > 0.0 && has_region;
+    // every contact with a region keeps its relative turn within the roll window: the paper's
+    // moment of the distributed normal force, which bends bonds and resists rolling (unless
+    // the rolling moment is switched off for contacts that cannot hold tension)
+    const bool turns = has_region && (bond || p.rolling);
     // the turns without the common one: the relative turn that bends (and rolls) the contact
     const double common = (rpi * ti + rpj * tj) / (rpi + rpj);
     const double bent_i = ti - common, bent_j = tj - common;
@@ -520,7 +525,8 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
     const double keep_j = turns && !rolled_off ? bent_j : 0.0;
     // the common turn goes on as an angle while some point sticks; under gross sliding (and
     // without a tangential spring or a region) it moves into the offset
-    const double keep_common = F::tangential && turns && !gross_sliding ? s.common + common : 0.0;
+    const double keep_common =
+        F::tangential && has_region && !gross_sliding ? s.common + common : 0.0;
     if (keep_i != ti || keep_j != tj || keep_common != s.common || (!bond && has_normal)) {
       s.reanchor = 1.0;
       s.reanchor_ti = keep_i;
@@ -538,7 +544,7 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
                         (one_minus_cos(ki_all) - one_minus_cos(kj_all));
       Poly slip = Poly::quadratic(s.slip[0], s.slip[1], s.slip[2]) - linear(ca + cb * xo, cb);
       // without a region there is no tangential spring: nothing to keep
-      if (R.empty()) slip = Poly();
+      if (!has_region) slip = Poly();
       // a bond keeps its normal offset, other contacts drop it
       Poly normal = bond ? Poly::quadratic(s.normal[0], s.normal[1], s.normal[2]) : Poly();
       double shift = 0.0;

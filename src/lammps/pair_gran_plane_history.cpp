@@ -113,7 +113,7 @@ void PairGranPlaneHistory::allocate()
 
 void PairGranPlaneHistory::settings(int narg, char **arg)
 {
-  damping = cohesion = tangential = plastic = true;
+  damping = cohesion = tangential = plastic = rolling = true;
   damage = false;
   for (int iarg = 0; iarg < narg; iarg += 2) {
     const std::string key = arg[iarg];
@@ -126,6 +126,8 @@ void PairGranPlaneHistory::settings(int narg, char **arg)
       tangential = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     else if (key == "damage")
       damage = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+    else if (key == "rolling")
+      rolling = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     else if (key == "slip") {
       const std::string v = arg[iarg + 1];
       if (v == "plastic")
@@ -380,6 +382,7 @@ double PairGranPlaneHistory::init_one(int i, int j)
       error->all(FLERR, "Pair {}: no coefficients for atom types {} {}", STYLE, i, j);
     params[i][j] = params[j][i] = mix(params[i][i], params[j][j]);
   }
+  params[i][j].rolling = params[j][i].rolling = rolling;
   const double cut = maxrad[i] + maxrad[j] + max_stretch;
   return cut > 0.0 ? cut : 0.0;
 }
@@ -754,12 +757,13 @@ double PairGranPlaneHistory::single(int i, int j, int itype, int jtype, double r
 
 /* ---------------------------------------------------------------------- restart, data */
 
-// The last flag carries the per-contact history size above bit 0 (damage), so that a file
-// written with another history layout stops at read_restart instead of being misread (files
-// written before this stamp carry 0 there).
+// The last flag carries damage (bit 0), rolling off (bit 1) and the per-contact history size
+// above, so that a file written with another history layout stops at read_restart instead of
+// being misread (files written before this stamp carry 0 there).
 void PairGranPlaneHistory::write_restart_settings(FILE *fp)
 {
-  int flags[5] = {damping, cohesion, tangential, plastic, damage | (size_history << 1)};
+  int flags[5] = {damping, cohesion, tangential, plastic,
+                  damage | (rolling ? 0 : 2) | (size_history << 2)};
   fwrite(flags, sizeof(int), 5, fp);
   double totals[4] = {broken_total, diss_damping_total, diss_slip_total, released_total};
   fwrite(totals, sizeof(double), 4, fp);
@@ -779,7 +783,7 @@ void PairGranPlaneHistory::read_restart_settings(FILE *fp)
   cohesion = flags[1];
   tangential = flags[2];
   plastic = flags[3];
-  const int layout = flags[4] >> 1;
+  const int layout = flags[4] >> 2;
   if (layout != size_history)
     error->all(FLERR,
                "Pair {}: this restart file stores {} per-contact history values, this version "
@@ -787,6 +791,7 @@ void PairGranPlaneHistory::read_restart_settings(FILE *fp)
                STYLE, layout ? std::to_string(layout) : "38 or fewer (an earlier version)",
                size_history);
   damage = flags[4] & 1;
+  rolling = !(flags[4] & 2);
   broken_total = totals[0];
   diss_damping_total = totals[1];
   diss_slip_total = totals[2];

@@ -58,6 +58,7 @@ class PairGranPlaneHistory : public Pair {
   // settings
   bool damping = true, cohesion = true, tangential = true, plastic = true;
   bool damage = false;    // keep per-atom d_damage and d_bonds_max (fix property/atom)
+  bool rolling = true;    // unbonded contacts keep their rolling moment (ContactParams::rolling)
   int index_damage = -1, index_bonds_max = -1;
   // per type pair
   planedem::ContactParams **params = nullptr;

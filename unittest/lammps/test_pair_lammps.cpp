@@ -522,15 +522,20 @@ run 20
 
 // A disc pressed onto a fixed disc by a radial force (no gravity) and set rolling round it
 // without slip, no cohesion. The paper's moment of the distributed normal force resists the
-// rolling: the disc slows down and stops, and its kinetic energy never grows. Before unbonded
-// contacts kept their relative turn, nothing resisted pure rolling: it rolled on unchanged.
+// rolling: the disc slows down and stops, and its kinetic energy never grows. With `rolling no`
+// (as before this version) nothing resists pure rolling: it rolls on.
 TEST(Rolling, ADiscRollingRoundAFixedDiscSlowsDownAndStops)
 {
   const double kn = 1e10, r = 0.01, F = 20.0, v = 0.05;
   const double delta = std::cbrt(std::pow(3 * F / (4 * kn * std::sqrt(r)), 2));    // F_n = F
-  LammpsSession s;
-  s.cmds(two_discs_at_rest(delta, fmt::format("pair_coeff 1 1 {} 5e9 0.2 0.2 0.5 0", kn)));
-  s.cmds(fmt::format(R"(
+  for (const char *rolling : {"yes", "no"}) {
+    LammpsSession s;
+    std::string deck =
+        two_discs_at_rest(delta, fmt::format("pair_coeff 1 1 {} 5e9 0.2 0.2 0.5 0", kn));
+    deck.replace(deck.find("pair_style gran/plane/history"), 29,
+                 std::string("pair_style gran/plane/history rolling ") + rolling);
+    s.cmds(deck);
+    s.cmds(fmt::format(R"(
 group mover id 2
 velocity mover set 0 {} 0 units box
 set atom 2 omega 0 0 {}
@@ -544,16 +549,20 @@ variable kin equal c_ke+c_erot
 timestep 1e-6
 run 0
 )",
-                     v, v / r, F, F));
-  const double kin0 = s.equal("v_kin");
-  ASSERT_GT(kin0, 0.0);
-  double most = kin0;
-  for (int k = 0; k < 20; ++k) {
-    s.cmd("run 5000");
-    most = std::max(most, s.equal("v_kin"));
+                       v, v / r, F, F));
+    const double kin0 = s.equal("v_kin");
+    ASSERT_GT(kin0, 0.0);
+    double most = kin0;
+    for (int k = 0; k < 20; ++k) {
+      s.cmd("run 5000");
+      most = std::max(most, s.equal("v_kin"));
+    }
+    EXPECT_LT(most, 1.001 * kin0) << rolling;    // never gains energy
+    if (std::string(rolling) == "yes")
+      EXPECT_LT(s.equal("v_kin"), 0.2 * kin0);    // rolled to a stop (or nearly)
+    else
+      EXPECT_GT(s.equal("v_kin"), 0.9 * kin0);    // rolling no: nothing resists pure rolling
   }
-  EXPECT_LT(most, 1.001 * kin0);              // never gains energy
-  EXPECT_LT(s.equal("v_kin"), 0.2 * kin0);    // rolled to a stop (or nearly)
 }
 
 TEST(Output, WriteDataRoundTripsTheCoefficients)
