@@ -1,6 +1,6 @@
-// Fuzz driver of the contact-law core: seeded random trajectories over all 16 feature sets,
-// ordinary and extreme (weak contacts with large tensile stretch, radius ratios up to 1:20,
-// turns up to 0.2 rad per step), checking at every evaluation
+// Fuzz driver of the contact-law core: seeded random trajectories over all 16 feature sets and
+// both rolling settings, ordinary and extreme (weak contacts with large tensile stretch, radius
+// ratios up to 1:20, turns up to 0.2 rad per step), checking at every evaluation
 //   - finite outputs and state;
 //   - angular momentum: T_i + T_j = (r'_i + r'_j) F_s, with r'_i + r'_j the centre distance;
 //   - swap symmetry: the same contact seen from j gives the same forces, mirrored;
@@ -69,6 +69,7 @@ Trajectory random_trajectory(std::mt19937_64 &rng)
   const double stretch = t.extreme ? rmin * logu(0.1, 10.0) : rmin * logu(1e-5, 1e-2);
   t.p.tension = U(rng) < 0.2 ? 0.0 : t.p.kn * stretch;
   t.p.cohesion = t.p.tension * logu(0.1, 2.0);
+  t.p.rolling = U(rng) < 0.8;
   t.p.zeta_n = U(rng) < 0.2 ? 0.0 : logu(0.01, 1.5);
   t.p.zeta_s = U(rng) < 0.2 ? 0.0 : logu(0.01, 1.5);
   // timestep: a fraction of the pair's period over a typical width

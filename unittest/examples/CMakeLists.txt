@@ -95,3 +95,25 @@ add_test(NAME example_collapse_outputs
     ${work}/collapse_clay ${work}/collapse_clay.log ${work}/collapse_sand ${work}/collapse_sand.log)
 set_tests_properties(example_collapse_outputs PROPERTIES LABELS "examples"
   FIXTURES_REQUIRED example_collapse)
+
+# repose: a short pour (300 discs) with and without the rolling moment; every disc comes to
+# rest, the heap stands at least 5 diameters high (25 mm; 34 mm seen) and has two flanks whose
+# angles lie between 3 and 40 degrees (a heap this small is a mound: 6 to 18 seen)
+foreach(rolling yes no)
+  add_test(NAME example_repose_dir_${rolling}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${work}/repose_${rolling})
+  set_tests_properties(example_repose_dir_${rolling} PROPERTIES
+    FIXTURES_SETUP repose_dir_${rolling})
+  add_test(NAME example_repose_${rolling}
+    COMMAND timeout 300 ${lmp} -in ${ex}/repose/in.repose -log none -var n 300
+      -var rolling ${rolling} -var images no -var out ${work}/repose_${rolling})
+  set_tests_properties(example_repose_${rolling} PROPERTIES
+    FIXTURES_REQUIRED repose_dir_${rolling} FIXTURES_SETUP example_repose_${rolling} TIMEOUT 400
+    PASS_REGULAR_EXPRESSION "repose: plane rolling ${rolling}, 300 discs at rest"
+    FAIL_REGULAR_EXPRESSION "ERROR" LABELS "examples")
+  add_test(NAME example_repose_angle_${rolling}
+    COMMAND /usr/bin/python3 ${ex}/repose/angle.py ${work}/repose_${rolling}/repose.final.dump
+      "plane rolling ${rolling}" --expect 3 40 --min-height 0.025)
+  set_tests_properties(example_repose_angle_${rolling} PROPERTIES LABELS "examples"
+    FIXTURES_REQUIRED example_repose_${rolling})
+endforeach()
