@@ -12,6 +12,7 @@
 //
 //   fuzz_contact [--evaluations N] [--seed S] [--reference-every K]
 // prints a summary and "N passed, M failed" (trajectories); exit status 1 on any failure.
+#include "driver.h"
 #include "plane_contact.h"
 #include "pointwise_reference.h"
 
@@ -176,38 +177,8 @@ void check_evaluation(const Trajectory &t, const PairGeometry &g, const ContactS
 
   if (!with_reference || s.region.empty()) return;
   ++c.tally.references;
-  pointwise::Input in;
-  in.ri = t.ri;
-  in.rj = t.rj;
-  in.kn = t.p.kn;
-  in.ks = t.p.ks;
-  in.zeta_n = t.p.zeta_n;
-  in.zeta_s = t.p.zeta_s;
-  in.mu = t.p.mu;
-  in.cohesion = t.p.cohesion;
-  in.tension = t.p.tension;
-  in.mass = g.mean_mass;
-  in.dt = g.dt;
-  in.damping = F::damping;
-  in.cohesive = F::cohesion;
-  in.tangential = F::tangential;
-  in.plastic = F::plastic;
-  in.delta = g.delta;
-  in.ti = before.theta_i;
-  in.tj = before.theta_j;
-  in.delta0 = before.delta_prev;
-  in.ti0 = before.theta_i_prev;
-  in.tj0 = before.theta_j_prev;
-  in.origin = before.origin;
-  in.common = before.common;
-  for (int k = 0; k < 3; ++k) {
-    in.slip[k] = before.slip_prev[k];
-    in.normal[k] = before.normal[k];
-  }
-  in.bstar = r.damping_width;
-  const IntervalSet region = region_in_plane(s);
-  for (int k = 0; k < region.n; ++k) in.pieces.push_back({region.piece[k].lo, region.piece[k].hi});
-  const pointwise::Output ref = pointwise::integrate(in);
+  const pointwise::Output ref =
+      pointwise::integrate(test_support::pointwise_input<F>(t.p, g, before, s, r));
   const double scale = static_cast<double>(ref.scale) + 1e-300;
   const double scale_m = static_cast<double>(ref.scale_m) + 1e-300;
   const double efn = std::fabs(r.Fn - static_cast<double>(ref.Fn)) / scale;
@@ -274,9 +245,11 @@ void dispatch(const Trajectory &t, std::mt19937_64 &rng, const Options &o, Tally
     break;
     PLANEDEM_CASE(0)
     PLANEDEM_CASE(1)
-    PLANEDEM_CASE(2) PLANEDEM_CASE(3) PLANEDEM_CASE(4) PLANEDEM_CASE(5) PLANEDEM_CASE(6)
-        PLANEDEM_CASE(7) PLANEDEM_CASE(8) PLANEDEM_CASE(9) PLANEDEM_CASE(10) PLANEDEM_CASE(11)
-            PLANEDEM_CASE(12) PLANEDEM_CASE(13) PLANEDEM_CASE(14) PLANEDEM_CASE(15)
+    PLANEDEM_CASE(2)
+    PLANEDEM_CASE(3)
+    PLANEDEM_CASE(4) PLANEDEM_CASE(5) PLANEDEM_CASE(6) PLANEDEM_CASE(7) PLANEDEM_CASE(8)
+        PLANEDEM_CASE(9) PLANEDEM_CASE(10) PLANEDEM_CASE(11) PLANEDEM_CASE(12) PLANEDEM_CASE(13)
+            PLANEDEM_CASE(14) PLANEDEM_CASE(15)
 #undef PLANEDEM_CASE
   }
 }

@@ -2,6 +2,7 @@
 // narrow regions far from the line of centres, region overflow, and the damping width.
 // Reference values come from closed forms and from the long-double point-wise law
 // (pointwise_reference.h), never from the core.
+#include "driver.h"
 #include "plane_contact.h"
 #include "pointwise_reference.h"
 
@@ -12,87 +13,18 @@
 #include <vector>
 
 using namespace planedem;
+using test_support::Driver;
+using test_support::params;
 
 namespace {
 
 using Full = Features<true, true, true, true>;
 using FullElastic = Features<true, true, true, false>;
 
-ContactParams params(double kn, double ks, double mu, double c, double T, double zn, double zs)
-{
-  ContactParams p;
-  p.kn = kn;
-  p.ks = ks;
-  p.mu = mu;
-  p.cohesion = c;
-  p.tension = T;
-  p.zeta_n = zn;
-  p.zeta_s = zs;
-  return p;
-}
-
-// Steps the law with the n axis along +X: rotation increments are theta increments.
-template <class F> struct Driver {
-  ContactParams p;
-  PairGeometry g;
-  ContactState s, before;
-  bool started = false;
-  Driver(const ContactParams &params, double ri, double rj, double mass, double dt) : p(params)
-  {
-    g.ri = ri;
-    g.rj = rj;
-    g.mean_mass = mass;
-    g.dt = dt;
-  }
-  ContactResult step(double delta, double dti = 0.0, double dtj = 0.0, double delta_before = 0.0)
-  {
-    if (!started) {
-      s = first_touch(1.0, 0.0, delta_before);
-      started = true;
-    } else {
-      advance(s, dti, dtj, 1.0, 0.0);
-    }
-    before = s;
-    g.delta = delta;
-    return evaluate<F>(p, g, s);
-  }
-};
-
 // The point-wise law on the region the core returned, for the step just taken.
 template <class F> pointwise::Output pointwise_of(const Driver<F> &d, const ContactResult &r)
 {
-  pointwise::Input in;
-  in.ri = d.g.ri;
-  in.rj = d.g.rj;
-  in.kn = d.p.kn;
-  in.ks = d.p.ks;
-  in.zeta_n = d.p.zeta_n;
-  in.zeta_s = d.p.zeta_s;
-  in.mu = d.p.mu;
-  in.cohesion = d.p.cohesion;
-  in.tension = d.p.tension;
-  in.mass = d.g.mean_mass;
-  in.dt = d.g.dt;
-  in.damping = F::damping;
-  in.cohesive = F::cohesion;
-  in.tangential = F::tangential;
-  in.plastic = F::plastic;
-  in.delta = d.g.delta;
-  in.ti = d.before.theta_i;
-  in.tj = d.before.theta_j;
-  in.delta0 = d.before.delta_prev;
-  in.ti0 = d.before.theta_i_prev;
-  in.tj0 = d.before.theta_j_prev;
-  in.origin = d.before.origin;
-  in.common = d.before.common;
-  for (int k = 0; k < 3; ++k) {
-    in.slip[k] = d.before.slip_prev[k];
-    in.normal[k] = d.before.normal[k];
-  }
-  in.bstar = r.damping_width;
-  const IntervalSet region = region_in_plane(d.s);
-  for (int k = 0; k < region.n; ++k) in.pieces.push_back({region.piece[k].lo, region.piece[k].hi});
-  return pointwise::integrate(in, 20000);
+  return pointwise::integrate(test_support::pointwise_input<F>(d.p, d.g, d.before, d.s, r), 20000);
 }
 
 }    // namespace

@@ -1,5 +1,6 @@
 // Unit tests of the LAMMPS-free plane contact law against closed forms (MODEL.md) and an
 // independent point-wise reference (reference.h).
+#include "driver.h"
 #include "plane_contact.h"
 #include "reference.h"
 
@@ -10,6 +11,8 @@
 #include <vector>
 
 using namespace planedem;
+using test_support::Driver;
+using test_support::params;
 
 namespace {
 
@@ -17,48 +20,6 @@ using Full = Features<true, true, true, true>;            // everything on, plas
 using FullElastic = Features<true, true, true, false>;    // the paper's literal cap
 using Undamped = Features<false, true, true, true>;
 using Plain = Features<false, false, false, false>;    // normal springs only
-
-// Steps the law with the n axis fixed along +X, so rotation increments are theta increments.
-template <class F> struct Driver {
-  ContactParams p;
-  PairGeometry g;
-  ContactState s;
-  bool started = false;
-
-  Driver(const ContactParams &params, double ri, double rj, double mass = 1.0, double dt = 1e-3)
-      : p(params)
-  {
-    g.ri = ri;
-    g.rj = rj;
-    g.mean_mass = mass;
-    g.dt = dt;
-  }
-  ContactResult step(double delta, double dti = 0.0, double dtj = 0.0)
-  {
-    if (!started) {
-      s = first_touch(1.0, 0.0, 0.0);
-      started = true;
-    } else {
-      advance(s, dti, dtj, 1.0, 0.0);
-    }
-    g.delta = delta;
-    return evaluate<F>(p, g, s);
-  }
-};
-
-ContactParams params(double kn, double ks = 0.0, double mu = 0.0, double c = 0.0, double T = 0.0,
-                     double zn = 0.0, double zs = 0.0)
-{
-  ContactParams p;
-  p.kn = kn;
-  p.ks = ks;
-  p.mu = mu;
-  p.cohesion = c;
-  p.tension = T;
-  p.zeta_n = zn;
-  p.zeta_s = zs;
-  return p;
-}
 
 double rel(double a, double b)
 {
