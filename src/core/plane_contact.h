@@ -489,18 +489,18 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   // The rotation terms describe the faces turning with the elements; kept over large turns
   // they part the faces by r'(1 - cos theta) while the circles still overlap, and measure the
   // moment with the material's old position on the plane.
-  // - A contact that cannot hold tension (T = 0), or has no region, keeps no rotation (nor
-  //   offset N); its plane restarts at the next n axis, so rolling and sliding circles keep
-  //   the gap of circles.
-  // - A bond (T > 0, a region) keeps its relative turn, which bends it, but drops every step
-  //   the common turn that only slides its faces past each other: theta_i - c, theta_j - c
-  //   with c such that the kept turns carry no tangential displacement (r'_i theta_i +
-  //   r'_j theta_j = 0).
-  // - A bond whose faces have rolled (kept turn times r') past the width of its region has
-  //   rolled off the material that formed it: its reference moves to the material's present
-  //   place. Rotations restart at zero, the normal displacement they carried goes into N,
-  //   and region, N and slip move along the plane with the material (in t they stay put and
-  //   the origin moves).
+  // - Every contact with a region drops each step the common turn that only slides its faces
+  //   past each other: theta - c with c such that the kept turns carry no tangential
+  //   displacement (r'_i theta_i + r'_j theta_j = 0). c is added to `common`, the angle at
+  //   which u_s is still taken, until the whole face slides (then it moves into the offset).
+  // - It keeps its relative turn, which bends bonds and resists rolling (the paper's moment),
+  //   unless it cannot hold tension and rolling is off: then its plane restarts every step.
+  // - Once its faces have rolled (kept turn times r') past the width of its region, a contact
+  //   that cannot hold tension restarts its plane (fresh material rolls in); a bond moves its
+  //   reference to where its material is now: rotations restart at zero, the normal
+  //   displacement they carried goes into N, and region, N and slip move along the plane with
+  //   the material (in t they stay put and the origin moves).
+  // - Without a region nothing is kept: no rotation, no offsets.
   // The tangential displacement of every dropped turn moves into the slip offset.
   s.reanchor = 0.0;
   const bool has_normal = s.normal[0] != 0.0 || s.normal[1] != 0.0 || s.normal[2] != 0.0;
