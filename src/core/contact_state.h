@@ -42,13 +42,16 @@ struct ContactState {
   double reanchor = 0.0, reanchor_ti = 0.0, reanchor_tj = 0.0, reanchor_shift = 0.0;
   double reanchor_slip[3] = {0.0, 0.0, 0.0}, reanchor_normal[3] = {0.0, 0.0, 0.0};
   double reanchor_common = 0.0;
+  // Resultants of the last evaluation (F_n, F_s, M): the start of the trapezoid that gives the
+  // work of the next step (ContactResult::work).
+  double Fn_last = 0.0, Fs_last = 0.0, M_last = 0.0;
   IntervalSet region;    // contact region now (III of the next step), in t
 };
 
 // Number of doubles one ContactState occupies in a flat history array.
-constexpr int state_size = 31 + 1 + 2 * IntervalSet::capacity;
+constexpr int state_size = 34 + 1 + 2 * IntervalSet::capacity;
 
-// History layout: the 31 scalars in the order of PLANEDEM_CONTACT_FIELDS, then the region
+// History layout: the 34 scalars in the order of PLANEDEM_CONTACT_FIELDS, then the region
 // (number of pieces, pieces). One list serves both directions: they cannot disagree.
 // clang-format off
 #define PLANEDEM_CONTACT_FIELDS(F)                                                              \
@@ -58,7 +61,7 @@ constexpr int state_size = 31 + 1 + 2 * IntervalSet::capacity;
   F(15, width_prev) F(16, nx) F(17, ny) F(18, reanchor) F(19, reanchor_ti) F(20, reanchor_tj)  \
   F(21, reanchor_shift) F(22, reanchor_slip[0]) F(23, reanchor_slip[1])                         \
   F(24, reanchor_slip[2]) F(25, reanchor_normal[0]) F(26, reanchor_normal[1])                   \
-  F(27, reanchor_normal[2]) F(28, origin) F(29, common) F(30, reanchor_common)
+  F(27, reanchor_normal[2]) F(28, origin) F(29, common) F(30, reanchor_common) F(31, Fn_last) F(32, Fs_last) F(33, M_last)
 // clang-format on
 
 inline void pack(const ContactState &s, double *h)
@@ -66,10 +69,10 @@ inline void pack(const ContactState &s, double *h)
 #define PLANEDEM_PACK(k, field) h[k] = s.field;
   PLANEDEM_CONTACT_FIELDS(PLANEDEM_PACK)
 #undef PLANEDEM_PACK
-  h[31] = s.region.n;
+  h[34] = s.region.n;
   for (int k = 0; k < IntervalSet::capacity; ++k) {
-    h[32 + 2 * k] = k < s.region.n ? s.region.piece[k].lo : 0.0;
-    h[33 + 2 * k] = k < s.region.n ? s.region.piece[k].hi : 0.0;
+    h[35 + 2 * k] = k < s.region.n ? s.region.piece[k].lo : 0.0;
+    h[36 + 2 * k] = k < s.region.n ? s.region.piece[k].hi : 0.0;
   }
 }
 
@@ -79,9 +82,9 @@ inline ContactState unpack(const double *h)
 #define PLANEDEM_UNPACK(k, field) s.field = h[k];
   PLANEDEM_CONTACT_FIELDS(PLANEDEM_UNPACK)
 #undef PLANEDEM_UNPACK
-  const int n = static_cast<int>(h[31]);
+  const int n = static_cast<int>(h[34]);
   s.region.n = (n >= 0 && n <= IntervalSet::capacity) ? n : 0;
-  for (int k = 0; k < s.region.n; ++k) s.region.piece[k] = {h[32 + 2 * k], h[33 + 2 * k]};
+  for (int k = 0; k < s.region.n; ++k) s.region.piece[k] = {h[35 + 2 * k], h[36 + 2 * k]};
   return s;
 }
 #undef PLANEDEM_CONTACT_FIELDS
@@ -131,6 +134,7 @@ inline void swap_view(ContactState &s)
   s.reanchor_slip[1] = -s.reanchor_slip[1];
   s.reanchor_normal[1] = -s.reanchor_normal[1];
   s.origin = -s.origin;
+  s.M_last = -s.M_last;
   s.nx = -s.nx;
   s.ny = -s.ny;
   s.region.mirror();

@@ -59,6 +59,13 @@ struct ContactResult {
   // step (bond breakage, shrinking), minus that of the parts added (which appear with their
   // springs already strained): closes the energy balance of central contacts (docs).
   double released = 0.0;
+  // Work the two elements did on the contact over this step, from the resultants at both ends
+  // of the step (trapezoid) and the step's increments of delta and of the turns: F_n d(delta)
+  // - M (d theta_i - d theta_j) - F_s (r'_i d theta_i + r'_j d theta_j). Kinetic energy plus
+  // its sum is conserved; stored energy plus the dissipation counters falls short of it by the
+  // work of the model's non-conservative kinematics (the moment of turning contacts). Valid on
+  // the first evaluation of a step (re-evaluating starts the trapezoid from itself).
+  double work = 0.0;
   double stiff_n = 0.0, stiff_s = 0.0, stiff_r = 0.0;    // kn*b, ks*b, kn*int x^2: timestep
   bool alive = false;     // the contact goes on (region not empty, or overlapping)
   bool broken = false;    // its region emptied now: the last piece torn off by the tensile limit
@@ -481,6 +488,15 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
 
   out.Ti = out.M + rpi * out.Fs;
   out.Tj = -out.M + rpj * out.Fs;
+  {
+    const double dd = delta - s.delta_prev, dti = ti - ti0, dtj = tj - tj0;
+    out.work =
+        0.5 * ((out.Fn + s.Fn_last) * dd - (out.M + s.M_last) * (dti - dtj) -
+               (out.Fs * rpi + s.Fs_last * rpi0) * dti - (out.Fs * rpj + s.Fs_last * rpj0) * dtj);
+    s.Fn_last = out.Fn;
+    s.Fs_last = out.Fs;
+    s.M_last = out.M;
+  }
   out.alive = !R.empty() || delta > 0.0;
   out.broken = had_region && R.empty() && F::cohesion && p.tension > 0.0;
 

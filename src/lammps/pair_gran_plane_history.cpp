@@ -547,6 +547,7 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
         stat[DISS_DAMPING] += w * res.dissipated_damping;
         stat[DISS_SLIP] += w * res.dissipated_slip;
         stat[RELEASED] += w * res.released;
+        stat[WORK] += w * res.work;
       }
       if (!res.alive) continue;
       if (res.width > 0.0) {
@@ -629,6 +630,7 @@ void PairGranPlaneHistory::reduce_statistics(double local[NSTAT])
   diss_slip_total += global[DISS_SLIP];
   released_total += global[RELEASED];
   overflow_total += global[OVERFLOW];
+  work_total += global[WORK];
 
   const bool root = comm->me == 0;
   pvector[CONTACTS] = root ? global[CONTACTS] : 0.0;
@@ -639,6 +641,7 @@ void PairGranPlaneHistory::reduce_statistics(double local[NSTAT])
   pvector[RELEASED] = root ? released_total : 0.0;
   pvector[DT_STABLE] = (root && std::isfinite(dt_stable)) ? dt_stable : 0.0;
   pvector[OVERFLOW] = root ? overflow_total : 0.0;
+  pvector[WORK] = root ? work_total : 0.0;
 
   if (overflow_total > 0.0 && !warned_overflow) {
     warned_overflow = true;
@@ -765,20 +768,21 @@ void PairGranPlaneHistory::write_restart_settings(FILE *fp)
   int flags[5] = {damping, cohesion, tangential, plastic,
                   damage | (rolling ? 0 : 2) | (size_history << 2)};
   fwrite(flags, sizeof(int), 5, fp);
-  double totals[4] = {broken_total, diss_damping_total, diss_slip_total, released_total};
-  fwrite(totals, sizeof(double), 4, fp);
+  double totals[5] = {broken_total, diss_damping_total, diss_slip_total, released_total,
+                      work_total};
+  fwrite(totals, sizeof(double), 5, fp);
 }
 
 void PairGranPlaneHistory::read_restart_settings(FILE *fp)
 {
   int flags[5] = {1, 1, 1, 1, 0};
-  double totals[4] = {0, 0, 0, 0};
+  double totals[5] = {0, 0, 0, 0, 0};
   if (comm->me == 0) {
     utils::sfread(FLERR, flags, sizeof(int), 5, fp, nullptr, error);
-    utils::sfread(FLERR, totals, sizeof(double), 4, fp, nullptr, error);
+    utils::sfread(FLERR, totals, sizeof(double), 5, fp, nullptr, error);
   }
   MPI_Bcast(flags, 5, MPI_INT, 0, world);
-  MPI_Bcast(totals, 4, MPI_DOUBLE, 0, world);
+  MPI_Bcast(totals, 5, MPI_DOUBLE, 0, world);
   damping = flags[0];
   cohesion = flags[1];
   tangential = flags[2];
@@ -796,6 +800,7 @@ void PairGranPlaneHistory::read_restart_settings(FILE *fp)
   diss_damping_total = totals[1];
   diss_slip_total = totals[2];
   released_total = totals[3];
+  work_total = totals[4];
 }
 
 void PairGranPlaneHistory::write_restart(FILE *fp)

@@ -51,6 +51,7 @@ class PairGranPlaneHistory : public Pair {
     DT_STABLE,
     RELEASED,
     OVERFLOW,
+    WORK,
     NSTAT
   };
 
@@ -76,6 +77,7 @@ class PairGranPlaneHistory : public Pair {
   double broken_total = 0.0, diss_damping_total = 0.0, diss_slip_total = 0.0;
   double released_total = 0.0;
   double overflow_total = 0.0;    // region pieces dropped (not in restart files)
+  double work_total = 0.0;        // work of the discs on the contacts
   bool warned_overflow = false;
   double dt_stable = 0.0;
   bool warned_dt = false, warned_wide = false;

@@ -122,8 +122,8 @@ void check_evaluation(const Trajectory &t, const PairGeometry &g, const ContactS
 {
   const double scaleF = std::fabs(r.Fn) + std::fabs(r.Fs) + 1e-300;
   const double outs[] = {
-      r.Fn,       r.Fs,   r.M, r.Ti, r.Tj, r.energy, r.dissipated_damping, r.dissipated_slip,
-      r.released, r.width};
+      r.Fn,       r.Fs,    r.M,   r.Ti, r.Tj, r.energy, r.dissipated_damping, r.dissipated_slip,
+      r.released, r.width, r.work};
   for (double v : outs)
     if (!std::isfinite(v)) c.fail("non-finite output", v, 0);
   if (!finite_state(s)) c.fail("non-finite state", 0, 0);
@@ -247,9 +247,10 @@ void dispatch(const Trajectory &t, std::mt19937_64 &rng, const Options &o, Tally
     PLANEDEM_CASE(1)
     PLANEDEM_CASE(2)
     PLANEDEM_CASE(3)
-    PLANEDEM_CASE(4) PLANEDEM_CASE(5) PLANEDEM_CASE(6) PLANEDEM_CASE(7) PLANEDEM_CASE(8)
-        PLANEDEM_CASE(9) PLANEDEM_CASE(10) PLANEDEM_CASE(11) PLANEDEM_CASE(12) PLANEDEM_CASE(13)
-            PLANEDEM_CASE(14) PLANEDEM_CASE(15)
+    PLANEDEM_CASE(4)
+    PLANEDEM_CASE(5)
+    PLANEDEM_CASE(6) PLANEDEM_CASE(7) PLANEDEM_CASE(8) PLANEDEM_CASE(9) PLANEDEM_CASE(10)
+        PLANEDEM_CASE(11) PLANEDEM_CASE(12) PLANEDEM_CASE(13) PLANEDEM_CASE(14) PLANEDEM_CASE(15)
 #undef PLANEDEM_CASE
   }
 }

@@ -51,6 +51,21 @@ TEST(ClosedForm, ThreeHalvesPowerLaw)
   }
 }
 
+TEST(Work, TheWorkOfACentralLoadCycleIsTheStoredEnergy)
+{
+  // load to delta_max and unload again, no damping: the work the discs did on the contact is
+  // the stored energy (8/15) kn sqrt(2/kappa) delta^(5/2) on the way in, zero after the cycle
+  const double r = 0.01, kn = 1e8, dmax = 2e-5, kappa = 2 / r;
+  Driver<Undamped> d(params(kn), r, r);
+  const int n = 4000;
+  double work = 0.0;
+  for (int k = 0; k <= n; ++k) work += d.step(dmax * k / n).work;
+  const double E = 8.0 / 15.0 * kn * std::sqrt(2 / kappa) * std::pow(dmax, 2.5);
+  EXPECT_LT(rel(work, E), 1e-6);
+  for (int k = n - 1; k >= 0; --k) work += d.step(dmax * k / n).work;
+  EXPECT_LT(std::fabs(work), 1e-6 * E);
+}
+
 TEST(ClosedForm, PullOffForceAndDistance)
 {
   const double r = 0.005, kn = 2e8, T = 4e4;    // tensile limit T (c = -T)
@@ -684,10 +699,11 @@ TEST(Rolling, AnUnbondedDiscRollingOnAnotherFeelsThePapersMomentAndStaysStable)
   const double dti = 1e-4, a = std::sqrt(2 * delta / kappa);
   const double Fn0 = 4.0 / 3.0 * kn * a * delta;
   int restarts = 0;
-  double sum_m = 0.0, most_m = 0.0, prev_m = 0.0;
+  double sum_m = 0.0, most_m = 0.0, prev_m = 0.0, work = 0.0;
   const int n = 200000;
   for (int k = 0; k < n; ++k) {
     const ContactResult res = d.step(delta, dti, -dti * rpi / rpj);
+    work += res.work;
     const double ti = d.s.theta_i, tj = d.s.theta_j;
     const double xs = (std::sin(tj) - std::sin(ti)) / kappa;
     const double un_peak = delta - 0.5 * kappa * xs * xs - std::sin(ti) * xs -
@@ -706,6 +722,11 @@ TEST(Rolling, AnUnbondedDiscRollingOnAnotherFeelsThePapersMomentAndStaysStable)
   EXPECT_LT(most_m, 2.1 * Fn0 * a);
   // the mean moment: half the sawtooth's peak, about F_n a
   EXPECT_NEAR(-sum_m / n / (Fn0 * a), 1.0, 0.1);
+  // the work the rolling disc did on the contact is the moment's (no stored energy is left
+  // over, no dashpot or slip): the mean moment times the relative turn, the rolling resistance
+  const double relative_turn = n * dti * (1 + rpi / rpj);
+  EXPECT_NEAR(work, -sum_m / n * relative_turn, 1e-3 * work);
+  EXPECT_GT(work, 0.0);
 }
 
 TEST(Reanchor, ASlidingBondKeepsItsGapAndItsRelativeTurn)

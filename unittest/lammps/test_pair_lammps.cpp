@@ -720,7 +720,8 @@ thermo_style custom step ke c_erot pe
 run 0
 )",
                                                    spin));
-    auto mechanical = [&]() { return s.equal("ke") + s.equal("c_erot") + s.equal("pe"); };
+    // erotate/sphere takes a sphere's inertia (2/5 m r^2); nve/sphere disc integrates discs
+    auto mechanical = [&]() { return s.equal("ke") + 1.25 * s.equal("c_erot") + s.equal("pe"); };
     const double e0 = mechanical();
     double most = e0, closest = 1.0;
     for (int k = 0; k < 50; ++k) {
@@ -731,6 +732,77 @@ run 0
     EXPECT_LT(most, e0 * (1 + 1e-3)) << "spin " << spin;
     EXPECT_GT(closest, 0.005 * (1 - 1e-3)) << "spin " << spin;    // no sinking: < 0.1% of d
     EXPECT_GT(std::fabs(s.equal("atan2(y[2]-y[1],x[2]-x[1])")), 0.3) << "it did not roll round";
+  }
+}
+
+// compute pair entry 9, the work the discs did on the contacts, closes the energy ledger of
+// every contact: kinetic + rotational energy + entry 9 is conserved (to the integrator's
+// error), whether the contacts turn or not. What stored energy and the dissipation counters
+// (entries 4, 5, 7) leave of entry 9 is the work of the model's non-conservative kinematics:
+// near zero for central collisions, and for a disc spinning against a bonded neighbour the
+// amount by which the counters overstate its dissipation (docs/model.md).
+TEST(Conservation, KineticEnergyPlusTheWorkOnTheContactsIsConserved)
+{
+  struct Case {
+    const char *name, *setup;
+    double kinematic_bound;    // |work - pe - counters| / work at most
+  };
+  const Case cases[] = {
+      {"central collision, bond breaks", R"(
+create_atoms 1 single -0.01001 0 0
+create_atoms 1 single 0.01001 0 0
+set type 1 diameter 0.02
+set type 1 density/disc 2600
+group left id 1
+group right id 2
+velocity left set 0.05 0 0 units box
+velocity right set -0.05 0 0 units box
+pair_style gran/plane/history tangential no
+pair_coeff 1 1 1e11 0 0.3 0 0 1e5
+timestep 1e-8
+)",
+       1e-2},
+      {"disc spinning against a bonded neighbour", R"(
+create_atoms 1 single 0 0 0 units box
+create_atoms 1 single 0.004998 0 0 units box
+set type 1 diameter 0.005
+set type 1 density/disc 2650
+pair_style gran/plane/history
+pair_coeff 1 1 1e10 4e9 0 0 0.5 5e4 tension 5e4
+set atom 2 omega 0 0 100
+timestep 1e-6
+)",
+       0.05}};    // 2.4% measured: the work of the paper's moment on the turning bond
+  for (const Case &c : cases) {
+    LammpsSession s;
+    s.cmds(std::string(two_disc_box) + c.setup + R"(
+neighbor 0.001 bin
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+compute erot all erotate/sphere
+compute cp all pair gran/plane/history
+thermo_style custom step ke c_erot pe c_cp[9]
+run 0
+)");
+    // erotate/sphere takes a sphere's inertia (2/5 m r^2); nve/sphere disc integrates discs
+    auto kinetic = [&]() { return s.equal("ke") + 1.25 * s.equal("c_erot"); };
+    const double k0 = kinetic(), w0 = s.compute_vector("cp", 8);
+    double worst = 0.0, most_work = 0.0;
+    for (int k = 0; k < 30; ++k) {
+      s.cmd("run 2000");
+      const double work = s.compute_vector("cp", 8) - w0;
+      worst = std::max(worst, std::fabs(kinetic() + work - k0));
+      most_work = std::max(most_work, std::fabs(work));
+    }
+    ASSERT_GT(most_work, 0.1 * k0) << c.name;    // the contacts took a good part of it
+    EXPECT_LT(worst, 1e-3 * k0) << c.name;
+    const double work = s.compute_vector("cp", 8) - w0;
+    const double counted = s.equal("pe") + s.compute_vector("cp", 3) + s.compute_vector("cp", 4) +
+                           s.compute_vector("cp", 6);
+    EXPECT_LT(std::fabs(work - counted), c.kinematic_bound * std::fabs(work))
+        << c.name << ": work " << work << ", stored and counted " << counted;
+    std::printf("[ ledger   ] %s: work on the contacts %.6g, stored + counted %.6g (%+.1f%%)\n",
+                c.name, work, counted, 100 * (counted - work) / work);
   }
 }
 
