@@ -346,18 +346,20 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   }
   if (overflowed) out.flags |= region_overflow;
   {
-    // normal spring energy of the parts dropped (strain one step before) minus that of the
-    // parts added (strain now)
+    // normal spring energy that the parts dropped take away, minus what the parts added bring
+    // without work: k_n u0 u / 2 for both, u0 and u the strains one step before and now. (A
+    // dropped part held k_n u0^2 / 2 and took the trapezoid's k_n u0 (u - u0) / 2 of work
+    // during the step; an added part holds k_n u^2 / 2 and took k_n u (u - u0) / 2.) With
+    // the strain of either end instead the balance of a tearing bond converged only as dt.
     const Poly un0 = un - dun;
     double released = 0.0;
+    auto spring = [&](double t) { return un0(t) * un(t); };
     for (int k = 0; k < s.region.n; ++k)
-      R.for_each_outside(s.region.piece[k], [&](double a, double b) {
-        released += gauss3(a, b, [&](double t) { return un0(t) * un0(t); });
-      });
+      R.for_each_outside(s.region.piece[k],
+                         [&](double a, double b) { released += gauss3(a, b, spring); });
     for (int k = 0; k < R.n; ++k)
-      s.region.for_each_outside(R.piece[k], [&](double a, double b) {
-        released -= gauss3(a, b, [&](double t) { return un(t) * un(t); });
-      });
+      s.region.for_each_outside(R.piece[k],
+                                [&](double a, double b) { released -= gauss3(a, b, spring); });
     out.released = 0.5 * p.kn * released;
   }
   s.region = R;

@@ -296,8 +296,8 @@ template <class F> double check_against_quadrature(const Scenario &sc)
               a, e);
       }
     }
-    // normal spring energy of the parts dropped from the region (strain one step before),
-    // minus that of the parts added (strain now)
+    // normal spring energy the parts dropped from the region take away, minus what the parts
+    // added bring without work: kn u0 u / 2 for both (u0, u: strain one step before, now)
     double released = 0.0;
     {
       std::vector<double> ends;
@@ -312,24 +312,20 @@ template <class F> double check_against_quadrature(const Scenario &sc)
           ends.push_back(set->piece[m].hi);
         }
       std::sort(ends.begin(), ends.end());
+      auto spring_product = [&](double x) {
+        // the normal offset N of a re-anchored bond is in u_n at both ends of the step
+        double N[3];
+        offset_in_plane(advanced, advanced.normal, N);
+        const double off = N[0] + N[1] * x + N[2] * x * x;
+        return 0.5 * sc.kn * (reference::u_n(k, x, k.delta0, k.ti0, k.tj0) + off) *
+               (reference::u_n(k, x, k.delta, k.ti, k.tj) + off);
+      };
       for (size_t m = 0; m + 1 < ends.size(); ++m) {
         const double a = ends[m], e = ends[m + 1], mid = 0.5 * (a + e);
         if (!(e > a)) continue;
         const bool before_in = inside(region_before, mid), now_in = inside(region_now, mid);
-        if (before_in && !now_in)
-          released += reference::quad(
-              [&](double x) {
-                const double u = reference::u_n(k, x, k.delta0, k.ti0, k.tj0);
-                return 0.5 * sc.kn * u * u;
-              },
-              a, e);
-        if (now_in && !before_in)
-          released -= reference::quad(
-              [&](double x) {
-                const double u = reference::u_n(k, x, k.delta, k.ti, k.tj);
-                return 0.5 * sc.kn * u * u;
-              },
-              a, e);
+        if (before_in && !now_in) released += reference::quad(spring_product, a, e);
+        if (now_in && !before_in) released -= reference::quad(spring_product, a, e);
       }
     }
     const double scaleF = std::fabs(Fn) + std::fabs(Fs) + 1e-300;

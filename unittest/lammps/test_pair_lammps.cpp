@@ -694,6 +694,40 @@ run 0
   }
 }
 
+// Without dashpots, a bond that breaks in a head-on rebound closes the balance of kinetic +
+// stored energy + entry 7 to round-off: the parts of the region that tear off take k_n u0 u / 2
+// with them (consistent with the trapezoid the integrator's work is). Taking them at the strain
+// of the step before left 6e-5 of the energy, first order in dt.
+TEST(Conservation, ATearingBondWithoutDashpotsBalancesToRoundOff)
+{
+  LammpsSession s;
+  s.cmds(std::string(two_disc_box) + R"(
+create_atoms 1 single -0.01001 0 0
+create_atoms 1 single 0.01001 0 0
+set type 1 diameter 0.02
+set type 1 density/disc 2600
+group left id 1
+group right id 2
+velocity left set 0.05 0 0 units box
+velocity right set -0.05 0 0 units box
+pair_style gran/plane/history tangential no damping no
+pair_coeff 1 1 1e11 0 0 0 0 1e5
+neighbor 0.001 bin
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+timestep 4e-8
+compute cp all pair gran/plane/history
+thermo_style custom step ke pe c_cp[7]
+run 0
+)");
+  auto energy = [&]() { return s.equal("ke") + s.equal("pe") + s.compute_vector("cp", 6); };
+  const double e0 = energy();
+  s.cmd("run 15000");
+  EXPECT_EQ(s.compute_vector("cp", 2), 1.0);                     // the bond broke
+  EXPECT_GT(std::fabs(s.compute_vector("cp", 6)), 1e-3 * e0);    // and took energy with it
+  EXPECT_LT(std::fabs(energy() - e0), 1e-9 * e0);
+}
+
 // A disc spinning against a bonded neighbour rolls round it (the bond rolls like a zipper:
 // tearing behind, bonding ahead). Gravity-free and undamped, nothing can feed it energy: its
 // kinetic + rotational + stored energy must not grow, and the discs must not sink into each
