@@ -392,11 +392,17 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
       // as an angle (contact_state.h), so that u_s is the paper's function of (delta, theta)
       double ui = sti, uj = stj, ui0 = sti0, uj0 = stj0, vi = cti, vj = ctj, vi0 = cti0, vj0 = ctj0;
       if (s.common != 0.0) {
-        const double c = s.common;
-        ui = std::sin(ti + c), uj = std::sin(tj + c), ui0 = std::sin(ti0 + c);
-        uj0 = std::sin(tj0 + c);
-        vi = one_minus_cos(ti + c), vj = one_minus_cos(tj + c), vi0 = one_minus_cos(ti0 + c);
-        vj0 = one_minus_cos(tj0 + c);
+        // sin and 1 - cos of theta + common by the addition theorems (one sine pair for all)
+        const double sc = std::sin(s.common), cc = one_minus_cos(s.common);
+        auto turned = [&](double &sn, double &omc) {
+          const double sn0 = sn, omc0 = omc;
+          sn = sn0 * (1.0 - cc) + (1.0 - omc0) * sc;
+          omc = omc0 + cc - omc0 * cc + sn0 * sc;
+        };
+        turned(ui, vi);
+        turned(uj, vj);
+        turned(ui0, vi0);
+        turned(uj0, vj0);
       }
       const double s0 = -(rpi * ui + rpj * uj), s1 = vi - vj;
       const double s00 = -(rpi0 * ui0 + rpj0 * uj0), s10 = vi0 - vj0;
@@ -554,12 +560,17 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
       // carries: u_s at the total turns (ti + common, tj + common) less u_s at the new ones,
       // with u_s = a + b x = (a + b xo) + b t (zero while the common turn is kept: the totals
       // are the same)
-      const double ti_all = ti + s.common, tj_all = tj + s.common;
-      const double ki_all = keep_i + keep_common, kj_all = keep_j + keep_common;
-      const double ca = s0_of(rpi, rpj, std::sin(ti_all), std::sin(tj_all)) -
-                        s0_of(rpi, rpj, std::sin(ki_all), std::sin(kj_all));
-      const double cb = (one_minus_cos(ti_all) - one_minus_cos(tj_all)) -
-                        (one_minus_cos(ki_all) - one_minus_cos(kj_all));
+      double ca = 0.0, cb = 0.0;
+      // (kept relative and common turns add up to the same totals: nothing to move; without
+      // tangential springs there is no offset to keep)
+      if (F::tangential && !(turns && !rolled_off && keep_common != 0.0)) {
+        const double ti_all = ti + s.common, tj_all = tj + s.common;
+        const double ki_all = keep_i + keep_common, kj_all = keep_j + keep_common;
+        ca = s0_of(rpi, rpj, std::sin(ti_all), std::sin(tj_all)) -
+             s0_of(rpi, rpj, std::sin(ki_all), std::sin(kj_all));
+        cb = (one_minus_cos(ti_all) - one_minus_cos(tj_all)) -
+             (one_minus_cos(ki_all) - one_minus_cos(kj_all));
+      }
       Poly slip = Poly::quadratic(s.slip[0], s.slip[1], s.slip[2]) - linear(ca + cb * xo, cb);
       // without a region there is no tangential spring: nothing to keep
       if (!has_region) slip = Poly();
