@@ -728,6 +728,45 @@ run 0
   EXPECT_LT(std::fabs(energy() - e0), 1e-9 * e0);
 }
 
+// A weak contact (kn = 1e6) hit at 1 m/s with zeta = 1: the width consistent with the damping is
+// the whole plane, and the first step's force must not spike above the next ones. (Falling back
+// to the tiny elastic width gave 1625 N/m at first touch against 280 the step after.)
+TEST(FirstTouch, AFastHitOnAWeakContactDoesNotSpike)
+{
+  LammpsSession s;
+  s.cmds(std::string(two_disc_box) + R"(
+create_atoms 1 single -0.0100025 0 0
+create_atoms 1 single 0.0100025 0 0
+set type 1 diameter 0.02
+set type 1 density/disc 2600
+group left id 1
+group right id 2
+velocity left set 0.5 0 0 units box
+velocity right set -0.5 0 0 units box
+pair_style gran/plane/history cohesion no tangential no
+pair_coeff 1 1 1e6 0 1.0 0 0 0
+neighbor 0.001 bin
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+timestep 1e-5
+compute pl all pair/local p1 p4
+compute pls all reduce sum c_pl[1] c_pl[2] inputs local
+thermo_style custom step c_pls[1]
+)");
+  std::vector<double> fn;
+  for (int k = 0; k < 6; ++k) {
+    s.cmd("run 1");
+    fn.push_back(s.equal("c_pls[1]"));
+  }
+  int first = 0;
+  while (first < 6 && fn[first] == 0.0) ++first;
+  ASSERT_LT(first, 4) << "no contact";
+  std::printf("[ touch    ] F_n of the first steps: %.4g %.4g %.4g N/m\n", fn[first], fn[first + 1],
+              fn[first + 2]);
+  EXPECT_LT(fn[first], 1.5 * fn[first + 1]) << fn[first] << " then " << fn[first + 1];
+  EXPECT_LT(fn[first + 1], 1.5 * fn[first + 2]);
+}
+
 // A disc spinning against a bonded neighbour rolls round it (the bond rolls like a zipper:
 // tearing behind, bonding ahead). Gravity-free and undamped, nothing can feed it energy: its
 // kinetic + rotational + stored energy must not grow, and the discs must not sink into each
