@@ -11,6 +11,7 @@
 #include "fix_dummy.h"
 #include "fix_neigh_history.h"
 #include "force.h"
+#include "input.h"
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
@@ -327,6 +328,14 @@ void PairGranPlaneHistory::init_style()
     error->all(FLERR, "Pair style {} requires ghost atoms store velocity: use comm_modify vel yes",
                STYLE);
   if (atom->tag_enable == 0) error->all(FLERR, "Pair style {} requires atom IDs", STYLE);
+  // rerun evaluates each frame as a setup, so the per-contact history (bonds, slip, turns)
+  // would never advance: every frame would be a collection of fresh contacts
+  if (input->command && std::string(input->command) == "rerun")
+    error->all(FLERR,
+               "Pair style {} cannot be used with rerun: its contacts carry history (bonds, "
+               "slip, turns) that dump frames do not hold; rerun with another pair style, or "
+               "continue the run from a restart file",
+               STYLE);
 
   neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
 

@@ -378,6 +378,19 @@ TEST(BadInput, EndsInErrorsThatNameTheProblem)
             std::string::npos);
 }
 
+// rerun would evaluate every dump frame as fresh contacts (its frames are setups, the history
+// never advances): it ran without a word, with wrong energies and contact counts
+TEST(BadInput, RerunStopsWithAnError)
+{
+  const std::string dump = tmpdir() + "/rerun.dump";
+  const std::string deck = good_setup() + "pair_style gran/plane/history\n" + good_coeff +
+                           "fix 1 all enforce2d\n"
+                           "write_dump all custom " +
+                           dump + " id type x y z\nrerun " + dump + " dump x y";
+  const std::string error = error_of(deck);
+  EXPECT_NE(error.find("cannot be used with rerun"), std::string::npos) << error;
+}
+
 TEST(BadInput, PotentialFileErrorsCarryTheLineNumber)
 {
   const std::string ps = "pair_style gran/plane/history\n";
