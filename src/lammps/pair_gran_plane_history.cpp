@@ -179,6 +179,11 @@ static std::string parse_params(const std::vector<std::string> &w, pd::ContactPa
     v[k] = std::stod(word);
     if (!(v[k] >= 0.0) || !std::isfinite(v[k]))
       return fmt::format("{} must be a finite number >= 0, not {}", names[k], word);
+    // far beyond any material in any unit system, and far enough from overflow that forces,
+    // dashpots and energies (products of a few such numbers and lengths) stay finite
+    if (v[k] > 1e100)
+      return fmt::format("{} = {} is out of range (at most 1e100): check the units", names[k],
+                         word);
   }
   if (!(v[0] > 0.0)) return "kn must be > 0";
   p.kn = v[0];
@@ -225,6 +230,12 @@ void PairGranPlaneHistory::coeff(int narg, char **arg)
     read_potential_file(arg[2], names);
     return;
   }
+  if (!utils::is_double(arg[2]))
+    error->all(FLERR,
+               "Pair coeff {}: {} is neither a coefficient nor a potential file: material files "
+               "end in .plane (pair_coeff * * file.plane names), coefficients are kn ks zeta_n "
+               "zeta_s mu c [tension T]",
+               STYLE, arg[2]);
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
@@ -248,6 +259,10 @@ void PairGranPlaneHistory::read_potential_file(const std::string &file,
       char buf[4096];
       size_t n;
       while ((n = fread(buf, 1, sizeof(buf), fp)) > 0) content.append(buf, n);
+      if (ferror(fp)) {
+        ok = 0;
+        why = fmt::format("cannot read potential file {}: {}", file, utils::getsyserror());
+      }
       fclose(fp);
     }
   }
@@ -259,6 +274,7 @@ void PairGranPlaneHistory::read_potential_file(const std::string &file,
   MPI_Bcast(&content[0], len, MPI_CHAR, 0, world);
 
   std::map<std::pair<std::string, std::string>, pd::ContactParams> table;
+  std::map<std::pair<std::string, std::string>, int> line_of;
   int lineno = 0;
   std::vector<std::string> all_lines = utils::split_lines(content);
   for (const auto &raw : all_lines) {
@@ -273,6 +289,11 @@ void PairGranPlaneHistory::read_potential_file(const std::string &file,
     const std::string why =
         parse_params(std::vector<std::string>(words.begin() + 2, words.end()), p);
     if (!why.empty()) error->all(FLERR, "Pair coeff {}: {} line {}: {}", STYLE, file, lineno, why);
+    auto seen = line_of.find({words[0], words[1]});
+    if (seen != line_of.end())
+      error->all(FLERR, "Pair coeff {}: {} line {}: materials {} {} were given already on line {}",
+                 STYLE, file, lineno, words[0], words[1], seen->second);
+    line_of[{words[0], words[1]}] = line_of[{words[1], words[0]}] = lineno;
     table[{words[0], words[1]}] = p;
     table[{words[1], words[0]}] = p;
   }
@@ -496,6 +517,16 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
 
       double *hist = &allhist[dnum * jj];
       const double r = std::sqrt(rsq);
+      if (!(radi > 0.0) || !(radius[j] > 0.0))
+        error->one(FLERR,
+                   "Pair {}: atom {} has radius {}: plane contacts need discs of positive "
+                   "radius (set ... diameter)",
+                   STYLE, radi > 0.0 ? tag[j] : tag[i], radi > 0.0 ? radius[j] : radi);
+      if (!(r > 0.0))
+        error->one(FLERR,
+                   "Pair {}: atoms {} and {} have coincident centres: the contact has no "
+                   "direction (two atoms created at the same place?)",
+                   STYLE, tag[i], tag[j]);
       const double nx = dx / r, ny = dy / r;
       pd::ContactState state;
       if (!touch[jj]) {
@@ -515,6 +546,11 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
       const pd::ContactParams &p = params[itype][jtype];
       const pd::ContactResult res = pd::evaluate<F>(p, g, state);
 
+      if (!std::isfinite(res.Fn) || !std::isfinite(res.Fs) || !std::isfinite(res.M))
+        error->one(FLERR,
+                   "Pair {}: the contact force between atoms {} and {} is not finite (overlap "
+                   "{:.6g}, radii {:.6g} {:.6g}): check the coefficients and the timestep",
+                   STYLE, tag[i], tag[j], g.delta, radi, radius[j]);
       if (res.flags & pd::too_deep)
         error->one(FLERR,
                    "Pair {}: atoms {} and {} overlap by {:.6g}, beyond the plane contact model "
@@ -529,8 +565,8 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
       }
       if (res.alive && r - radsum > neighbor->skin)
         error->one(FLERR,
-                   "Pair {}: bonded atoms {} and {} are {:.6g} apart beyond touching, more than "
-                   "the neighbor skin {:.6g}; the bond would be lost: increase the skin",
+                   "Pair {}: bonded atoms {} and {} are {:.10g} apart beyond touching, more than "
+                   "the neighbor skin {:.10g}; the bond would be lost: increase the skin",
                    STYLE, tag[i], tag[j], r - radsum, neighbor->skin);
 
       // a pair seen from both sides (newton off, ghost j) counts half on each side

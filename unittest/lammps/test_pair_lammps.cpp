@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <regex>
 #include <string>
+#include <sys/stat.h>
 #include <vector>
 
 namespace {
@@ -376,6 +377,44 @@ TEST(BadInput, EndsInErrorsThatNameTheProblem)
       std::string::npos);
   EXPECT_NE(error_of(good_setup() + ps + good_coeff + "neighbor 1e-6 bin\nrun 0").find("skin"),
             std::string::npos);
+}
+
+// Messages that used to name the wrong cause, and values that passed silently (issue 9):
+// each ends in an error that says what is wrong.
+TEST(BadInput, MessagesNameTheRealCause)
+{
+  const std::string ps = "pair_style gran/plane/history\n";
+  // coincident centres and a zero radius were "the timestep is too large or kn too small"
+  std::string msg = error_of(good_setup() + ps + good_coeff +
+                             "create_atoms 1 single 0.05 0.05 0\n"
+                             "set atom 2 diameter 0.02\nrun 0");
+  EXPECT_NE(msg.find("coincident centres"), std::string::npos) << msg;
+  msg = error_of(good_setup() + ps + good_coeff +
+                 "create_atoms 1 single 0.055 0.05 0\nset atom 2 diameter 0\nrun 0");
+  EXPECT_NE(msg.find("has radius 0"), std::string::npos) << msg;
+  // a material file without the .plane ending was read as numbers ("found 2 values")
+  msg = error_of(good_setup() + ps + "pair_coeff * * materials.txt rock");
+  EXPECT_NE(msg.find("neither a coefficient nor a potential file"), std::string::npos) << msg;
+  // a directory was "has no entry for materials"
+  const std::string dir = tmpdir() + "/folder.plane";
+  mkdir(dir.c_str(), 0755);
+  msg = error_of(good_setup() + ps + "pair_coeff * * " + dir + " rock");
+  EXPECT_NE(msg.find("cannot read potential file"), std::string::npos) << msg;
+  // a repeated pair of materials silently overrode the first
+  const std::string twice = tmpdir() + "/twice.plane";
+  FILE *fp = fopen(twice.c_str(), "w");
+  fprintf(fp, "rock rock 1e10 5e9 0.1 0.1 0.5 1e5\n# again\nrock rock 2e10 5e9 0.1 0.1 0.5 1e5\n");
+  fclose(fp);
+  msg = error_of(good_setup() + ps + "pair_coeff * * " + twice + " rock");
+  EXPECT_NE(msg.find("line 3: materials rock rock were given already on line 1"), std::string::npos)
+      << msg;
+  // kn or zeta near overflow switched the contact off, ks = 1e308 gave NaN
+  for (const char *coeff :
+       {"pair_coeff 1 1 1e300 5e9 0.1 0.1 0.5 1e5", "pair_coeff 1 1 1e10 1e308 0.1 0.1 0.5 1e5",
+        "pair_coeff 1 1 1e10 5e9 0.1 1e308 0.5 1e5"}) {
+    msg = error_of(good_setup() + ps + coeff);
+    EXPECT_NE(msg.find("out of range"), std::string::npos) << coeff << ": " << msg;
+  }
 }
 
 // rerun would evaluate every dump frame as fresh contacts (its frames are setups, the history
