@@ -50,7 +50,7 @@ PairGranPlaneHistory::PairGranPlaneHistory(LAMMPS *lmp) : Pair(lmp)
 
   single_extra = 5;    // Fn, Fs, M, width, tension fraction
   svector = new double[single_extra];
-  nextra = NSTAT;
+  nextra = LOST + 1;    // compute pair entries 1 to 10
   pvector = new double[nextra];
   for (int k = 0; k < nextra; ++k) pvector[k] = 0.0;
 
@@ -533,9 +533,20 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
         state = new_contact(v, i, j, nx, ny, radsum - r, dt);
       } else {
         state = pd::unpack(hist);
+        // the history is the last step's: its approach can differ from the pair's only by one
+        // step's motion, far less than the skin; otherwise it belongs to another pair
+        if (std::fabs(state.delta - (radsum - r)) > neighbor->skin)
+          error->one(FLERR,
+                     "Pair {}: the contact history of atoms {} and {} does not fit them (approach "
+                     "{:.6g} stored, {:.6g} now): atoms were renumbered while in contact "
+                     "(delete_atoms with compress yes, reset_atoms id: use compress no, or "
+                     "renumber before contacts form) or moved by hand (displace_atoms, set ... x: "
+                     "move them with fix move or velocities)",
+                     STYLE, tag[i], tag[j], state.delta, radsum - r);
         if (advancing) pd::advance(state, omega[i][2] * dt, omega[j][2] * dt, nx, ny);
       }
       const int jtype = type[j];
+      const bool was_bond = touch[jj] && !state.region.empty();
       pd::PairGeometry g;
       g.ri = radi;
       g.rj = radius[j];
@@ -572,6 +583,11 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
       // a pair seen from both sides (newton off, ghost j) counts half on each side
       const bool owns_j = force->newton_pair || j < nlocal;
       const double w = owns_j ? 1.0 : 0.5;
+      // bonds (pairs that can hold tension and have a region), for the bookkeeping of
+      // reduce_statistics: live = live before + formed - broken
+      const bool is_bond = F::cohesion && p.tension > 0.0 && res.width > 0.0;
+      if (is_bond) stat[BONDS] += w;
+      if (is_bond && !was_bond && (advancing || !touch[jj])) stat[FORMED] += w;
       if (!advancing) {
         // setup: a pair that touches now starts its contact here (nothing is advanced; the
         // first step accumulates from this state, and run 0 again re-evaluates it)
@@ -687,6 +703,25 @@ void PairGranPlaneHistory::reduce_statistics(double local[NSTAT])
   pvector[DT_STABLE] = (root && std::isfinite(dt_stable)) ? dt_stable : 0.0;
   pvector[OVERFLOW] = root ? overflow_total : 0.0;
   pvector[WORK] = root ? work_total : 0.0;
+
+  // bond bookkeeping: every bond that existed after the last computation either still exists
+  // or broke (counted); the others vanished with their history (deleted atoms, pairs that left
+  // the neighbour list: moved by hand, renumbered, stretched past the cutoff between runs)
+  const double lost = bonds_last + global[FORMED] - global[BROKEN] - global[BONDS];
+  bonds_last = global[BONDS];
+  if (lost > 0.25) {
+    lost_total += lost;
+    if (!warned_lost) {
+      warned_lost = true;
+      if (root)
+        error->warning(FLERR,
+                       "Pair {}: {} bonds vanished without breaking (compute pair entry 10 counts "
+                       "them): their atoms were deleted, or their pairs left the neighbor list "
+                       "(atoms moved by hand, renumbered, or pulled apart beyond the cutoff)",
+                       STYLE, lost);
+    }
+  }
+  pvector[LOST] = root ? lost_total : 0.0;
 
   if (overflow_total > 0.0 && !warned_overflow) {
     warned_overflow = true;

@@ -52,6 +52,9 @@ class PairGranPlaneHistory : public Pair {
     RELEASED,
     OVERFLOW,
     WORK,
+    LOST,      // bonds that vanished without breaking (entry 10)
+    BONDS,     // live bonds now (not an entry)
+    FORMED,    // bonds formed in this step (not an entry)
     NSTAT
   };
 
@@ -78,6 +81,9 @@ class PairGranPlaneHistory : public Pair {
   double released_total = 0.0;
   double overflow_total = 0.0;    // region pieces dropped (not in restart files)
   double work_total = 0.0;        // work of the discs on the contacts
+  double lost_total = 0.0;        // bonds that vanished without breaking (not in restart files)
+  double bonds_last = 0.0;        // live bonds after the last force computation
+  bool warned_lost = false;
   bool warned_overflow = false;
   double dt_stable = 0.0;
   bool warned_dt = false, warned_wide = false;

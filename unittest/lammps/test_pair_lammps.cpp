@@ -497,6 +497,50 @@ thermo_style custom step pe c_pls[1] c_pls[4] c_pls[5] c_press[1]
 
 }    // namespace
 
+// Bond bookkeeping (compute pair entry 10): bonds that vanish without breaking are counted and
+// warned about. A bond whose disc is moved out of the neighbour list by hand used to vanish
+// without a word, counted neither as broken nor anywhere else.
+TEST(Bookkeeping, ABondPulledOutOfTheListIsCountedAsLost)
+{
+  const double kn = 1e10, T = 1e5;
+  LammpsSession s;
+  s.cmds(two_discs_at_rest(3e-6, fmt::format("pair_coeff 1 1 {} 0 0 0 0 {}", kn, T)));
+  s.cmds("run 10");
+  ASSERT_EQ(s.compute_vector("cp", 0), 1.0);    // one contact, a bond
+  EXPECT_EQ(s.compute_vector("cp", 9), 0.0);
+  s.cmds("group mover id 2\ndisplace_atoms mover move 0.005 0 0 units box\nrun 1");
+  EXPECT_EQ(s.compute_vector("cp", 0), 0.0);
+  EXPECT_EQ(s.compute_vector("cp", 2), 0.0);    // not broken by the tensile limit
+  EXPECT_EQ(s.compute_vector("cp", 9), 1.0);    // but lost, and said so
+}
+
+// A disc in contact moved by hand by more than the skin, but still in the neighbour list: its
+// contact history no longer fits it, and the run stops saying why (it went on as if the
+// material points had moved with it).
+TEST(Bookkeeping, AContactMovedByHandStopsTheRun)
+{
+  LammpsSession s;
+  s.cmds(two_discs_at_rest(2e-4, "pair_coeff 1 1 1e10 0 0 0 0 1e5"));
+  s.cmds("run 10\ngroup mover id 2\ndisplace_atoms mover move 0.0011 0 0 units box");
+  std::string msg;
+  try {
+    s.cmd("run 1");
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    msg = e.what();
+  }
+  EXPECT_NE(msg.find("does not fit them"), std::string::npos) << msg;
+}
+
+TEST(Bookkeeping, ABondedClusterLosesNoBondWithNewtonOnOrOff)
+{
+  for (const char *newton : {"on", "off"}) {
+    LammpsSession s;
+    load_cluster(s, 1000, newton);
+    EXPECT_GT(s.compute_vector("cp", 1), 0.0) << newton;    // bonds exist
+    EXPECT_EQ(s.compute_vector("cp", 9), 0.0) << newton;
+  }
+}
+
 TEST(Output, EnergyVirialAndPairLocalOfAStaticContact)
 {
   const double kn = 1e10, delta = 3e-6, r = 0.01, kappa = 2 / r;
