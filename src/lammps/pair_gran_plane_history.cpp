@@ -924,8 +924,21 @@ static void write_coeff_line(FILE *fp, const pd::ContactParams &p)
              p.zeta_n, p.zeta_s, p.mu, p.cohesion, p.tension);
 }
 
+// Data files hold coefficients, not the per-contact history: say what a read_data of this file
+// will lose (write_data calls this on rank 0, which holds the global counts).
+void PairGranPlaneHistory::warn_history_not_in_data()
+{
+  if (bonds_last > 0.0 || pvector[CONTACTS] > 0.0)
+    error->warning(FLERR,
+                   "Pair {}: data files do not store the per-contact history: the {} bonds and "
+                   "the slip, turns and regions of all {} contacts are lost when this file is "
+                   "read (read_data starts fresh contacts); use write_restart to continue the run",
+                   STYLE, bonds_last, pvector[CONTACTS]);
+}
+
 void PairGranPlaneHistory::write_data(FILE *fp)
 {
+  warn_history_not_in_data();
   for (int i = 1; i <= atom->ntypes; ++i) {
     fmt::print(fp, "{}", i);
     write_coeff_line(fp, params[i][i]);
@@ -934,6 +947,7 @@ void PairGranPlaneHistory::write_data(FILE *fp)
 
 void PairGranPlaneHistory::write_data_all(FILE *fp)
 {
+  warn_history_not_in_data();
   for (int i = 1; i <= atom->ntypes; ++i)
     for (int j = i; j <= atom->ntypes; ++j) {
       fmt::print(fp, "{} {}", i, j);

@@ -105,6 +105,7 @@ class PairGranPlaneHistory : public Pair {
   planedem::ContactParams mix(const planedem::ContactParams &a,
                               const planedem::ContactParams &b) const;
   void reduce_statistics(double local[NSTAT]);
+  void warn_history_not_in_data();
   void update_damage();
   void ensure_damage_properties();
   void state_of_pair(int i, int j, planedem::ContactState &state, bool &found);

@@ -531,6 +531,21 @@ TEST(Bookkeeping, AContactMovedByHandStopsTheRun)
   EXPECT_NE(msg.find("does not fit them"), std::string::npos) << msg;
 }
 
+// A data file cannot hold the per-contact history: write_data of a bonded run says so (it used
+// to drop every bond without a word when the file was read back).
+TEST(Bookkeeping, WriteDataWarnsThatBondsAreNotStored)
+{
+  const std::string log = tmpdir() + "/write_data.log";
+  {
+    LammpsSession s(log);
+    s.cmds(two_discs_at_rest(3e-6, "pair_coeff 1 1 1e10 0 0 0 0 1e5"));
+    s.cmds("run 10\nwrite_data " + tmpdir() + "/bonded.data");
+  }
+  const std::string text = read_text(log);
+  EXPECT_NE(text.find("data files do not store the per-contact history: the 1 bonds"),
+            std::string::npos);
+}
+
 TEST(Bookkeeping, ABondedClusterLosesNoBondWithNewtonOnOrOff)
 {
   for (const char *newton : {"on", "off"}) {
