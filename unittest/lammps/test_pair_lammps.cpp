@@ -38,6 +38,47 @@ region box block -0.05 0.05 -0.05 0.05 -0.001 0.001
 create_box 1 box
 )";
 
+// Two discs of diameter 0.02 (2600 kg/m^3 per unit thickness) centred at -x and +x, flying at
+// each other with speed v each; the deck adds the pair style, coefficients and timestep.
+std::string head_on(double x, double v, const std::string &pair)
+{
+  return std::string(two_disc_box) + fmt::format(R"(
+create_atoms 1 single {} 0 0
+create_atoms 1 single {} 0 0
+set type 1 diameter 0.02
+set type 1 density/disc 2600
+group left id 1
+group right id 2
+velocity left set {} 0 0 units box
+velocity right set {} 0 0 units box
+{}
+neighbor 0.001 bin
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+)",
+                                                 -x, x, v, -v, pair);
+}
+
+// A disc (diameter 5 mm, a soil-like bond) bonded to a free neighbour and spinning at omega
+// (rad/s): the bond rolls round like a zipper.
+std::string spinning_pair(const std::string &omega)
+{
+  return std::string(two_disc_box) + fmt::format(R"(
+create_atoms 1 single 0 0 0 units box
+create_atoms 1 single 0.004998 0 0 units box
+set type 1 diameter 0.005
+set type 1 density/disc 2650
+pair_style gran/plane/history
+pair_coeff 1 1 1e10 4e9 0 0 0.5 5e4 tension 5e4
+neighbor 0.001 bin
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+set atom 2 omega 0 0 {}
+timestep 1e-6
+)",
+                                                 omega);
+}
+
 std::vector<std::vector<double>> read_columns(const std::string &path)
 {
   std::vector<std::vector<double>> rows;
@@ -769,27 +810,16 @@ TEST(Conservation, DissipationCountersCloseTheEnergyBalanceOfCentralCollisions)
 {
   for (const char *c : {"0", "1e5"}) {
     LammpsSession s;
-    s.cmds(two_disc_box);
-    s.cmds(fmt::format(R"(
-create_atoms 1 single -0.01001 0 0
-create_atoms 1 single 0.01001 0 0
-set type 1 diameter 0.02
-set type 1 density/disc 2600
-group left id 1
-group right id 2
-velocity left set 0.05 0 0 units box
-velocity right set -0.05 0 0 units box
-pair_style gran/plane/history tangential no
-pair_coeff 1 1 1e11 0 0.3 0 0 {}
-neighbor 0.001 bin
-fix 1 all nve/sphere disc
-fix 2 all enforce2d
+    s.cmds(head_on(0.01001, 0.05,
+                   fmt::format("pair_style gran/plane/history tangential no\n"
+                               "pair_coeff 1 1 1e11 0 0.3 0 0 {}",
+                               c)) +
+           R"(
 timestep 1e-8
 compute cp all pair gran/plane/history
 thermo_style custom step ke pe c_cp[4] c_cp[7]
 run 0
-)",
-                       c));
+)");
     auto energy = [&]() {
       return s.equal("ke") + s.equal("pe") + s.compute_vector("cp", 3) + s.compute_vector("cp", 6);
     };
@@ -812,20 +842,10 @@ run 0
 TEST(Conservation, ATearingBondWithoutDashpotsBalancesToRoundOff)
 {
   LammpsSession s;
-  s.cmds(std::string(two_disc_box) + R"(
-create_atoms 1 single -0.01001 0 0
-create_atoms 1 single 0.01001 0 0
-set type 1 diameter 0.02
-set type 1 density/disc 2600
-group left id 1
-group right id 2
-velocity left set 0.05 0 0 units box
-velocity right set -0.05 0 0 units box
-pair_style gran/plane/history tangential no damping no
-pair_coeff 1 1 1e11 0 0 0 0 1e5
-neighbor 0.001 bin
-fix 1 all nve/sphere disc
-fix 2 all enforce2d
+  s.cmds(head_on(0.01001, 0.05,
+                 "pair_style gran/plane/history tangential no damping no\n"
+                 "pair_coeff 1 1 1e11 0 0 0 0 1e5") +
+         R"(
 timestep 4e-8
 compute cp all pair gran/plane/history
 thermo_style custom step ke pe c_cp[7]
@@ -845,20 +865,10 @@ run 0
 TEST(FirstTouch, AFastHitOnAWeakContactDoesNotSpike)
 {
   LammpsSession s;
-  s.cmds(std::string(two_disc_box) + R"(
-create_atoms 1 single -0.0100025 0 0
-create_atoms 1 single 0.0100025 0 0
-set type 1 diameter 0.02
-set type 1 density/disc 2600
-group left id 1
-group right id 2
-velocity left set 0.5 0 0 units box
-velocity right set -0.5 0 0 units box
-pair_style gran/plane/history cohesion no tangential no
-pair_coeff 1 1 1e6 0 1.0 0 0 0
-neighbor 0.001 bin
-fix 1 all nve/sphere disc
-fix 2 all enforce2d
+  s.cmds(head_on(0.0100025, 0.5,
+                 "pair_style gran/plane/history cohesion no tangential no\n"
+                 "pair_coeff 1 1 1e6 0 1.0 0 0 0") +
+         R"(
 timestep 1e-5
 compute pl all pair/local p1 p4
 compute pls all reduce sum c_pl[1] c_pl[2] inputs local
@@ -886,24 +896,12 @@ TEST(Conservation, ASpinningDiscRollsRoundABondedNeighbourWithoutGainingEnergy)
 {
   for (const char *spin : {"100", "-100", "1000"}) {
     LammpsSession s;
-    s.cmds(std::string(two_disc_box) + fmt::format(R"(
-create_atoms 1 single 0 0 0 units box
-create_atoms 1 single 0.004998 0 0 units box
-set type 1 diameter 0.005
-set type 1 density/disc 2650
-pair_style gran/plane/history
-pair_coeff 1 1 1e10 4e9 0 0 0.5 5e4 tension 5e4
-neighbor 0.001 bin
-fix 1 all nve/sphere disc
-fix 2 all enforce2d
-set atom 2 omega 0 0 {}
-timestep 1e-6
+    s.cmds(spinning_pair(spin) + R"(
 compute erot all erotate/sphere
 compute cp all pair gran/plane/history
 thermo_style custom step ke c_erot pe
 run 0
-)",
-                                                   spin));
+)");
     // erotate/sphere takes a sphere's inertia (2/5 m r^2); nve/sphere disc integrates discs
     auto mechanical = [&]() { return s.equal("ke") + 1.25 * s.equal("c_erot") + s.equal("pe"); };
     const double e0 = mechanical();
@@ -928,41 +926,22 @@ run 0
 TEST(Conservation, KineticEnergyPlusTheWorkOnTheContactsIsConserved)
 {
   struct Case {
-    const char *name, *setup;
+    const char *name;
+    std::string deck;
     double kinematic_bound;    // |work - pe - counters| / work at most
   };
   const Case cases[] = {
-      {"central collision, bond breaks", R"(
-create_atoms 1 single -0.01001 0 0
-create_atoms 1 single 0.01001 0 0
-set type 1 diameter 0.02
-set type 1 density/disc 2600
-group left id 1
-group right id 2
-velocity left set 0.05 0 0 units box
-velocity right set -0.05 0 0 units box
-pair_style gran/plane/history tangential no
-pair_coeff 1 1 1e11 0 0.3 0 0 1e5
-timestep 1e-8
-)",
+      {"central collision, bond breaks",
+       head_on(0.01001, 0.05,
+               "pair_style gran/plane/history tangential no\n"
+               "pair_coeff 1 1 1e11 0 0.3 0 0 1e5") +
+           "timestep 1e-8\n",
        1e-2},
-      {"disc spinning against a bonded neighbour", R"(
-create_atoms 1 single 0 0 0 units box
-create_atoms 1 single 0.004998 0 0 units box
-set type 1 diameter 0.005
-set type 1 density/disc 2650
-pair_style gran/plane/history
-pair_coeff 1 1 1e10 4e9 0 0 0.5 5e4 tension 5e4
-set atom 2 omega 0 0 100
-timestep 1e-6
-)",
-       0.05}};    // 2.4% measured: the work of the paper's moment on the turning bond
+      {"disc spinning against a bonded neighbour", spinning_pair("100"),
+       0.05}};    // 2.2% measured: the work of the paper's moment on the turning bond
   for (const Case &c : cases) {
     LammpsSession s;
-    s.cmds(std::string(two_disc_box) + c.setup + R"(
-neighbor 0.001 bin
-fix 1 all nve/sphere disc
-fix 2 all enforce2d
+    s.cmds(c.deck + R"(
 compute erot all erotate/sphere
 compute cp all pair gran/plane/history
 thermo_style custom step ke c_erot pe c_cp[9]
