@@ -61,7 +61,8 @@ constexpr int state_size = 34 + 1 + 2 * IntervalSet::capacity;
   F(15, width_prev) F(16, nx) F(17, ny) F(18, reanchor) F(19, reanchor_ti) F(20, reanchor_tj)  \
   F(21, reanchor_shift) F(22, reanchor_slip[0]) F(23, reanchor_slip[1])                         \
   F(24, reanchor_slip[2]) F(25, reanchor_normal[0]) F(26, reanchor_normal[1])                   \
-  F(27, reanchor_normal[2]) F(28, origin) F(29, common) F(30, reanchor_common) F(31, Fn_last) F(32, Fs_last) F(33, M_last)
+  F(27, reanchor_normal[2]) F(28, origin) F(29, common) F(30, reanchor_common)               \
+  F(31, Fn_last) F(32, Fs_last) F(33, M_last)
 // clang-format on
 
 inline void pack(const ContactState &s, double *h)
@@ -115,7 +116,7 @@ inline void offset_in_plane(const ContactState &s, const double q[3], double out
 
 // The same contact seen from element j: theta_i and theta_j trade places (both are measured
 // against the n axis, and reversing n does not change them), n reverses, and x -> -x mirrors
-// the region and the x-odd part of the slip.
+// the origin, the region and the odd parts of the offsets and of the moment.
 inline void swap_view(ContactState &s)
 {
   double t = s.theta_i;

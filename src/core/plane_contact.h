@@ -198,25 +198,19 @@ namespace detail {
   // excess is positive for small b (a stiff dashpot) and <= 0 at the largest width the plane
   // allows (2 r_min), but not always monotone (a turning sliver can give three roots): the
   // root taken is the first one above the lagged width, the width the region grows into from
-  // the step before. Found by a scan over a geometric grid, then bisection in log b.
+  // the step before. Found by a scan over a geometric grid, then bisection in log b. Returns 0
+  // where even the stiffest dashpot compresses nothing (no consistent width).
   template <class WidthFor>
-  inline double consistent_width(WidthFor &&width_for, double lagged, double rmin, bool &found)
+  inline double consistent_width(WidthFor &&width_for, double lagged, double rmin)
   {
     double lo = std::max(lagged, 1e-12 * rmin);
     const double top = 2.0 * rmin;
-    found = false;
     if (!(width_for(lo) - lo > 0.0)) return 0.0;
     double hi = lo;
-    while (hi < top) {
-      const double next = std::min(top, hi * 3.1622776601683795);
-      if (width_for(next) - next <= 0.0) {
-        hi = next;
-        found = true;
-        break;
-      }
-      lo = hi = next;
-    }
-    if (!found) return top;    // width_for <= top always: only reached through round-off
+    do {    // width_for <= top, so the scan ends at top at the latest
+      lo = hi;
+      hi = std::min(top, hi * 3.1622776601683795);
+    } while (hi < top && width_for(hi) - hi > 0.0);
     for (int it = 0; it < 50 && hi > lo * (1.0 + 1e-12); ++it) {
       const double mid = std::sqrt(lo * hi);
       (width_for(mid) - mid > 0.0 ? lo : hi) = mid;
@@ -310,9 +304,8 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
             !(produced > 10.0 * bstar || (produced > 2.0 * bstar && !(elastic_width() > 0.0)));
       }
       if (!lagged_ok) {
-        bool found = false;
-        const double b = detail::consistent_width(width_for, std::max(bstar, 0.0), rmin, found);
-        bstar = found ? std::max(b, bstar) : elastic_width();
+        const double b = detail::consistent_width(width_for, std::max(bstar, 0.0), rmin);
+        bstar = b > 0.0 ? std::max(b, bstar) : elastic_width();
       }
     }
   }
@@ -404,8 +397,8 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
         turned(ui0, vi0);
         turned(uj0, vj0);
       }
-      const double s0 = -(rpi * ui + rpj * uj), s1 = vi - vj;
-      const double s00 = -(rpi0 * ui0 + rpj0 * uj0), s10 = vi0 - vj0;
+      const double s0 = s0_of(rpi, rpj, ui, uj), s1 = vi - vj;
+      const double s00 = s0_of(rpi0, rpj0, ui0, uj0), s10 = vi0 - vj0;
       const Poly dus = linear((s0 - s00) + (s1 - s10) * xo, s1 - s10);
       const Poly dashpot_s = eta_s_dt * dus;
       // spring trial: the offset holds what re-anchoring moved out of the rotations, plus the
@@ -558,11 +551,9 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
       s.reanchor_common = keep_common;
       // slip offset less the tangential displacement that the new reference no longer
       // carries: u_s at the total turns (ti + common, tj + common) less u_s at the new ones,
-      // with u_s = a + b x = (a + b xo) + b t (zero while the common turn is kept: the totals
-      // are the same)
+      // with u_s = a + b x = (a + b xo) + b t. Zero while the relative and the common turn
+      // are both kept (the totals are the same); nothing to keep without tangential springs.
       double ca = 0.0, cb = 0.0;
-      // (kept relative and common turns add up to the same totals: nothing to move; without
-      // tangential springs there is no offset to keep)
       if (F::tangential && !(turns && !rolled_off && keep_common != 0.0)) {
         const double ti_all = ti + s.common, tj_all = tj + s.common;
         const double ki_all = keep_i + keep_common, kj_all = keep_j + keep_common;

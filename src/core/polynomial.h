@@ -1,5 +1,6 @@
-// Polynomials in the plane coordinate x, of degree at most 4: every integrand of the contact
-// law (forces, moment, energies, slip) is a product of at most two quadratics.
+// Quadratics in the local plane coordinate t: every profile of the contact law (u_n, f_n, u_s,
+// the caps, the offsets) is one. Products of them are integrated point-wise (gauss3 in
+// plane_contact.h), never expanded.
 #pragma once
 
 #include <cmath>
@@ -7,7 +8,7 @@
 namespace planedem {
 
 struct Poly {
-  double c[5] = {0.0, 0.0, 0.0, 0.0, 0.0};    // c[k] multiplies x^k
+  double c[3] = {0.0, 0.0, 0.0};    // c[k] multiplies t^k
 
   static Poly quadratic(double c0, double c1, double c2)
   {
@@ -18,65 +19,22 @@ struct Poly {
     return p;
   }
 
-  double operator()(double x) const
-  {
-    return (((c[4] * x + c[3]) * x + c[2]) * x + c[1]) * x + c[0];
-  }
-
-  // Exact integral over [a, b] (antiderivative by Horner).
-  double integral(double a, double b) const
-  {
-    auto anti = [this](double x) {
-      return ((((c[4] / 5.0 * x + c[3] / 4.0) * x + c[2] / 3.0) * x + c[1] / 2.0) * x + c[0]) * x;
-    };
-    return anti(b) - anti(a);
-  }
+  double operator()(double t) const { return (c[2] * t + c[1]) * t + c[0]; }
 };
 
 inline Poly operator+(const Poly &p, const Poly &q)
 {
-  Poly r;
-  for (int k = 0; k < 5; ++k) r.c[k] = p.c[k] + q.c[k];
-  return r;
+  return Poly::quadratic(p.c[0] + q.c[0], p.c[1] + q.c[1], p.c[2] + q.c[2]);
 }
 
 inline Poly operator-(const Poly &p, const Poly &q)
 {
-  Poly r;
-  for (int k = 0; k < 5; ++k) r.c[k] = p.c[k] - q.c[k];
-  return r;
+  return Poly::quadratic(p.c[0] - q.c[0], p.c[1] - q.c[1], p.c[2] - q.c[2]);
 }
 
-inline Poly operator*(double s, const Poly &p)
+inline Poly operator*(double a, const Poly &p)
 {
-  Poly r;
-  for (int k = 0; k < 5; ++k) r.c[k] = s * p.c[k];
-  return r;
-}
-
-// Product of two polynomials whose degrees add up to at most 4 (checked by the callers' use:
-// quadratic * quadratic, or x * cubic).
-inline Poly operator*(const Poly &p, const Poly &q)
-{
-  Poly r;
-  for (int a = 0; a < 5; ++a) {
-    if (p.c[a] == 0.0) continue;
-    for (int b = 0; a + b < 5; ++b) r.c[a + b] += p.c[a] * q.c[b];
-  }
-  return r;
-}
-
-inline Poly times_x(const Poly &p)
-{
-  Poly r;
-  for (int k = 0; k < 4; ++k) r.c[k + 1] = p.c[k];
-  return r;
-}
-
-// p(x - d) for a quadratic p: the same profile moved by d along x.
-inline Poly shifted(const Poly &p, double d)
-{
-  return Poly::quadratic(p.c[0] - p.c[1] * d + p.c[2] * d * d, p.c[1] - 2.0 * p.c[2] * d, p.c[2]);
+  return Poly::quadratic(a * p.c[0], a * p.c[1], a * p.c[2]);
 }
 
 // Real roots of c2 x^2 + c1 x + c0 = 0 (numerically stable form); returns how many (0..2),
