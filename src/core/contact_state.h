@@ -8,6 +8,7 @@
 #pragma once
 
 #include "interval_set.h"
+#include "trig.h"
 
 #include <cmath>
 
@@ -145,7 +146,7 @@ inline void swap_view(ContactState &s)
 // taken geometrically (exact for any turn below half a revolution).
 inline double n_axis_increment(double nx0, double ny0, double nx1, double ny1)
 {
-  return std::atan2(nx0 * ny1 - ny0 * nx1, nx0 * nx1 + ny0 * ny1);
+  return turn_angle(nx0 * ny1 - ny0 * nx1, nx0 * nx1 + ny0 * ny1);
 }
 
 // A contact that starts now: no rotation accumulated, the n axis is the current one, and the

@@ -11,6 +11,7 @@
 #include "contact_state.h"
 #include "interval_set.h"
 #include "polynomial.h"
+#include "trig.h"
 
 #include <algorithm>
 #include <cmath>
@@ -82,12 +83,6 @@ template <bool Damping, bool Cohesion, bool Tangential, bool Plastic> struct Fea
 
 namespace detail {
 
-  inline double one_minus_cos(double t)
-  {
-    const double s = std::sin(0.5 * t);
-    return 2.0 * s * s;
-  }
-
   // {t : p(t) >= level} for a concave quadratic p (c[2] < 0): one interval or empty.
   inline Interval superlevel(const Poly &p, double level)
   {
@@ -111,45 +106,34 @@ namespace detail {
   }
 
   // Gauss-Legendre with 3 points: exact for integrands of degree <= 5. Every integrand of the
-  // law is a product of two quadratics (or x times one), evaluated point-wise in the local
-  // coordinate: no expanded products, no antiderivatives taken far from the region.
-  template <class Fn> inline double gauss3(double a, double b, Fn &&f)
+  // law is a product of two quadratics (or t times one), evaluated point-wise in the local
+  // coordinate: no expanded products, no antiderivatives taken far from the region. The nodes
+  // of a segment serve all the integrals taken over it.
+  struct GaussNodes {
+    double t[3], w[3];
+  };
+
+  inline GaussNodes gauss_nodes(double a, double b)
   {
     const double c = 0.5 * (a + b), h = 0.5 * (b - a), z = 0.7745966692414834 * h;
-    return h * ((5.0 / 9.0) * (f(c - z) + f(c + z)) + (8.0 / 9.0) * f(c));
+    return {{c - z, c, c + z}, {h * (5.0 / 9.0), h * (8.0 / 9.0), h * (5.0 / 9.0)}};
   }
 
-  // The point-wise slip increment is stored as its least-squares projection onto quadratics
-  // over the region (docs/model.md, open point 3). Moments are taken in the scaled coordinate
-  // xi = (t - centre) / half-extent of the region, which keeps the normal equations well
-  // conditioned whatever the region's size and position.
-  inline void scaled_frame(const IntervalSet &R, double &centre, double &half)
+  template <class Fn> inline double gauss3(double a, double b, Fn &&f)
   {
-    centre = 0.5 * (R.lo() + R.hi());
-    half = 0.5 * (R.hi() - R.lo());
+    const GaussNodes g = gauss_nodes(a, b);
+    return g.w[0] * f(g.t[0]) + g.w[1] * f(g.t[1]) + g.w[2] * f(g.t[2]);
   }
 
-  // S[k] += integral over [t0, t1] of xi^k p(t) dt
-  inline void add_moments(const Poly &p, double t0, double t1, const IntervalSet &R, double S[3])
-  {
-    double centre, half;
-    scaled_frame(R, centre, half);
-    const double inv = 1.0 / half;
-    S[0] += gauss3(t0, t1, [&](double t) { return p(t); });
-    S[1] += gauss3(t0, t1, [&](double t) { return (t - centre) * inv * p(t); });
-    S[2] += gauss3(t0, t1, [&](double t) {
-      const double xi = (t - centre) * inv;
-      return xi * xi * p(t);
-    });
-  }
-
-  // Least-squares quadratic (coefficients of 1, t, t^2) from the moments S of add_moments.
+  // Least-squares quadratic (coefficients of 1, t, t^2) over the region R from the moments
+  // S[k] = integral of xi^k ds over R of the point-wise slip increment ds (docs/model.md, open
+  // point 3), xi = (t - centre) / half the extent of R: the scaled coordinate keeps the normal
+  // equations well conditioned whatever the region's size and position.
   inline void project_quadratic(const IntervalSet &R, const double S[3], double out[3])
   {
     out[0] = out[1] = out[2] = 0.0;
     if (R.empty()) return;
-    double centre, half;
-    scaled_frame(R, centre, half);
+    const double centre = 0.5 * (R.lo() + R.hi()), half = 0.5 * (R.hi() - R.lo());
     if (!(half > 0.0)) return;
     double G[5] = {0, 0, 0, 0, 0};    // G[k] = integral of xi^k over R, in closed form
     for (int m = 0; m < R.n; ++m) {
@@ -218,6 +202,235 @@ namespace detail {
     return std::sqrt(lo * hi);
   }
 
+  // Stage 1, kinematics: where the plane lies and the normal displacement on it, now and one
+  // step before, from the approach and the kept turns (docs/model.md).
+  struct Kinematics {
+    double kappa = 0.0, rmin = 0.0;
+    double rpi = 0.0, rpj = 0.0, rpi0 = 0.0, rpj0 = 0.0;    // r' now and one step before
+    SinOmc ti, tj, ti0, tj0;                                // the kept turns, now and before
+    Poly un, dun;      // u_n now (with the normal offset N) and its change over the step, in t
+    Interval plane;    // |x| <= r_min, in t
+  };
+
+  inline Kinematics kinematics(const PairGeometry &g, const ContactState &s)
+  {
+    Kinematics k;
+    const double ri = g.ri, rj = g.rj, sum = ri + rj, xo = s.origin;
+    k.kappa = sum / (ri * rj);
+    k.rmin = std::min(ri, rj);
+    k.rpi = ri - g.delta * rj / sum;
+    k.rpj = rj - g.delta * ri / sum;
+    k.rpi0 = ri - s.delta_prev * rj / sum;
+    k.rpj0 = rj - s.delta_prev * ri / sum;
+    k.ti = sin_omc(s.theta_i);
+    k.tj = sin_omc(s.theta_j);
+    k.ti0 = sin_omc(s.theta_i_prev);
+    k.tj0 = sin_omc(s.theta_j_prev);
+    // u_n(x) = delta - kappa x^2 / 2 - sin(ti) x - r'_i (1 - cos ti) + sin(tj) x
+    //          - r'_j (1 - cos tj) + N, in t = x - xo; its change over the step, where the x^2
+    // terms cancel
+    const double n0 = g.delta - k.rpi * k.ti.omc - k.rpj * k.tj.omc, n1 = k.tj.sin - k.ti.sin;
+    const double d0 = n0 - (s.delta_prev - k.rpi0 * k.ti0.omc - k.rpj0 * k.tj0.omc);
+    const double d1 = n1 - (k.tj0.sin - k.ti0.sin);
+    k.un = Poly::quadratic(n0 + (n1 - 0.5 * k.kappa * xo) * xo + s.normal[0],
+                           n1 - k.kappa * xo + s.normal[1], -0.5 * k.kappa + s.normal[2]);
+    k.dun = linear(d0 + d1 * xo, d1);
+    k.plane = {-k.rmin - xo, k.rmin - xo};
+    return k;
+  }
+
+  // Stage 2, the damping width b* (see consistent_width; docs/model.md, open point 1), and
+  // the width of the elastically compressed face {u_n >= 0} where it was needed.
+  template <class F>
+  inline double damping_width(const ContactParams &p, const PairGeometry &g, const Kinematics &k,
+                              double lagged, bool regrow)
+  {
+    double elastic = -1.0;    // width of {u_n >= 0}, found once when first needed
+    auto elastic_width = [&]() {
+      if (elastic < 0.0) elastic = intersect(superlevel(k.un, 0.0), k.plane).width();
+      return elastic;
+    };
+    double bstar = lagged;
+    if constexpr (F::damping) {
+      if (p.zeta_n > 0.0 && g.dt > 0.0 && regrow) {
+        const double c_eta = p.zeta_n * 2.0 * std::sqrt(g.mean_mass * p.kn) / g.dt;
+        auto width_for = [&](double b) {    // width of {f_n >= 0} on the plane, eta from b
+          return intersect(superlevel(p.kn * k.un + (c_eta / std::sqrt(b)) * k.dun, 0.0), k.plane)
+              .width();
+        };
+        // The lagged width stands unless it is far below the region it produces: more than ten
+        // times (a torn sliver pushed back into compression: eta ~ b*^-1/2 from b* = 1e-8 m
+        // gave 2600 times the force of a fresh contact), or more than twice where no point of
+        // the face is elastically compressed (a sliver turning across an open gap).
+        bool lagged_ok = bstar > 0.0;
+        if (lagged_ok) {
+          const double produced = width_for(bstar);
+          lagged_ok =
+              !(produced > 10.0 * bstar || (produced > 2.0 * bstar && !(elastic_width() > 0.0)));
+        }
+        if (!lagged_ok) {
+          const double b = consistent_width(width_for, std::max(bstar, 0.0), k.rmin);
+          bstar = b > 0.0 ? std::max(b, bstar) : elastic_width();
+        }
+      }
+    }
+    if (!(bstar > 0.0)) bstar = elastic_width();
+    return bstar;
+  }
+
+  // Normal spring energy that the parts of the region dropped in this step take away, minus
+  // what the parts added bring without work: k_n u0 u / 2 for both, u0 and u the strains one
+  // step before and now. (A dropped part held k_n u0^2 / 2 and took the trapezoid's
+  // k_n u0 (u - u0) / 2 of work during the step; an added part holds k_n u^2 / 2 and took
+  // k_n u (u - u0) / 2.) With the strain of either end instead the balance of a tearing bond
+  // converged only as dt.
+  inline double released_energy(double kn, const Kinematics &k, const IntervalSet &before,
+                                const IntervalSet &now)
+  {
+    const Poly un0 = k.un - k.dun;
+    double released = 0.0;
+    auto spring = [&](double t) { return un0(t) * k.un(t); };
+    for (int m = 0; m < before.n; ++m)
+      now.for_each_outside(before.piece[m],
+                           [&](double a, double b) { released += gauss3(a, b, spring); });
+    for (int m = 0; m < now.n; ++m)
+      before.for_each_outside(now.piece[m],
+                              [&](double a, double b) { released -= gauss3(a, b, spring); });
+    return 0.5 * kn * released;
+  }
+
+  // Stage 4, normal resultants over the region: F_n, the moment about t = 0, int x^2, energy
+  // and dashpot work.
+  struct NormalResultants {
+    double Fn = 0.0, Mt = 0.0, width = 0.0, X2 = 0.0, compressed = 0.0;
+    double energy = 0.0, dissipated = 0.0;
+  };
+
+  template <class F>
+  inline NormalResultants normal_resultants(const IntervalSet &R, const Interval &region_I,
+                                            const Poly &fn, const Poly &un, const Poly &dashpot_n,
+                                            const Poly &dun, double xo, bool energy)
+  {
+    NormalResultants r;
+    for (int m = 0; m < R.n; ++m) {
+      const double a = R.piece[m].lo, b = R.piece[m].hi;
+      const GaussNodes q = gauss_nodes(a, b);
+      for (int k = 0; k < 3; ++k) {
+        const double t = q.t[k], w = q.w[k], f = fn(t);
+        r.Fn += w * f;
+        r.Mt += w * f * t;
+        if (energy) {
+          const double u = un(t);
+          r.energy += w * u * u;
+        }
+        if constexpr (F::damping) r.dissipated += w * dashpot_n(t) * dun(t);
+      }
+      r.width += b - a;
+      const double xa = a + xo, xb = b + xo;
+      r.X2 += (xb * xb * xb - xa * xa * xa) / 3.0;
+      r.compressed += intersect(R.piece[m], region_I).width();
+    }
+    return r;
+  }
+
+  // Stage 5, tangential: the point-wise cap |f_s| <= c + mu f_n (c where f_n <= 0) on the
+  // spring-dashpot, integrated piece by piece between the break points of its branches.
+  struct TangentialResult {
+    double Fs = 0.0, energy = 0.0, dissipated_damping = 0.0, dissipated_slip = 0.0;
+    double slip_moments[3] = {0.0, 0.0, 0.0};    // S[k] of project_quadratic
+    bool gross_sliding = false;                  // every point of the region at the cap
+  };
+
+  template <class F>
+  inline TangentialResult tangential(const ContactParams &p, const IntervalSet &R, const Poly &fn,
+                                     const Poly &spring_trial, const Poly &dashpot_s,
+                                     const Poly &dus, bool energy)
+  {
+    TangentialResult out;
+    const double coh = F::cohesion ? p.cohesion : 0.0;
+    const Poly coh_p = linear(coh, 0.0);
+    const Poly cap_c = coh_p + p.mu * fn;    // cap where f_n > 0
+    // slip plastic: the spring is held at the cap point by point and the dashpot acts only
+    // within it, f_s = clamp(clamp(spring) + dashpot), so a point that slid keeps its spring at
+    // the cap when the motion stops. slip elastic (the paper's literal rule): f_s =
+    // clamp(spring + dashpot), nothing remembered.
+    const Poly total = spring_trial + dashpot_s;
+    const double centre = 0.5 * (R.lo() + R.hi()), half = 0.5 * (R.hi() - R.lo());
+    const double inv = half > 0.0 ? 1.0 / half : 0.0;
+    out.gross_sliding = R.n > 0;
+    for (int m = 0; m < R.n; ++m) {
+      const double a = R.piece[m].lo, b = R.piece[m].hi;
+      // break points: f_n = 0 and every crossing of a branch of the clamps. Only the caps that
+      // occur on the piece count; a zero cap (tension without cohesion) clamps to zero and has
+      // no crossings. Without cohesion the region is {f_n >= 0} and f_n has no root inside.
+      double pts[24];
+      int np = 0;
+      pts[np++] = a;
+      if constexpr (F::cohesion) add_roots(fn, a, b, pts, np);
+      const bool compressed = np > 1 || fn(0.5 * (a + b)) > 0.0;
+      const bool open = F::cohesion && coh > 0.0 && (np > 1 || !compressed);
+      for (int c = 0; c < 2; ++c) {
+        if (!(c == 0 ? compressed : open)) continue;
+        const Poly &cap = c == 0 ? cap_c : coh_p;
+        add_roots(total - cap, a, b, pts, np);
+        add_roots(total + cap, a, b, pts, np);
+        if constexpr (F::plastic) {
+          add_roots(spring_trial - cap, a, b, pts, np);
+          add_roots(spring_trial + cap, a, b, pts, np);
+          if constexpr (F::damping) {
+            add_roots(dashpot_s + 2.0 * cap, a, b, pts, np);
+            add_roots(dashpot_s - 2.0 * cap, a, b, pts, np);
+          }
+        }
+      }
+      if constexpr (F::plastic && F::damping) add_roots(dashpot_s, a, b, pts, np);
+      pts[np++] = b;
+      for (int q = 2; q < np - 1; ++q)    // insertion sort of the roots between a and b
+        for (int r = q; r > 1 && pts[r] < pts[r - 1]; --r) std::swap(pts[r], pts[r - 1]);
+      for (int q = 0; q + 1 < np; ++q) {
+        const double t0 = pts[q], t1 = pts[q + 1];
+        if (!(t1 > t0)) continue;
+        const double tm = 0.5 * (t0 + t1);
+        const Poly &cap = fn(tm) > 0.0 ? cap_c : coh_p;
+        const double capm = cap(tm);
+        auto clamp = [&](const Poly &v) {    // the branch of clamp(v, -cap, cap) on (t0, t1)
+          const double vm = v(tm);
+          return vm > capm ? cap : (vm < -capm ? -1.0 * cap : v);
+        };
+        Poly spring, f;
+        if constexpr (F::plastic) {
+          spring = clamp(spring_trial);
+          f = clamp(spring + dashpot_s);
+          if (std::fabs(spring_trial(tm)) <= capm) out.gross_sliding = false;
+        } else {
+          f = clamp(total);
+          spring = f - dashpot_s;
+          if (std::fabs(total(tm)) <= capm) out.gross_sliding = false;
+        }
+        // the dashpot's work: all of it in the literal mode, the part within the cap here
+        const Poly damper = F::plastic ? f - spring : dashpot_s;
+        const Poly dslip = (1.0 / p.ks) * (spring_trial - spring);    // point-wise slip
+        const bool slips =
+            F::plastic && (dslip.c[0] != 0.0 || dslip.c[1] != 0.0 || dslip.c[2] != 0.0);
+        const GaussNodes g = gauss_nodes(t0, t1);
+        for (int k = 0; k < 3; ++k) {
+          const double t = g.t[k], w = g.w[k], sp = spring(t);
+          out.Fs += w * f(t);
+          if (energy) out.energy += w * sp * sp;
+          if constexpr (F::damping) out.dissipated_damping += w * damper(t) * dus(t);
+          if (slips) {
+            const double ds = dslip(t), xi = (t - centre) * inv, wds = w * ds;
+            out.dissipated_slip += wds * sp;
+            out.slip_moments[0] += wds;
+            out.slip_moments[1] += wds * xi;
+            out.slip_moments[2] += wds * xi * xi;
+          }
+        }
+      }
+    }
+    return out;
+  }
+
 }    // namespace detail
 
 // the x-independent part of u_s for the given turns
@@ -226,102 +439,138 @@ inline double s0_of(double rpi, double rpj, double sin_i, double sin_j)
   return -(rpi * sin_i + rpj * sin_j);
 }
 
+// Stage 6, re-anchoring (docs/model.md): the next step starts from a new reference that keeps
+// the displacements of the contact's material points, prepared here and applied by advance().
+// The rotation terms describe the faces turning with the elements; kept over large turns they
+// part the faces by r'(1 - cos theta) while the circles still overlap, and measure the moment
+// with the material's old position on the plane.
+// - Every contact with a region drops each step the common turn that only slides its faces
+//   past each other: theta - c with c such that the kept turns carry no tangential
+//   displacement (r'_i theta_i + r'_j theta_j = 0). c is added to `common`, the angle at
+//   which u_s is still taken, until the whole face slides (then it moves into the offset).
+// - It keeps its relative turn, which bends bonds and resists rolling (the paper's moment),
+//   unless it cannot hold tension and rolling is off: then its plane restarts every step.
+// - Once its faces have rolled (kept turn times r') past the width of its region, a contact
+//   that cannot hold tension restarts its plane (fresh material rolls in); a bond moves its
+//   reference to where its material is now: rotations restart at zero, the normal
+//   displacement they carried goes into N, and region, N and slip move along the plane with
+//   the material (in t they stay put and the origin moves).
+// - Without a region nothing is kept: no rotation, no offsets.
+// The tangential displacement of every dropped turn moves into the slip offset.
+template <class F>
+inline void prepare_reanchor(const ContactParams &p, const detail::Kinematics &k,
+                             bool gross_sliding, double width, ContactState &s)
+{
+  using detail::linear;
+  s.reanchor = 0.0;
+  const double ti = s.theta_i, tj = s.theta_j, rpi = k.rpi, rpj = k.rpj, xo = s.origin;
+  const bool has_normal = s.normal[0] != 0.0 || s.normal[1] != 0.0 || s.normal[2] != 0.0;
+  if (!(ti != 0.0 || tj != 0.0 || has_normal || s.common != 0.0)) return;
+  const bool has_region = !s.region.empty();
+  // a bond: a pair that can hold tension and has a region, compressed or not (a bond that is
+  // fully compressed for a moment keeps its bending)
+  const bool bond = F::cohesion && p.tension > 0.0 && has_region;
+  // every contact with a region keeps its relative turn within the roll window: the paper's
+  // moment of the distributed normal force, which bends bonds and resists rolling (unless the
+  // rolling moment is switched off for contacts that cannot hold tension)
+  const bool turns = has_region && (bond || p.rolling);
+  // the turns without the common one: the relative turn that bends (and rolls) the contact
+  const double common = (rpi * ti + rpj * tj) / (rpi + rpj);
+  const double bent_i = ti - common, bent_j = tj - common;
+  // how far the faces rolled: r'_i bent_i = -r'_j bent_j. Past the region's width, a bond
+  // moves its reference with its material; a contact that cannot hold tension restarts its
+  // plane (the material rolling in arrives undeformed: carrying the offset to it made the
+  // normal force of a disc rolling for 20 rad grow 200 times)
+  const bool rolled_off = turns && std::fabs(rpi * bent_i) > width;
+  const double keep_i = turns && !rolled_off ? bent_i : 0.0;
+  const double keep_j = turns && !rolled_off ? bent_j : 0.0;
+  // the common turn goes on as an angle while some point sticks; under gross sliding (and
+  // without a tangential spring or a region) it moves into the offset
+  const double keep_common =
+      F::tangential && has_region && !gross_sliding ? s.common + common : 0.0;
+  if (!(keep_i != ti || keep_j != tj || keep_common != s.common || (!bond && has_normal))) return;
+  s.reanchor = 1.0;
+  s.reanchor_ti = keep_i;
+  s.reanchor_tj = keep_j;
+  s.reanchor_common = keep_common;
+  // slip offset less the tangential displacement that the new reference no longer carries:
+  // u_s at the total turns (ti + common, tj + common) less u_s at the new ones, with
+  // u_s = a + b x = (a + b xo) + b t. Zero while the relative and the common turn are both
+  // kept (the totals are the same); nothing to keep without tangential springs.
+  double ca = 0.0, cb = 0.0;
+  if (F::tangential && !(turns && !rolled_off && keep_common != 0.0)) {
+    const SinOmc ai = sin_omc(ti + s.common), aj = sin_omc(tj + s.common);
+    const SinOmc ni = sin_omc(keep_i + keep_common), nj = sin_omc(keep_j + keep_common);
+    ca = s0_of(rpi, rpj, ai.sin, aj.sin) - s0_of(rpi, rpj, ni.sin, nj.sin);
+    cb = (ai.omc - aj.omc) - (ni.omc - nj.omc);
+  }
+  Poly slip = Poly::quadratic(s.slip[0], s.slip[1], s.slip[2]) - linear(ca + cb * xo, cb);
+  // without a region there is no tangential spring: nothing to keep
+  if (!has_region) slip = Poly();
+  // a bond keeps its normal offset, other contacts drop it
+  Poly normal = bond ? Poly::quadratic(s.normal[0], s.normal[1], s.normal[2]) : Poly();
+  double shift = 0.0;
+  if (rolled_off && bond) {
+    // the turns being dropped are the bent ones (the common turn is gone already)
+    const SinOmc bi = sin_omc(bent_i), bj = sin_omc(bent_j);
+    // material at old x is now at x + shift: the mean tangential move of the two faces
+    shift = 0.5 * (rpi * bi.sin - rpj * bj.sin);
+    // N_new(x) = q(x - shift) + kappa x^2 / 2, q = u_n - delta in the old labels (kept turns
+    // only: the common turn's parting of the faces is not carried), written in the new local
+    // coordinate t' = x - (xo + shift): the kappa terms leave a linear part
+    const double A = -rpi * bi.omc - rpj * bj.omc;
+    const double B = bj.sin - bi.sin;
+    normal = Poly::quadratic(A + B * xo + k.kappa * (xo + 0.5 * shift) * shift + s.normal[0],
+                             B + k.kappa * shift + s.normal[1], s.normal[2]);
+  }
+  for (int m = 0; m < 3; ++m) {
+    s.reanchor_slip[m] = slip.c[m];
+    s.reanchor_normal[m] = normal.c[m];
+  }
+  s.reanchor_shift = shift;
+}
+
 // One evaluation of the law. `s` holds the step before (see advance()) on entry and the
 // current step on return: region, slip and delta. Calling it again with the same inputs and
 // the returned state gives the same result (the region rule is idempotent).
 //
 // Everything on the plane is computed in the local coordinate t = x - s.origin (the region and
-// the offsets are stored in it).
+// the offsets are stored in it). The stages run in the model's order: kinematics, damping
+// width, region rule, normal resultants, tangential cap and slip, work, re-anchoring.
 template <class F>
 ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactState &s)
 {
-  using detail::gauss3;
-  using detail::linear;
-  using detail::one_minus_cos;
   ContactResult out;
-
-  const double ri = g.ri, rj = g.rj, sum = ri + rj;
-  const double kappa = sum / (ri * rj);
-  const double rmin = std::min(ri, rj);
-  const double delta = g.delta;
-  const double xo = s.origin;
+  const double xo = s.origin, delta = g.delta;
   s.delta = delta;
-
-  // plane position, now and one step before
-  const double rpi = ri - delta * rj / sum, rpj = rj - delta * ri / sum;
-  const double rpi0 = ri - s.delta_prev * rj / sum, rpj0 = rj - s.delta_prev * ri / sum;
-  if (!(rpi > 0.0 && rpj > 0.0)) {
+  if (!(g.ri - delta * g.rj / (g.ri + g.rj) > 0.0 && g.rj - delta * g.ri / (g.ri + g.rj) > 0.0)) {
     out.flags |= too_deep;
     out.alive = true;
     return out;
   }
-
-  const double ti = s.theta_i, tj = s.theta_j, ti0 = s.theta_i_prev, tj0 = s.theta_j_prev;
-  const double sti = std::sin(ti), stj = std::sin(tj), sti0 = std::sin(ti0), stj0 = std::sin(tj0);
-  const double cti = one_minus_cos(ti), ctj = one_minus_cos(tj);
-  const double cti0 = one_minus_cos(ti0), ctj0 = one_minus_cos(tj0);
-
-  // u_n(x) = delta - kappa x^2 / 2 - sin(ti) x - r'_i (1 - cos ti) + sin(tj) x - r'_j (1 - cos tj)
-  //          + N   (the normal offset of a re-anchored bond; constant over the step)
-  // in t = x - xo; its change over the step, where the x^2 terms cancel
-  const double n0 = delta - rpi * cti - rpj * ctj, n1 = stj - sti;
-  const double d0 = n0 - (s.delta_prev - rpi0 * cti0 - rpj0 * ctj0), d1 = n1 - (stj0 - sti0);
-  const Poly un = Poly::quadratic(n0 + (n1 - 0.5 * kappa * xo) * xo + s.normal[0],
-                                  n1 - kappa * xo + s.normal[1], -0.5 * kappa + s.normal[2]);
-  const Poly dun = linear(d0 + d1 * xo, d1);
-  const Interval plane = {-rmin - xo, rmin - xo};    // |x| <= r_min, in t
+  const detail::Kinematics k = detail::kinematics(g, s);
+  const double rpi = k.rpi, rpj = k.rpj, rpi0 = k.rpi0, rpj0 = k.rpj0;
 
   // An overlapping pair whose region emptied (width_prev == 0, not first touch) re-forms its
   // region only while the elements approach: while they separate, the dashpot tension that
   // emptied it would empty it again, and the lagged damping law would make the region flicker
   // on and off from step to step (docs/model.md, open point 8).
   const bool dormant = s.width_prev == 0.0 && s.region.empty();
-  const bool regrow = !dormant || dun(-xo) > 0.0;
+  const bool regrow = !dormant || k.dun(-xo) > 0.0;
 
-  // b* (docs/model.md, open point 1; detail::consistent_width)
-  const double m = g.mean_mass;
-  double bstar = s.width_prev;
-  double elastic = -1.0;    // width of {u_n >= 0}, found once when first needed
-  auto elastic_width = [&]() {
-    if (elastic < 0.0) elastic = intersect(detail::superlevel(un, 0.0), plane).width();
-    return elastic;
-  };
-  if constexpr (F::damping) {
-    if (p.zeta_n > 0.0 && g.dt > 0.0 && regrow) {
-      const double c_eta = p.zeta_n * 2.0 * std::sqrt(m * p.kn) / g.dt;
-      auto width_for = [&](double b) {    // width of {f_n >= 0} on the plane, eta from b
-        return intersect(detail::superlevel(p.kn * un + (c_eta / std::sqrt(b)) * dun, 0.0), plane)
-            .width();
-      };
-      // The lagged width stands unless it is far below the region it produces: more than ten
-      // times (a torn sliver pushed back into compression: eta ~ b*^-1/2 from b* = 1e-8 m gave
-      // 2600 times the force of a fresh contact), or more than twice where no point of the
-      // face is elastically compressed (a sliver turning across an open gap).
-      bool lagged_ok = bstar > 0.0;
-      if (lagged_ok) {
-        const double produced = width_for(bstar);
-        lagged_ok =
-            !(produced > 10.0 * bstar || (produced > 2.0 * bstar && !(elastic_width() > 0.0)));
-      }
-      if (!lagged_ok) {
-        const double b = detail::consistent_width(width_for, std::max(bstar, 0.0), rmin);
-        bstar = b > 0.0 ? std::max(b, bstar) : elastic_width();
-      }
-    }
-  }
-  if (!(bstar > 0.0)) bstar = elastic_width();
+  const double bstar = detail::damping_width<F>(p, g, k, s.width_prev, regrow);
   double eta_n_dt = 0.0, eta_s_dt = 0.0;    // eta / dt
   if constexpr (F::damping) {
     if (bstar > 0.0 && g.dt > 0.0) {
-      eta_n_dt = p.zeta_n * 2.0 * std::sqrt(m * p.kn / bstar) / g.dt;
-      eta_s_dt = p.zeta_s * 2.0 * std::sqrt(m * p.ks / bstar) / g.dt;
+      eta_n_dt = p.zeta_n * 2.0 * std::sqrt(g.mean_mass * p.kn / bstar) / g.dt;
+      eta_s_dt = p.zeta_s * 2.0 * std::sqrt(g.mean_mass * p.ks / bstar) / g.dt;
     }
   }
   out.damping_width = eta_n_dt > 0.0 || eta_s_dt > 0.0 ? bstar : 0.0;
-  const Poly dashpot_n = eta_n_dt * dun;
-  const Poly fn = p.kn * un + dashpot_n;
+  const Poly dashpot_n = eta_n_dt * k.dun;
+  const Poly fn = p.kn * k.un + dashpot_n;
 
-  // contact region: (I u III) n II = I u (III n II), since I lies inside II
+  // Stage 3, contact region: (I u III) n II = I u (III n II), since I lies inside II
   const Interval region_I = regrow ? detail::superlevel(fn, 0.0) : Interval{};
   const bool had_region = !s.region.empty();
   IntervalSet R;
@@ -333,155 +582,69 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   } else {
     R.unite_with(region_I);
   }
-  if (R.lo() < plane.lo || R.hi() > plane.hi) {
+  if (R.lo() < k.plane.lo || R.hi() > k.plane.hi) {
     out.flags |= too_wide;
-    R.intersect_with(plane);
+    R.intersect_with(k.plane);
   }
   if (overflowed) out.flags |= region_overflow;
-  {
-    // normal spring energy that the parts dropped take away, minus what the parts added bring
-    // without work: k_n u0 u / 2 for both, u0 and u the strains one step before and now. (A
-    // dropped part held k_n u0^2 / 2 and took the trapezoid's k_n u0 (u - u0) / 2 of work
-    // during the step; an added part holds k_n u^2 / 2 and took k_n u (u - u0) / 2.) With
-    // the strain of either end instead the balance of a tearing bond converged only as dt.
-    const Poly un0 = un - dun;
-    double released = 0.0;
-    auto spring = [&](double t) { return un0(t) * un(t); };
-    for (int k = 0; k < s.region.n; ++k)
-      R.for_each_outside(s.region.piece[k],
-                         [&](double a, double b) { released += gauss3(a, b, spring); });
-    for (int k = 0; k < R.n; ++k)
-      s.region.for_each_outside(R.piece[k],
-                                [&](double a, double b) { released -= gauss3(a, b, spring); });
-    out.released = 0.5 * p.kn * released;
-  }
+  out.released = detail::released_energy(p.kn, k, s.region, R);
   s.region = R;
 
-  // normal resultants and energies; M = int f_n x dx = int f_n t dt + xo F_n
-  double Mt = 0.0, X2 = 0.0, compressed = 0.0, energy_n = 0.0, diss = 0.0;
-  for (int k = 0; k < R.n; ++k) {
-    const double a = R.piece[k].lo, b = R.piece[k].hi;
-    out.Fn += gauss3(a, b, [&](double t) { return fn(t); });
-    Mt += gauss3(a, b, [&](double t) { return fn(t) * t; });
-    out.width += b - a;
-    const double xa = a + xo, xb = b + xo;
-    X2 += (xb * xb * xb - xa * xa * xa) / 3.0;
-    compressed += intersect(R.piece[k], region_I).width();
-    if (g.energy) energy_n += gauss3(a, b, [&](double t) { return un(t) * un(t); });
-    if constexpr (F::damping) diss += gauss3(a, b, [&](double t) { return dashpot_n(t) * dun(t); });
-  }
-  out.M = Mt + xo * out.Fn;
-  out.tension_width = std::max(0.0, out.width - compressed);
-  out.energy = 0.5 * p.kn * energy_n;
-  out.dissipated_damping = diss;
-  out.stiff_n = p.kn * out.width;
-  out.stiff_r = p.kn * X2;
+  // M = int f_n x dx = int f_n t dt + xo F_n
+  const detail::NormalResultants nr =
+      detail::normal_resultants<F>(R, region_I, fn, k.un, dashpot_n, k.dun, xo, g.energy);
+  out.Fn = nr.Fn;
+  out.width = nr.width;
+  out.M = nr.Mt + xo * nr.Fn;
+  out.tension_width = std::max(0.0, nr.width - nr.compressed);
+  out.energy = 0.5 * p.kn * nr.energy;
+  out.dissipated_damping = nr.dissipated;
+  out.stiff_n = p.kn * nr.width;
+  out.stiff_r = p.kn * nr.X2;
 
-  // tangential: u_s(x) = (1 - cos ti) x - r'_i sin ti - (1 - cos tj) x - r'_j sin tj
+  // u_s(x) = (1 - cos ti) x - r'_i sin ti - (1 - cos tj) x - r'_j sin tj, at the faces' total
+  // turns: the kept ones plus the common turn that re-anchoring keeps as an angle
+  // (contact_state.h), so that u_s is the paper's function of (delta, theta)
   bool gross_sliding = false;
   if constexpr (F::tangential) {
     if (p.ks > 0.0) {
-      // at the faces' total turns: the kept ones plus the common turn that re-anchoring keeps
-      // as an angle (contact_state.h), so that u_s is the paper's function of (delta, theta)
-      double ui = sti, uj = stj, ui0 = sti0, uj0 = stj0, vi = cti, vj = ctj, vi0 = cti0, vj0 = ctj0;
+      SinOmc ui = k.ti, uj = k.tj, ui0 = k.ti0, uj0 = k.tj0;
       if (s.common != 0.0) {
         // sin and 1 - cos of theta + common by the addition theorems (one sine pair for all)
-        const double sc = std::sin(s.common), cc = one_minus_cos(s.common);
-        auto turned = [&](double &sn, double &omc) {
-          const double sn0 = sn, omc0 = omc;
-          sn = sn0 * (1.0 - cc) + (1.0 - omc0) * sc;
-          omc = omc0 + cc - omc0 * cc + sn0 * sc;
+        const SinOmc c = sin_omc(s.common);
+        auto turned = [&](SinOmc &a) {
+          const SinOmc a0 = a;
+          a.sin = a0.sin * (1.0 - c.omc) + (1.0 - a0.omc) * c.sin;
+          a.omc = a0.omc + c.omc - a0.omc * c.omc + a0.sin * c.sin;
         };
-        turned(ui, vi);
-        turned(uj, vj);
-        turned(ui0, vi0);
-        turned(uj0, vj0);
+        turned(ui);
+        turned(uj);
+        turned(ui0);
+        turned(uj0);
       }
-      const double s0 = s0_of(rpi, rpj, ui, uj), s1 = vi - vj;
-      const double s00 = s0_of(rpi0, rpj0, ui0, uj0), s10 = vi0 - vj0;
-      const Poly dus = linear((s0 - s00) + (s1 - s10) * xo, s1 - s10);
-      const Poly dashpot_s = eta_s_dt * dus;
+      const double s0 = s0_of(rpi, rpj, ui.sin, uj.sin), s1 = ui.omc - uj.omc;
+      const double s00 = s0_of(rpi0, rpj0, ui0.sin, uj0.sin), s10 = ui0.omc - uj0.omc;
+      const Poly dus = detail::linear((s0 - s00) + (s1 - s10) * xo, s1 - s10);
       // spring trial: the offset holds what re-anchoring moved out of the rotations, plus the
       // plastic slip
       const Poly spring_trial =
-          p.ks * (linear(s0 + s1 * xo, s1) -
+          p.ks * (detail::linear(s0 + s1 * xo, s1) -
                   Poly::quadratic(s.slip_prev[0], s.slip_prev[1], s.slip_prev[2]));
-      const double coh = F::cohesion ? p.cohesion : 0.0;
-      const Poly coh_p = linear(coh, 0.0);
-      const Poly cap_c = coh_p + p.mu * fn;    // cap where f_n > 0
-      // slip plastic: the spring is held at the cap point by point and the dashpot acts only
-      // within it, f_s = clamp(clamp(spring) + dashpot), so a point that slid keeps its spring
-      // at the cap when the motion stops. slip elastic (the paper's literal rule): f_s =
-      // clamp(spring + dashpot), nothing remembered.
-      const Poly total = spring_trial + dashpot_s;
-      double S[3] = {0.0, 0.0, 0.0}, energy_s = 0.0;    // moments of the slip increment
-      gross_sliding = R.n > 0;                          // every point of the region at the cap
-      for (int k = 0; k < R.n; ++k) {
-        const double a = R.piece[k].lo, b = R.piece[k].hi;
-        // break points: f_n = 0 and every crossing of a branch of the clamps
-        double pts[34];
-        int np = 0;
-        pts[np++] = a;
-        detail::add_roots(fn, a, b, pts, np);
-        for (const Poly *cap : {&cap_c, &coh_p}) {
-          detail::add_roots(total - *cap, a, b, pts, np);
-          detail::add_roots(total + *cap, a, b, pts, np);
-          if constexpr (F::plastic) {
-            detail::add_roots(spring_trial - *cap, a, b, pts, np);
-            detail::add_roots(spring_trial + *cap, a, b, pts, np);
-            if constexpr (F::damping) {
-              detail::add_roots(dashpot_s + 2.0 * *cap, a, b, pts, np);
-              detail::add_roots(dashpot_s - 2.0 * *cap, a, b, pts, np);
-            }
-          }
-        }
-        if constexpr (F::plastic && F::damping) detail::add_roots(dashpot_s, a, b, pts, np);
-        pts[np++] = b;
-        std::sort(pts, pts + np);
-        for (int q = 0; q + 1 < np; ++q) {
-          const double t0 = pts[q], t1 = pts[q + 1];
-          if (!(t1 > t0)) continue;
-          const double tm = 0.5 * (t0 + t1);
-          const Poly &cap = fn(tm) > 0.0 ? cap_c : coh_p;
-          const double capm = cap(tm);
-          auto clamp = [&](const Poly &v) {    // the branch of clamp(v, -cap, cap) on (t0, t1)
-            const double vm = v(tm);
-            return vm > capm ? cap : (vm < -capm ? -1.0 * cap : v);
-          };
-          Poly spring, f;
-          if constexpr (F::plastic) {
-            spring = clamp(spring_trial);
-            f = clamp(spring + dashpot_s);
-            if (std::fabs(spring_trial(tm)) <= capm) gross_sliding = false;
-          } else {
-            f = clamp(total);
-            spring = f - dashpot_s;
-            if (std::fabs(total(tm)) <= capm) gross_sliding = false;
-          }
-          out.Fs += gauss3(t0, t1, [&](double t) { return f(t); });
-          if (g.energy) energy_s += gauss3(t0, t1, [&](double t) { return spring(t) * spring(t); });
-          if constexpr (F::damping) {
-            // the dashpot's work: all of it in the literal mode, the part within the cap here
-            const Poly &damper = F::plastic ? f - spring : dashpot_s;
-            out.dissipated_damping += gauss3(t0, t1, [&](double t) { return damper(t) * dus(t); });
-          }
-          if constexpr (F::plastic) {
-            const Poly dslip = (1.0 / p.ks) * (spring_trial - spring);    // point-wise slip
-            if (dslip.c[0] != 0.0 || dslip.c[1] != 0.0 || dslip.c[2] != 0.0) {
-              out.dissipated_slip += gauss3(t0, t1, [&](double t) { return spring(t) * dslip(t); });
-              detail::add_moments(dslip, t0, t1, R, S);
-            }
-          }
-        }
-      }
-      out.energy += energy_s / (2.0 * p.ks);
-      out.stiff_s = p.ks * out.width;
-      for (int k = 0; k < 3; ++k) s.slip[k] = s.slip_prev[k];
+      const detail::TangentialResult tr =
+          detail::tangential<F>(p, R, fn, spring_trial, eta_s_dt * dus, dus, g.energy);
+      out.Fs = tr.Fs;
+      out.energy += tr.energy / (2.0 * p.ks);
+      out.dissipated_damping += tr.dissipated_damping;
+      out.dissipated_slip = tr.dissipated_slip;
+      out.stiff_s = p.ks * nr.width;
+      gross_sliding = tr.gross_sliding;
+      for (int m = 0; m < 3; ++m) s.slip[m] = s.slip_prev[m];
       if constexpr (F::plastic) {
+        const double *S = tr.slip_moments;
         if (S[0] != 0.0 || S[1] != 0.0 || S[2] != 0.0) {
           double ds[3];
           detail::project_quadratic(R, S, ds);
-          for (int k = 0; k < 3; ++k) s.slip[k] = s.slip_prev[k] + ds[k];
+          for (int m = 0; m < 3; ++m) s.slip[m] = s.slip_prev[m] + ds[m];
         }
       }
     }
@@ -490,7 +653,8 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   out.Ti = out.M + rpi * out.Fs;
   out.Tj = -out.M + rpj * out.Fs;
   {
-    const double dd = delta - s.delta_prev, dti = ti - ti0, dtj = tj - tj0;
+    const double dd = delta - s.delta_prev, dti = s.theta_i - s.theta_i_prev,
+                 dtj = s.theta_j - s.theta_j_prev;
     out.work =
         0.5 * ((out.Fn + s.Fn_last) * dd - (out.M + s.M_last) * (dti - dtj) -
                (out.Fs * rpi + s.Fs_last * rpi0) * dti - (out.Fs * rpj + s.Fs_last * rpj0) * dtj);
@@ -500,94 +664,7 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   }
   out.alive = !R.empty() || delta > 0.0;
   out.broken = had_region && R.empty() && F::cohesion && p.tension > 0.0;
-
-  // Re-anchoring (docs/model.md): the next step starts from a new reference that keeps the
-  // displacements of the contact's material points, prepared here and applied by advance().
-  // The rotation terms describe the faces turning with the elements; kept over large turns
-  // they part the faces by r'(1 - cos theta) while the circles still overlap, and measure the
-  // moment with the material's old position on the plane.
-  // - Every contact with a region drops each step the common turn that only slides its faces
-  //   past each other: theta - c with c such that the kept turns carry no tangential
-  //   displacement (r'_i theta_i + r'_j theta_j = 0). c is added to `common`, the angle at
-  //   which u_s is still taken, until the whole face slides (then it moves into the offset).
-  // - It keeps its relative turn, which bends bonds and resists rolling (the paper's moment),
-  //   unless it cannot hold tension and rolling is off: then its plane restarts every step.
-  // - Once its faces have rolled (kept turn times r') past the width of its region, a contact
-  //   that cannot hold tension restarts its plane (fresh material rolls in); a bond moves its
-  //   reference to where its material is now: rotations restart at zero, the normal
-  //   displacement they carried goes into N, and region, N and slip move along the plane with
-  //   the material (in t they stay put and the origin moves).
-  // - Without a region nothing is kept: no rotation, no offsets.
-  // The tangential displacement of every dropped turn moves into the slip offset.
-  s.reanchor = 0.0;
-  const bool has_normal = s.normal[0] != 0.0 || s.normal[1] != 0.0 || s.normal[2] != 0.0;
-  if (ti != 0.0 || tj != 0.0 || has_normal || s.common != 0.0) {
-    const bool has_region = !R.empty();
-    // a bond: a pair that can hold tension and has a region, compressed or not (a bond that
-    // is fully compressed for a moment keeps its bending)
-    const bool bond = F::cohesion && p.tension > 0.0 && has_region;
-    // every contact with a region keeps its relative turn within the roll window: the paper's
-    // moment of the distributed normal force, which bends bonds and resists rolling (unless
-    // the rolling moment is switched off for contacts that cannot hold tension)
-    const bool turns = has_region && (bond || p.rolling);
-    // the turns without the common one: the relative turn that bends (and rolls) the contact
-    const double common = (rpi * ti + rpj * tj) / (rpi + rpj);
-    const double bent_i = ti - common, bent_j = tj - common;
-    // how far the faces rolled: r'_i bent_i = -r'_j bent_j. Past the region's width, a bond
-    // moves its reference with its material; a contact that cannot hold tension restarts its
-    // plane (the material rolling in arrives undeformed: carrying the offset to it made the
-    // normal force of a disc rolling for 20 rad grow 200 times)
-    const bool rolled_off = turns && std::fabs(rpi * bent_i) > out.width;
-    const double keep_i = turns && !rolled_off ? bent_i : 0.0;
-    const double keep_j = turns && !rolled_off ? bent_j : 0.0;
-    // the common turn goes on as an angle while some point sticks; under gross sliding (and
-    // without a tangential spring or a region) it moves into the offset
-    const double keep_common =
-        F::tangential && has_region && !gross_sliding ? s.common + common : 0.0;
-    if (keep_i != ti || keep_j != tj || keep_common != s.common || (!bond && has_normal)) {
-      s.reanchor = 1.0;
-      s.reanchor_ti = keep_i;
-      s.reanchor_tj = keep_j;
-      s.reanchor_common = keep_common;
-      // slip offset less the tangential displacement that the new reference no longer
-      // carries: u_s at the total turns (ti + common, tj + common) less u_s at the new ones,
-      // with u_s = a + b x = (a + b xo) + b t. Zero while the relative and the common turn
-      // are both kept (the totals are the same); nothing to keep without tangential springs.
-      double ca = 0.0, cb = 0.0;
-      if (F::tangential && !(turns && !rolled_off && keep_common != 0.0)) {
-        const double ti_all = ti + s.common, tj_all = tj + s.common;
-        const double ki_all = keep_i + keep_common, kj_all = keep_j + keep_common;
-        ca = s0_of(rpi, rpj, std::sin(ti_all), std::sin(tj_all)) -
-             s0_of(rpi, rpj, std::sin(ki_all), std::sin(kj_all));
-        cb = (one_minus_cos(ti_all) - one_minus_cos(tj_all)) -
-             (one_minus_cos(ki_all) - one_minus_cos(kj_all));
-      }
-      Poly slip = Poly::quadratic(s.slip[0], s.slip[1], s.slip[2]) - linear(ca + cb * xo, cb);
-      // without a region there is no tangential spring: nothing to keep
-      if (!has_region) slip = Poly();
-      // a bond keeps its normal offset, other contacts drop it
-      Poly normal = bond ? Poly::quadratic(s.normal[0], s.normal[1], s.normal[2]) : Poly();
-      double shift = 0.0;
-      if (rolled_off && bond) {
-        // the turns being dropped are the bent ones (the common turn is gone already)
-        const double bi = bent_i, bj = bent_j;
-        // material at old x is now at x + shift: the mean tangential move of the two faces
-        shift = 0.5 * (rpi * std::sin(bi) - rpj * std::sin(bj));
-        // N_new(x) = q(x - shift) + kappa x^2 / 2, q = u_n - delta in the old labels (kept
-        // turns only: the common turn's parting of the faces is not carried), written in the
-        // new local coordinate t' = x - (xo + shift): the kappa terms leave a linear part
-        const double A = -rpi * one_minus_cos(bi) - rpj * one_minus_cos(bj);
-        const double B = std::sin(bj) - std::sin(bi);
-        normal = Poly::quadratic(A + B * xo + kappa * (xo + 0.5 * shift) * shift + s.normal[0],
-                                 B + kappa * shift + s.normal[1], s.normal[2]);
-      }
-      for (int k = 0; k < 3; ++k) {
-        s.reanchor_slip[k] = slip.c[k];
-        s.reanchor_normal[k] = normal.c[k];
-      }
-      s.reanchor_shift = shift;
-    }
-  }
+  prepare_reanchor<F>(p, k, gross_sliding, out.width, s);
   return out;
 }
 
