@@ -16,6 +16,7 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "output.h"
 #include "update.h"
 #include "utils.h"
 
@@ -427,11 +428,41 @@ double PairGranPlaneHistory::radii2cut(double r1, double r2)
   return r1 + r2 + max_stretch;
 }
 
+// The kernel that runs leaves out what no type pair uses: dashpots where every zeta is 0,
+// cohesion where every c and T is 0, the tangential part where every ks is 0. The results are
+// the same as with the feature compiled in (its terms vanish); only the cost differs.
+void PairGranPlaneHistory::setup()
+{
+  bool uses_damping = false, uses_cohesion = false, uses_tangential = false;
+  for (int i = 1; i <= atom->ntypes; ++i)
+    for (int j = i; j <= atom->ntypes; ++j) {
+      const pd::ContactParams &p = params[i][j];
+      uses_damping = uses_damping || p.zeta_n > 0.0 || p.zeta_s > 0.0;
+      uses_cohesion = uses_cohesion || p.cohesion > 0.0 || p.tension > 0.0;
+      uses_tangential = uses_tangential || p.ks > 0.0;
+    }
+  const bool changed = run_damping != (damping && uses_damping) ||
+                       run_cohesion != (cohesion && uses_cohesion) ||
+                       run_tangential != (tangential && uses_tangential) || !kernel_logged;
+  run_damping = damping && uses_damping;
+  run_cohesion = cohesion && uses_cohesion;
+  run_tangential = tangential && uses_tangential;
+  if (changed && comm->me == 0) {
+    auto state = [](bool on, bool keyword) { return on ? "yes" : (keyword ? "unused" : "no"); };
+    utils::logmesg(lmp,
+                   "Pair {} kernel: damping {}, cohesion {}, tangential {}, slip {} (\"unused\": "
+                   "switched on, but no coefficient uses it)\n",
+                   STYLE, state(run_damping, damping), state(run_cohesion, cohesion),
+                   state(run_tangential, tangential), plastic ? "plastic" : "elastic");
+  }
+  kernel_logged = true;
+}
+
 /* ---------------------------------------------------------------------- compute */
 
 template <bool D> void PairGranPlaneHistory::dispatch_cohesion(int eflag, int vflag)
 {
-  if (cohesion)
+  if (run_cohesion)
     dispatch_tangential<D, true>(eflag, vflag);
   else
     dispatch_tangential<D, false>(eflag, vflag);
@@ -439,7 +470,7 @@ template <bool D> void PairGranPlaneHistory::dispatch_cohesion(int eflag, int vf
 
 template <bool D, bool C> void PairGranPlaneHistory::dispatch_tangential(int eflag, int vflag)
 {
-  if (tangential)
+  if (run_tangential)
     dispatch_slip<D, C, true>(eflag, vflag);
   else
     dispatch_slip<D, C, false>(eflag, vflag);
@@ -456,7 +487,7 @@ template <bool D, bool C, bool T> void PairGranPlaneHistory::dispatch_slip(int e
 void PairGranPlaneHistory::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  if (damping)
+  if (run_damping)
     dispatch_cohesion<true>(eflag, vflag);
   else
     dispatch_cohesion<false>(eflag, vflag);
@@ -488,8 +519,13 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
     memory->create(stab_zeta, nmax_stab, "pair:stab_zeta");
     memory->create(contact_count, nmax_stab, "pair:contact_count");
   }
+  // The statistics and the stable timestep estimate are reduced over ranks only on steps that
+  // report them (reporting_step()); in between the cumulative totals accumulate locally.
+  const bool report = reporting_step(eflag);
+  if (report) stab_step = update->ntimestep;
   const int nclear = force->newton_pair ? nall : nlocal;
-  for (int i = 0; i < nclear; ++i) stab_lambda[i] = stab_zeta[i] = contact_count[i] = 0.0;
+  if (report || damage)
+    for (int i = 0; i < nclear; ++i) stab_lambda[i] = stab_zeta[i] = contact_count[i] = 0.0;
 
   double stat[NSTAT] = {};
   int **firsttouch = fix_history->firstflag;
@@ -635,6 +671,7 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
         ev_tally_xyz(i, j, nlocal, force->newton_pair, eflag ? res.energy : 0.0, 0.0, fx, fy, 0.0,
                      -dx, -dy, 0.0);
 
+      if (!report) continue;
       // stable timestep: largest eigenvalue of this contact's two-body problem (mass-scaled),
       // summed per atom (a Gershgorin-type bound for the assembly, docs)
       const double mi = rmass[i], mj = rmass[j];
@@ -655,9 +692,33 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
       }
     }
   }
-  if (force->newton_pair) comm->reverse_comm(this);
+  if (force->newton_pair && (report || damage)) comm->reverse_comm(this);
   if (damage) update_damage();
-  reduce_statistics(stat);
+  for (int k = 0; k < NSTAT; ++k) pending[k] = is_cumulative(k) ? pending[k] + stat[k] : stat[k];
+  if (report) reduce_statistics();
+}
+
+// Steps on which the statistics are reduced: those on which LAMMPS tallies energy (thermo
+// output, and every step a compute pair is invoked on: compute pair requires energy to be
+// tallied on its step), setup, the last step of a run and restart steps (restart files carry
+// the totals). finish() reduces what accumulated since at the end of every run.
+bool PairGranPlaneHistory::reporting_step(int eflag) const
+{
+  const bigint now = update->ntimestep;
+  return eflag || update->setupflag || now == update->laststep ||
+         (output->restart_flag && now == output->next_restart);
+}
+
+void PairGranPlaneHistory::finish()
+{
+  reduce_statistics();
+}
+
+// entries summed over steps (the others describe the current step)
+bool PairGranPlaneHistory::is_cumulative(int k)
+{
+  return k == BROKEN || k == DISS_DAMPING || k == DISS_SLIP || k == RELEASED || k == OVERFLOW ||
+         k == WORK || k == FORMED;
 }
 
 // damage = 1 - (contacts now) / (most contacts the atom ever had): 0 intact, 1 detached
@@ -674,18 +735,23 @@ void PairGranPlaneHistory::update_damage()
 // Global statistics: one sum and one min reduction per step. Every rank keeps the global
 // cumulative totals (so restart files carry them); compute pair sums pvector over ranks, so
 // only rank 0 reports them.
-void PairGranPlaneHistory::reduce_statistics(double local[NSTAT])
+void PairGranPlaneHistory::reduce_statistics()
 {
-  double dtmin = HUGE_VAL;
-  for (int i = 0; i < atom->nlocal; ++i)
-    if (stab_lambda[i] > 0.0) {
-      const double z = stab_zeta[i];
-      dtmin = std::min(dtmin, 2.0 / std::sqrt(stab_lambda[i]) * (std::sqrt(1 + z * z) - z));
-    }
-  // the sums travel in one reduction; DT_STABLE's slot is unused there
+  // the sums since the last reduction; the timestep estimate only where compute() filled the
+  // per-atom bounds on this step (finish() reduces the sums alone)
   double global[NSTAT];
-  MPI_Allreduce(local, global, NSTAT, MPI_DOUBLE, MPI_SUM, world);
-  MPI_Allreduce(&dtmin, &dt_stable, 1, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(pending, global, NSTAT, MPI_DOUBLE, MPI_SUM, world);
+  for (int k = 0; k < NSTAT; ++k)
+    if (is_cumulative(k)) pending[k] = 0.0;
+  if (stab_step == update->ntimestep) {
+    double dtmin = HUGE_VAL;
+    for (int i = 0; i < atom->nlocal; ++i)
+      if (stab_lambda[i] > 0.0) {
+        const double z = stab_zeta[i];
+        dtmin = std::min(dtmin, 2.0 / std::sqrt(stab_lambda[i]) * (std::sqrt(1 + z * z) - z));
+      }
+    MPI_Allreduce(&dtmin, &dt_stable, 1, MPI_DOUBLE, MPI_MIN, world);
+  }
   broken_total += global[BROKEN];
   diss_damping_total += global[DISS_DAMPING];
   diss_slip_total += global[DISS_SLIP];

@@ -24,6 +24,8 @@ class PairGranPlaneHistory : public Pair {
   void settings(int, char **) override;
   void coeff(int, char **) override;
   void init_style() override;
+  void setup() override;
+  void finish() override;
   double init_one(int, int) override;
   double single(int, int, int, int, double, double, double, double &) override;
   void transfer_history(double *, double *, int, int) override;
@@ -63,6 +65,10 @@ class PairGranPlaneHistory : public Pair {
   bool damping = true, cohesion = true, tangential = true, plastic = true;
   bool damage = false;    // keep per-atom d_damage and d_bonds_max (fix property/atom)
   bool rolling = true;    // unbonded contacts keep their rolling moment (ContactParams::rolling)
+  // the kernel that runs: a feature switched on by its keyword and used by some coefficient
+  // (setup(): a feature no type pair uses is compiled away)
+  bool run_damping = true, run_cohesion = true, run_tangential = true;
+  bool kernel_logged = false;
   int index_damage = -1, index_bonds_max = -1;
   // per type pair
   planedem::ContactParams **params = nullptr;
@@ -86,6 +92,10 @@ class PairGranPlaneHistory : public Pair {
   bool warned_lost = false;
   bool warned_overflow = false;
   double dt_stable = 0.0;
+  // this rank's statistics: cumulative entries since the last reduction, the others of the
+  // last step
+  double pending[NSTAT] = {};
+  bigint stab_step = -1;    // step the per-atom timestep bounds were last computed on
   bool warned_dt = false, warned_wide = false;
 
   // per-atom sums for the stable timestep estimate
@@ -104,7 +114,9 @@ class PairGranPlaneHistory : public Pair {
   void read_potential_file(const std::string &file, const std::vector<std::string> &names);
   planedem::ContactParams mix(const planedem::ContactParams &a,
                               const planedem::ContactParams &b) const;
-  void reduce_statistics(double local[NSTAT]);
+  void reduce_statistics();
+  bool reporting_step(int eflag) const;
+  static bool is_cumulative(int k);
   void warn_history_not_in_data();
   void update_damage();
   void ensure_damage_properties();
