@@ -31,7 +31,13 @@ if(LAMMPS_SOURCE_DIR AND LAMMPS_BINARY_DIR)
   if(NOT EXISTS ${LAMMPS_SOURCE_DIR}/pair.h)
     message(FATAL_ERROR "LAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR} has no pair.h")
   endif()
+  # looked up again whenever LAMMPS_BINARY_DIR changes (a new LAMMPS build after a change of
+  # cmake/lammps.conf): a cached result would link the plugin to the old liblammps.so
+  if(NOT "${PLANEDEM_LAMMPS_LIBRARY_DIR}" STREQUAL "${LAMMPS_BINARY_DIR}")
+    unset(LAMMPS_LIBRARY CACHE)
+  endif()
   find_library(LAMMPS_LIBRARY NAMES lammps PATHS ${LAMMPS_BINARY_DIR} NO_DEFAULT_PATH REQUIRED)
+  set(PLANEDEM_LAMMPS_LIBRARY_DIR "${LAMMPS_BINARY_DIR}" CACHE INTERNAL "")
   set(MPI_CXX_SKIP_MPICXX TRUE)
   find_package(MPI REQUIRED COMPONENTS CXX)
   set(PLANEDEM_HAVE_LAMMPS ON)
