@@ -37,59 +37,121 @@ struct ContactState {
   double common = 0.0;
   double width_prev = 0.0;      // b*: region width one step before; -1 at first touch
   double nx = 0.0, ny = 0.0;    // n direction now
-  // Set by evaluate() when the next advance() re-anchors the contact plane (plane_contact.h):
-  // the new reference, i.e. the rotations, offsets (in t) and the move of the material along
-  // the plane that keep the displacements of the contact's material points.
-  double reanchor = 0.0, reanchor_ti = 0.0, reanchor_tj = 0.0, reanchor_shift = 0.0;
-  double reanchor_slip[3] = {0.0, 0.0, 0.0}, reanchor_normal[3] = {0.0, 0.0, 0.0};
-  double reanchor_common = 0.0;
+  // 1 where the last evaluation found the whole region sliding (gross sliding): the common
+  // turn then moves into the offset when the next step re-anchors (plane_contact.h)
+  double sliding = 0.0;
   // Resultants of the last evaluation (F_n, F_s, M): the start of the trapezoid that gives the
   // work of the next step (ContactResult::work).
   double Fn_last = 0.0, Fs_last = 0.0, M_last = 0.0;
   IntervalSet region;    // contact region now (III of the next step), in t
 };
 
-// Number of doubles one ContactState occupies in a flat history array.
-constexpr int state_size = 34 + 1 + 2 * IntervalSet::capacity;
-
-// History layout: the 34 scalars in the order of PLANEDEM_CONTACT_FIELDS, then the region
-// (number of pieces, pieces). One list serves both directions: they cannot disagree.
+// The history layout, declared once: each stored field with its rule under the swap of i and j
+// (even: the same from both sides; odd: changes sign under x -> -x or the reversal of n;
+// swaps_with: trades places with its partner). pack, unpack, swap_view and the sizes are
+// generated from these lists. Every layout stores the core fields; the tangential fields only
+// where tangential springs run, the normal offset only where bonds can form; the region holds
+// one piece without cohesion (it is then {f_n >= 0}, one interval), IntervalSet::capacity with.
 // clang-format off
-#define PLANEDEM_CONTACT_FIELDS(F)                                                              \
-  F(0, theta_i) F(1, theta_j) F(2, theta_i_prev) F(3, theta_j_prev) F(4, delta)                 \
-  F(5, delta_prev) F(6, slip[0]) F(7, slip[1]) F(8, slip[2]) F(9, slip_prev[0])                 \
-  F(10, slip_prev[1]) F(11, slip_prev[2]) F(12, normal[0]) F(13, normal[1]) F(14, normal[2])    \
-  F(15, width_prev) F(16, nx) F(17, ny) F(18, reanchor) F(19, reanchor_ti) F(20, reanchor_tj)  \
-  F(21, reanchor_shift) F(22, reanchor_slip[0]) F(23, reanchor_slip[1])                         \
-  F(24, reanchor_slip[2]) F(25, reanchor_normal[0]) F(26, reanchor_normal[1])                   \
-  F(27, reanchor_normal[2]) F(28, origin) F(29, common) F(30, reanchor_common)               \
-  F(31, Fn_last) F(32, Fs_last) F(33, M_last)
+#define PLANEDEM_CORE_FIELDS(X)                                                                 \
+  X(theta_i, swaps_with, theta_j) X(theta_j, swaps_with, theta_i)                              \
+  X(theta_i_prev, swaps_with, theta_j_prev) X(theta_j_prev, swaps_with, theta_i_prev)          \
+  X(delta, even, _) X(delta_prev, even, _) X(origin, odd, _) X(width_prev, even, _)            \
+  X(nx, odd, _) X(ny, odd, _) X(Fn_last, even, _) X(M_last, odd, _)
+#define PLANEDEM_TANGENTIAL_FIELDS(X)                                                           \
+  X(slip[0], even, _) X(slip[1], odd, _) X(slip[2], even, _) X(slip_prev[0], even, _)          \
+  X(slip_prev[1], odd, _) X(slip_prev[2], even, _) X(common, even, _) X(Fs_last, even, _)      \
+  X(sliding, even, _)
+#define PLANEDEM_COHESION_FIELDS(X) X(normal[0], even, _) X(normal[1], odd, _) X(normal[2], even, _)
 // clang-format on
 
-inline void pack(const ContactState &s, double *h)
+namespace layout {
+#define PLANEDEM_COUNT(field, rule, other) +1
+  constexpr int core = 0 PLANEDEM_CORE_FIELDS(PLANEDEM_COUNT);
+  constexpr int tangential = 0 PLANEDEM_TANGENTIAL_FIELDS(PLANEDEM_COUNT);
+  constexpr int cohesion = 0 PLANEDEM_COHESION_FIELDS(PLANEDEM_COUNT);
+#undef PLANEDEM_COUNT
+  static_assert(core == 12 && tangential == 9 && cohesion == 3, "history fields miscounted");
+  // the region: lo, hi of one piece; or the number of pieces and capacity pieces
+  constexpr int region(bool cohesion)
+  {
+    return cohesion ? 1 + 2 * IntervalSet::capacity : 2;
+  }
+}    // namespace layout
+
+// Doubles per contact in the history of a layout.
+constexpr int state_size(bool tangential, bool cohesion)
 {
-#define PLANEDEM_PACK(k, field) h[k] = s.field;
-  PLANEDEM_CONTACT_FIELDS(PLANEDEM_PACK)
-#undef PLANEDEM_PACK
-  h[34] = s.region.n;
-  for (int k = 0; k < IntervalSet::capacity; ++k) {
-    h[35 + 2 * k] = k < s.region.n ? s.region.piece[k].lo : 0.0;
-    h[36 + 2 * k] = k < s.region.n ? s.region.piece[k].hi : 0.0;
+  return layout::core + (tangential ? layout::tangential : 0) + (cohesion ? layout::cohesion : 0) +
+         layout::region(cohesion);
+}
+// the layout that stores everything
+constexpr int full_state_size = state_size(true, true);
+
+template <bool Tangential, bool Cohesion> inline void pack(const ContactState &s, double *h)
+{
+  int k = 0;
+#define PLANEDEM_PUT(field, rule, other) h[k++] = s.field;
+  PLANEDEM_CORE_FIELDS(PLANEDEM_PUT)
+  if constexpr (Tangential) {
+    PLANEDEM_TANGENTIAL_FIELDS(PLANEDEM_PUT)
+  }
+  if constexpr (Cohesion) {
+    PLANEDEM_COHESION_FIELDS(PLANEDEM_PUT)
+  }
+#undef PLANEDEM_PUT
+  if constexpr (Cohesion) {
+    h[k++] = s.region.n;
+    for (int m = 0; m < IntervalSet::capacity; ++m) {
+      h[k++] = m < s.region.n ? s.region.piece[m].lo : 0.0;
+      h[k++] = m < s.region.n ? s.region.piece[m].hi : 0.0;
+    }
+  } else {    // an empty region is stored as (0, 0)
+    h[k++] = s.region.n ? s.region.piece[0].lo : 0.0;
+    h[k++] = s.region.n ? s.region.piece[0].hi : 0.0;
   }
 }
 
-inline ContactState unpack(const double *h)
+// Fields a layout does not store come back as zero.
+template <bool Tangential, bool Cohesion> inline ContactState unpack(const double *h)
 {
   ContactState s;
-#define PLANEDEM_UNPACK(k, field) s.field = h[k];
-  PLANEDEM_CONTACT_FIELDS(PLANEDEM_UNPACK)
-#undef PLANEDEM_UNPACK
-  const int n = static_cast<int>(h[34]);
-  s.region.n = (n >= 0 && n <= IntervalSet::capacity) ? n : 0;
-  for (int k = 0; k < s.region.n; ++k) s.region.piece[k] = {h[35 + 2 * k], h[36 + 2 * k]};
+  int k = 0;
+#define PLANEDEM_GET(field, rule, other) s.field = h[k++];
+  PLANEDEM_CORE_FIELDS(PLANEDEM_GET)
+  if constexpr (Tangential) {
+    PLANEDEM_TANGENTIAL_FIELDS(PLANEDEM_GET)
+  }
+  if constexpr (Cohesion) {
+    PLANEDEM_COHESION_FIELDS(PLANEDEM_GET)
+  }
+#undef PLANEDEM_GET
+  if constexpr (Cohesion) {
+    const int n = static_cast<int>(h[k++]);
+    s.region.n = (n >= 0 && n <= IntervalSet::capacity) ? n : 0;
+    for (int m = 0; m < s.region.n; ++m) s.region.piece[m] = {h[k + 2 * m], h[k + 2 * m + 1]};
+  } else {
+    const Interval piece = {h[k], h[k + 1]};
+    s.region.n = piece.empty() ? 0 : 1;
+    s.region.piece[0] = piece;
+  }
   return s;
 }
-#undef PLANEDEM_CONTACT_FIELDS
+
+// The same, with the layout chosen at run time (history transfer, output: off the hot path).
+inline void pack(bool tangential, bool cohesion, const ContactState &s, double *h)
+{
+  if (tangential)
+    cohesion ? pack<true, true>(s, h) : pack<true, false>(s, h);
+  else
+    cohesion ? pack<false, true>(s, h) : pack<false, false>(s, h);
+}
+
+inline ContactState unpack(bool tangential, bool cohesion, const double *h)
+{
+  if (tangential) return cohesion ? unpack<true, true>(h) : unpack<true, false>(h);
+  return cohesion ? unpack<false, true>(h) : unpack<false, false>(h);
+}
 
 // q(t) := q(t + d) for quadratic coefficients q: the same profile expanded about a point d
 // further along the plane.
@@ -120,25 +182,18 @@ inline void offset_in_plane(const ContactState &s, const double q[3], double out
 // the origin, the region and the odd parts of the offsets and of the moment.
 inline void swap_view(ContactState &s)
 {
-  double t = s.theta_i;
-  s.theta_i = s.theta_j;
-  s.theta_j = t;
-  t = s.theta_i_prev;
-  s.theta_i_prev = s.theta_j_prev;
-  s.theta_j_prev = t;
-  s.slip[1] = -s.slip[1];
-  s.slip_prev[1] = -s.slip_prev[1];
-  s.normal[1] = -s.normal[1];
-  t = s.reanchor_ti;
-  s.reanchor_ti = s.reanchor_tj;
-  s.reanchor_tj = t;
-  s.reanchor_shift = -s.reanchor_shift;
-  s.reanchor_slip[1] = -s.reanchor_slip[1];
-  s.reanchor_normal[1] = -s.reanchor_normal[1];
-  s.origin = -s.origin;
-  s.M_last = -s.M_last;
-  s.nx = -s.nx;
-  s.ny = -s.ny;
+  const ContactState o = s;
+#define PLANEDEM_even(field, other)
+#define PLANEDEM_odd(field, other) s.field = -o.field;
+#define PLANEDEM_swaps_with(field, other) s.field = o.other;
+#define PLANEDEM_SWAP(field, rule, other) PLANEDEM_##rule(field, other)
+  PLANEDEM_CORE_FIELDS(PLANEDEM_SWAP)
+  PLANEDEM_TANGENTIAL_FIELDS(PLANEDEM_SWAP)
+  PLANEDEM_COHESION_FIELDS(PLANEDEM_SWAP)
+#undef PLANEDEM_SWAP
+#undef PLANEDEM_swaps_with
+#undef PLANEDEM_odd
+#undef PLANEDEM_even
   s.region.mirror();
 }
 
@@ -163,23 +218,30 @@ inline ContactState first_touch(double nx, double ny, double delta_prev)
   return s;
 }
 
-// Moves "now" to "before" and adds one step's increments: rot_i, rot_j are the rotations of
-// the elements over the step, (nx, ny) the new n direction.
-inline void advance(ContactState &s, double rot_i, double rot_j, double nx, double ny)
+// The new reference a contact's plane restarts from at the start of a step (re-anchoring,
+// plane_contact.h: reanchor_of): rotations and offsets (in t), and the move of the material
+// along the plane, that keep the displacements of the contact's material points.
+struct Reanchor {
+  bool active = false;
+  double theta_i = 0.0, theta_j = 0.0, common = 0.0, shift = 0.0;
+  double slip[3] = {0.0, 0.0, 0.0}, normal[3] = {0.0, 0.0, 0.0};
+};
+
+// Moves "now" to "before" and adds one step's increments: the re-anchoring r, rot_i, rot_j
+// the rotations of the elements over the step, (nx, ny) the new n direction.
+inline void advance(ContactState &s, const Reanchor &r, double rot_i, double rot_j, double nx,
+                    double ny)
 {
-  if (s.reanchor != 0.0) {
-    // the plane restarts from the reference evaluate() prepared (plane_contact.h): rotations
-    // and offsets, and the material (region and offsets, kept in t) moved along the plane
-    s.theta_i = s.reanchor_ti;
-    s.theta_j = s.reanchor_tj;
+  if (r.active) {
+    // the material (region and offsets, kept in t) moves along the plane with the origin
+    s.theta_i = r.theta_i;
+    s.theta_j = r.theta_j;
     for (int k = 0; k < 3; ++k) {
-      s.slip[k] = s.reanchor_slip[k];
-      s.normal[k] = s.reanchor_normal[k];
-      s.reanchor_slip[k] = s.reanchor_normal[k] = 0.0;
+      s.slip[k] = r.slip[k];
+      s.normal[k] = r.normal[k];
     }
-    s.origin += s.reanchor_shift;
-    s.common = s.reanchor_common;
-    s.reanchor = s.reanchor_ti = s.reanchor_tj = s.reanchor_shift = s.reanchor_common = 0.0;
+    s.origin += r.shift;
+    s.common = r.common;
   }
   // keep the frame on the region: once its centre drifted past its own half-width, re-expand
   // region and offsets about the centre (exact for quadratics)
@@ -205,3 +267,7 @@ inline void advance(ContactState &s, double rot_i, double rot_j, double nx, doub
 }
 
 }    // namespace planedem
+
+#undef PLANEDEM_CORE_FIELDS
+#undef PLANEDEM_TANGENTIAL_FIELDS
+#undef PLANEDEM_COHESION_FIELDS

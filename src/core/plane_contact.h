@@ -440,7 +440,8 @@ inline double s0_of(double rpi, double rpj, double sin_i, double sin_j)
 }
 
 // Stage 6, re-anchoring (docs/model.md): the next step starts from a new reference that keeps
-// the displacements of the contact's material points, prepared here and applied by advance().
+// the displacements of the contact's material points, computed from the state
+// the last evaluation left (the region, the turns, whether it slid) and applied by advance().
 // The rotation terms describe the faces turning with the elements; kept over large turns they
 // part the faces by r'(1 - cos theta) while the circles still overlap, and measure the moment
 // with the material's old position on the plane.
@@ -458,15 +459,18 @@ inline double s0_of(double rpi, double rpj, double sin_i, double sin_j)
 // - Without a region nothing is kept: no rotation, no offsets.
 // The tangential displacement of every dropped turn moves into the slip offset.
 template <class F>
-inline void prepare_reanchor(const ContactParams &p, const detail::Kinematics &k,
-                             bool gross_sliding, double width, ContactState &s)
+inline Reanchor reanchor_of(const ContactParams &p, double ri, double rj, const ContactState &s)
 {
   using detail::linear;
-  s.reanchor = 0.0;
-  const double ti = s.theta_i, tj = s.theta_j, rpi = k.rpi, rpj = k.rpj, xo = s.origin;
+  Reanchor r;
+  const double ti = s.theta_i, tj = s.theta_j, xo = s.origin, sum = ri + rj;
+  const double rpi = ri - s.delta * rj / sum, rpj = rj - s.delta * ri / sum;
   const bool has_normal = s.normal[0] != 0.0 || s.normal[1] != 0.0 || s.normal[2] != 0.0;
-  if (!(ti != 0.0 || tj != 0.0 || has_normal || s.common != 0.0)) return;
+  if (!(ti != 0.0 || tj != 0.0 || has_normal || s.common != 0.0)) return r;
+  if (!(rpi > 0.0 && rpj > 0.0)) return r;    // too deep: nothing was evaluated
   const bool has_region = !s.region.empty();
+  const double width = s.region.width();
+  const bool gross_sliding = s.sliding != 0.0;
   // a bond: a pair that can hold tension and has a region, compressed or not (a bond that is
   // fully compressed for a moment keeps its bending)
   const bool bond = F::cohesion && p.tension > 0.0 && has_region;
@@ -488,11 +492,11 @@ inline void prepare_reanchor(const ContactParams &p, const detail::Kinematics &k
   // without a tangential spring or a region) it moves into the offset
   const double keep_common =
       F::tangential && has_region && !gross_sliding ? s.common + common : 0.0;
-  if (!(keep_i != ti || keep_j != tj || keep_common != s.common || (!bond && has_normal))) return;
-  s.reanchor = 1.0;
-  s.reanchor_ti = keep_i;
-  s.reanchor_tj = keep_j;
-  s.reanchor_common = keep_common;
+  if (!(keep_i != ti || keep_j != tj || keep_common != s.common || (!bond && has_normal))) return r;
+  r.active = true;
+  r.theta_i = keep_i;
+  r.theta_j = keep_j;
+  r.common = keep_common;
   // slip offset less the tangential displacement that the new reference no longer carries:
   // u_s at the total turns (ti + common, tj + common) less u_s at the new ones, with
   // u_s = a + b x = (a + b xo) + b t. Zero while the relative and the common turn are both
@@ -520,14 +524,24 @@ inline void prepare_reanchor(const ContactParams &p, const detail::Kinematics &k
     // coordinate t' = x - (xo + shift): the kappa terms leave a linear part
     const double A = -rpi * bi.omc - rpj * bj.omc;
     const double B = bj.sin - bi.sin;
-    normal = Poly::quadratic(A + B * xo + k.kappa * (xo + 0.5 * shift) * shift + s.normal[0],
-                             B + k.kappa * shift + s.normal[1], s.normal[2]);
+    const double kappa = sum / (ri * rj);
+    normal = Poly::quadratic(A + B * xo + kappa * (xo + 0.5 * shift) * shift + s.normal[0],
+                             B + kappa * shift + s.normal[1], s.normal[2]);
   }
   for (int m = 0; m < 3; ++m) {
-    s.reanchor_slip[m] = slip.c[m];
-    s.reanchor_normal[m] = normal.c[m];
+    r.slip[m] = slip.c[m];
+    r.normal[m] = normal.c[m];
   }
-  s.reanchor_shift = shift;
+  r.shift = shift;
+  return r;
+}
+
+// advance() with the re-anchoring of the contact's last evaluation.
+template <class F>
+inline void advance(const ContactParams &p, double ri, double rj, ContactState &s, double rot_i,
+                    double rot_j, double nx, double ny)
+{
+  advance(s, reanchor_of<F>(p, ri, rj, s), rot_i, rot_j, nx, ny);
 }
 
 // One evaluation of the law. `s` holds the step before (see advance()) on entry and the
@@ -664,7 +678,7 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   }
   out.alive = !R.empty() || delta > 0.0;
   out.broken = had_region && R.empty() && F::cohesion && p.tension > 0.0;
-  prepare_reanchor<F>(p, k, gross_sliding, out.width, s);
+  if constexpr (F::tangential) s.sliding = gross_sliding ? 1.0 : 0.0;
   return out;
 }
 

@@ -361,6 +361,16 @@ void PairGranPlaneHistory::init_style()
 
   neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
 
+  if (!layout_fixed) {
+    // the history stores what the coefficients of the first run use (docs: later runs whose
+    // coefficients need more stop in setup())
+    bool damping_used, cohesion_used, tangential_used;
+    features_in_use(damping_used, cohesion_used, tangential_used);
+    hist_tangential = tangential && tangential_used;
+    hist_cohesion = cohesion && cohesion_used;
+    size_history = pd::state_size(hist_tangential, hist_cohesion);
+    layout_fixed = true;
+  }
   if (fix_history == nullptr) {
     auto cmd = fmt::format("{} all NEIGH_HISTORY {}", history_id, size_history);
     fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(dummy_id(), cmd, 1));
@@ -431,29 +441,69 @@ double PairGranPlaneHistory::radii2cut(double r1, double r2)
 // The kernel that runs leaves out what no type pair uses: dashpots where every zeta is 0,
 // cohesion where every c and T is 0, the tangential part where every ks is 0. The results are
 // the same as with the feature compiled in (its terms vanish); only the cost differs.
-void PairGranPlaneHistory::setup()
+// Which features some type pair uses: a nonzero zeta (damping), c or T (cohesion), ks
+// (tangential). Pairs without explicit coefficients mix those of their types, and mixing keeps
+// zeros zero, so the types' own coefficients decide for them.
+void PairGranPlaneHistory::features_in_use(bool &damping_used, bool &cohesion_used,
+                                           bool &tangential_used) const
 {
-  bool uses_damping = false, uses_cohesion = false, uses_tangential = false;
+  damping_used = cohesion_used = tangential_used = false;
   for (int i = 1; i <= atom->ntypes; ++i)
     for (int j = i; j <= atom->ntypes; ++j) {
+      if (!(i == j ? setflag[i][i] : explicit_flag[i][j])) continue;
       const pd::ContactParams &p = params[i][j];
-      uses_damping = uses_damping || p.zeta_n > 0.0 || p.zeta_s > 0.0;
-      uses_cohesion = uses_cohesion || p.cohesion > 0.0 || p.tension > 0.0;
-      uses_tangential = uses_tangential || p.ks > 0.0;
+      damping_used = damping_used || p.zeta_n > 0.0 || p.zeta_s > 0.0;
+      cohesion_used = cohesion_used || p.cohesion > 0.0 || p.tension > 0.0;
+      tangential_used = tangential_used || p.ks > 0.0;
     }
-  const bool changed = run_damping != (damping && uses_damping) ||
-                       run_cohesion != (cohesion && uses_cohesion) ||
-                       run_tangential != (tangential && uses_tangential) || !kernel_logged;
-  run_damping = damping && uses_damping;
-  run_cohesion = cohesion && uses_cohesion;
-  run_tangential = tangential && uses_tangential;
+}
+
+// The kernel that runs leaves out what no type pair uses: dashpots where every zeta is 0,
+// cohesion where every c and T is 0, the tangential part where every ks is 0. The results are
+// the same as with the feature compiled in (its terms vanish); only the cost differs. Cohesion
+// and the tangential part follow the history layout, which the first run fixed.
+void PairGranPlaneHistory::setup()
+{
+  bool damping_used, cohesion_used, tangential_used;
+  features_in_use(damping_used, cohesion_used, tangential_used);
+  auto missing = [&](bool used, bool keyword, bool stored, const char *what, const char *coeff) {
+    if (used && keyword && !stored)
+      error->all(FLERR,
+                 "Pair {}: the coefficients now use {} ({} > 0), which the per-contact history "
+                 "does not store: the first run's coefficients did not use it. Give the first "
+                 "run a nonzero {} (or run with {} no)",
+                 STYLE, what, coeff, coeff, what);
+  };
+  missing(cohesion_used, cohesion, hist_cohesion, "cohesion", "c or T");
+  missing(tangential_used, tangential, hist_tangential, "tangential", "ks");
+  const bool run_d = damping && damping_used;
+  const bool run_c = cohesion && cohesion_used, run_t = tangential && tangential_used;
+  const bool changed =
+      run_damping != run_d || run_cohesion != run_c || run_tangential != run_t || !kernel_logged;
+  run_damping = run_d;
+  run_cohesion = run_c;
+  run_tangential = run_t;
+  // The kernel reads and writes the history in its own layout, so it compiles in what the
+  // layout stores; a feature switched off by its keyword (pair_style given again between runs)
+  // then runs with its coefficients at zero, which is the same law.
+  const int n = atom->ntypes;
+  kernel_params.assign((n + 1) * (n + 1), pd::ContactParams());
+  for (int i = 1; i <= n; ++i)
+    for (int j = 1; j <= n; ++j) {
+      pd::ContactParams q = params[i][j];
+      if (!run_tangential) q.ks = 0.0;
+      if (!run_cohesion) q.cohesion = q.tension = 0.0;
+      if (!run_damping) q.zeta_n = q.zeta_s = 0.0;
+      kernel_params[i * (n + 1) + j] = q;
+    }
   if (changed && comm->me == 0) {
     auto state = [](bool on, bool keyword) { return on ? "yes" : (keyword ? "unused" : "no"); };
     utils::logmesg(lmp,
                    "Pair {} kernel: damping {}, cohesion {}, tangential {}, slip {} (\"unused\": "
-                   "switched on, but no coefficient uses it)\n",
+                   "switched on, but no coefficient uses it); {} history values per contact\n",
                    STYLE, state(run_damping, damping), state(run_cohesion, cohesion),
-                   state(run_tangential, tangential), plastic ? "plastic" : "elastic");
+                   state(run_tangential, tangential), plastic ? "plastic" : "elastic",
+                   size_history);
   }
   kernel_logged = true;
 }
@@ -462,7 +512,7 @@ void PairGranPlaneHistory::setup()
 
 template <bool D> void PairGranPlaneHistory::dispatch_cohesion(int eflag, int vflag)
 {
-  if (run_cohesion)
+  if (hist_cohesion)
     dispatch_tangential<D, true>(eflag, vflag);
   else
     dispatch_tangential<D, false>(eflag, vflag);
@@ -470,7 +520,7 @@ template <bool D> void PairGranPlaneHistory::dispatch_cohesion(int eflag, int vf
 
 template <bool D, bool C> void PairGranPlaneHistory::dispatch_tangential(int eflag, int vflag)
 {
-  if (run_tangential)
+  if (hist_tangential)
     dispatch_slip<D, C, true>(eflag, vflag);
   else
     dispatch_slip<D, C, false>(eflag, vflag);
@@ -509,6 +559,8 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
   const double dt = update->dt;
   const bool advancing = !update->setupflag;    // setup re-evaluates, never advances history
   const int dnum = size_history;
+  const pd::ContactParams *kparams = kernel_params.data();
+  const int ntp1 = atom->ntypes + 1;
 
   if (atom->nmax > nmax_stab) {
     nmax_stab = atom->nmax;
@@ -568,7 +620,7 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
       if (!touch[jj]) {
         state = new_contact(v, i, j, nx, ny, radsum - r, dt);
       } else {
-        state = pd::unpack(hist);
+        state = pd::unpack<F::tangential, F::cohesion>(hist);
         // the history is the last step's: its approach can differ from the pair's only by one
         // step's motion, far less than the skin; otherwise it belongs to another pair
         if (std::fabs(state.delta - (radsum - r)) > neighbor->skin)
@@ -579,7 +631,9 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
                      "renumber before contacts form) or moved by hand (displace_atoms, set ... x: "
                      "move them with fix move or velocities)",
                      STYLE, tag[i], tag[j], state.delta, radsum - r);
-        if (advancing) pd::advance(state, omega[i][2] * dt, omega[j][2] * dt, nx, ny);
+        if (advancing)
+          pd::advance<F>(kparams[itype * ntp1 + type[j]], radi, radius[j], state, omega[i][2] * dt,
+                         omega[j][2] * dt, nx, ny);
       }
       const int jtype = type[j];
       const bool was_bond = touch[jj] && !state.region.empty();
@@ -590,7 +644,7 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
       g.mean_mass = 0.5 * (rmass[i] + rmass[j]);
       g.dt = dt;
       g.energy = eflag != 0;
-      const pd::ContactParams &p = params[itype][jtype];
+      const pd::ContactParams &p = kparams[itype * ntp1 + jtype];
       const pd::ContactResult res = pd::evaluate<F>(p, g, state);
 
       if (!std::isfinite(res.Fn) || !std::isfinite(res.Fs) || !std::isfinite(res.M))
@@ -628,12 +682,12 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
         // setup: a pair that touches now starts its contact here (nothing is advanced; the
         // first step accumulates from this state, and run 0 again re-evaluates it)
         if (!touch[jj] && res.alive) {
-          pd::pack(state, hist);
+          pd::pack<F::tangential, F::cohesion>(state, hist);
           touch[jj] = 1;
         }
       } else {
         if (res.alive) {
-          pd::pack(state, hist);
+          pd::pack<F::tangential, F::cohesion>(state, hist);
           touch[jj] = 1;
         } else {
           touch[jj] = 0;
@@ -835,9 +889,9 @@ void PairGranPlaneHistory::unpack_reverse_comm(int n, int *list, double *buf)
 
 void PairGranPlaneHistory::transfer_history(double *source, double *target, int, int)
 {
-  pd::ContactState s = pd::unpack(source);
+  pd::ContactState s = pd::unpack(hist_tangential, hist_cohesion, source);
   pd::swap_view(s);
-  pd::pack(s, target);
+  pd::pack(hist_tangential, hist_cohesion, s, target);
 }
 
 // The state of pair (i, j) in i's frame, from whichever neighbor list holds it.
@@ -852,7 +906,8 @@ void PairGranPlaneHistory::state_of_pair(int i, int j, pd::ContactState &state, 
     for (int jj = 0; jj < jnum; ++jj) {
       if ((jlist[jj] & NEIGHMASK) != b) continue;
       if (!fix_history->firstflag[a][jj]) return;
-      state = pd::unpack(&fix_history->firstvalue[a][size_history * jj]);
+      state = pd::unpack(hist_tangential, hist_cohesion,
+                         &fix_history->firstvalue[a][size_history * jj]);
       if (pass == 1) pd::swap_view(state);
       found = true;
       break;
@@ -934,12 +989,23 @@ void PairGranPlaneHistory::read_restart_settings(FILE *fp)
   tangential = flags[2];
   plastic = flags[3];
   const int layout = flags[4] >> 2;
-  if (layout != size_history)
+  bool found = false;
+  for (int t = 0; t < 2 && !found; ++t)
+    for (int c = 0; c < 2 && !found; ++c)
+      if (layout == pd::state_size(t, c)) {
+        hist_tangential = t;
+        hist_cohesion = c;
+        size_history = layout;
+        layout_fixed = found = true;
+      }
+  if (!found)
     error->all(FLERR,
-               "Pair {}: this restart file stores {} per-contact history values, this version "
-               "{}; it cannot be read (start again from the input deck or a data file)",
+               "Pair {}: this restart file stores {} per-contact history values, a layout this "
+               "version does not have ({}, {}, {} or {}); it cannot be read (start again from "
+               "the input deck or a data file)",
                STYLE, layout ? std::to_string(layout) : "38 or fewer (an earlier version)",
-               size_history);
+               pd::state_size(false, false), pd::state_size(true, false),
+               pd::state_size(false, true), pd::state_size(true, true));
   damage = flags[4] & 1;
   rolling = !(flags[4] & 2);
   broken_total = totals[0];

@@ -25,6 +25,7 @@ class PairGranPlaneHistory : public Pair {
   void coeff(int, char **) override;
   void init_style() override;
   void setup() override;
+  void features_in_use(bool &damping_used, bool &cohesion_used, bool &tangential_used) const;
   void finish() override;
   double init_one(int, int) override;
   double single(int, int, int, int, double, double, double, double &) override;
@@ -69,13 +70,20 @@ class PairGranPlaneHistory : public Pair {
   // (setup(): a feature no type pair uses is compiled away)
   bool run_damping = true, run_cohesion = true, run_tangential = true;
   bool kernel_logged = false;
+  // the coefficients the kernel runs with, per type pair (index itype * (ntypes + 1) + jtype):
+  // those of pair_coeff, with the features a keyword switched off set to zero where the
+  // history layout keeps them compiled in
+  std::vector<planedem::ContactParams> kernel_params;
   int index_damage = -1, index_bonds_max = -1;
   // per type pair
   planedem::ContactParams **params = nullptr;
-  int **explicit_flag = nullptr;              // 1 if set by pair_coeff (not mixed)
-  double *maxrad = nullptr;                   // largest radius per type
-  double max_stretch = 0.0;                   // largest pull-off stretch T / kn over type pairs
-  int size_history = planedem::state_size;    // doubles per contact in FixNeighHistory
+  int **explicit_flag = nullptr;    // 1 if set by pair_coeff (not mixed)
+  double *maxrad = nullptr;         // largest radius per type
+  double max_stretch = 0.0;         // largest pull-off stretch T / kn over type pairs
+  // what the per-contact history stores, fixed when FixNeighHistory is created (the first run,
+  // or a restart file): tangential fields, the normal offset and a region of several pieces
+  bool hist_tangential = true, hist_cohesion = true, layout_fixed = false;
+  int size_history = planedem::full_state_size;    // doubles per contact in FixNeighHistory
 
   std::string history_id;    // NEIGH_HISTORY_PLANE<k>, k counted within this LAMMPS instance
   std::string dummy_id() const { return "NEIGH_HISTORY_PLANE_DUMMY" + history_id.substr(19); }

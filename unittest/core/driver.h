@@ -44,7 +44,7 @@ template <class F> struct Driver {
       s = planedem::first_touch(1.0, 0.0, delta_before);
       started = true;
     } else {
-      planedem::advance(s, dti, dtj, 1.0, 0.0);
+      planedem::advance<F>(p, g.ri, g.rj, s, dti, dtj, 1.0, 0.0);
     }
     before = s;
     g.delta = delta;

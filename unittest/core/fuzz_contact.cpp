@@ -92,8 +92,8 @@ Trajectory random_trajectory(std::mt19937_64 &rng)
 
 bool finite_state(const ContactState &s)
 {
-  double h[state_size];
-  pack(s, h);
+  double h[full_state_size];
+  pack<true, true>(s, h);
   for (double v : h)
     if (!std::isfinite(v)) return false;
   return true;
@@ -215,7 +215,7 @@ void run(const Trajectory &t, std::mt19937_64 &rng, const Options &opt, Tally &t
       s = first_touch(1.0, 0.0, delta - std::fabs(t.amp * t.w) - 1e-3 * delta);
       started = true;
     } else {
-      advance(s, dti, dtj, 1.0, 0.0);
+      advance<F>(t.p, g.ri, g.rj, s, dti, dtj, 1.0, 0.0);
     }
     const ContactState before = s;
     g.delta = delta;
@@ -249,8 +249,9 @@ void dispatch(const Trajectory &t, std::mt19937_64 &rng, const Options &o, Tally
     PLANEDEM_CASE(3)
     PLANEDEM_CASE(4)
     PLANEDEM_CASE(5)
-    PLANEDEM_CASE(6) PLANEDEM_CASE(7) PLANEDEM_CASE(8) PLANEDEM_CASE(9) PLANEDEM_CASE(10)
-        PLANEDEM_CASE(11) PLANEDEM_CASE(12) PLANEDEM_CASE(13) PLANEDEM_CASE(14) PLANEDEM_CASE(15)
+    PLANEDEM_CASE(6)
+    PLANEDEM_CASE(7) PLANEDEM_CASE(8) PLANEDEM_CASE(9) PLANEDEM_CASE(10) PLANEDEM_CASE(11)
+        PLANEDEM_CASE(12) PLANEDEM_CASE(13) PLANEDEM_CASE(14) PLANEDEM_CASE(15)
 #undef PLANEDEM_CASE
   }
 }

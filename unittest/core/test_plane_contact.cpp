@@ -135,7 +135,7 @@ int compare_regions(const RegionCase &c)
   int most = 0;
   for (size_t n = 0; n < c.steps.size(); ++n) {
     const auto &st = c.steps[n];
-    const double moved = d.s.reanchor != 0.0 ? d.s.reanchor_shift : 0.0;
+    const double moved = reanchor_of<Undamped>(d.p, c.ri, c.rj, d.s).shift;
     const ContactResult r = d.step(st[0], st[1], st[2]);
     grid.shift(moved);    // a re-anchored bond's region moves with its material
     k.delta = st[0];
@@ -217,7 +217,7 @@ template <class F> double check_against_quadrature(const Scenario &sc)
     const auto &st = sc.steps[n];
     const ContactState before = d.s;    // the state the step starts from (after advance below)
     ContactState advanced = before;
-    if (n > 0) advance(advanced, st[1], st[2], 1.0, 0.0);
+    if (n > 0) advance<F>(d.p, sc.ri, sc.rj, advanced, st[1], st[2], 1.0, 0.0);
     const ContactResult r = d.step(st[0], st[1], st[2]);
     if (r.width == 0.0) continue;
 
@@ -478,9 +478,9 @@ TEST(Symmetry, SwappedViewGivesTheSameContact)
     EXPECT_LT(std::fabs(ra.Tj - rb.Ti) / (sF * ri), 1e-12);
     EXPECT_NEAR(ra.energy, rb.energy, 1e-12 * (ra.energy + 1e-300));
     // the history transfer: j's state is i's seen through swap_view (packed and unpacked)
-    double h[state_size];
-    pack(a.s, h);
-    ContactState t = unpack(h);
+    double h[full_state_size];
+    pack<true, true>(a.s, h);
+    ContactState t = unpack<true, true>(h);
     swap_view(t);
     t.nx = b.s.nx;    // both drivers keep n along +X; a real pair's n reverses
     t.ny = b.s.ny;
@@ -515,14 +515,16 @@ TEST(Symmetry, ARolledOffBondLooksTheSameFromBothSides)
     const double dtj = -dti * rpi / rpj * (1 + 0.1 * std::sin(0.3 * k));    // some slip
     const ContactResult ra = a.step(delta, dti, dtj);
     const ContactResult rb = b.step(delta, dtj, dti);
-    if (a.s.reanchor_shift != 0.0) ++reanchored;
+    if (reanchor_of<Full>(p, ri, rj, a.s).shift != 0.0) ++reanchored;
     const double sF = std::fabs(ra.Fn) + std::fabs(ra.Fs) + 1e-300;
     ASSERT_LT(std::fabs(ra.Fn - rb.Fn) / sF, 1e-9) << k;
     ASSERT_LT(std::fabs(ra.Fs - rb.Fs) / sF, 1e-9) << k;
     ASSERT_LT(std::fabs(ra.M + rb.M) / (sF * ri), 1e-9) << k;
     ContactState t = a.s;
     swap_view(t);
-    EXPECT_NEAR(t.reanchor_shift, b.s.reanchor_shift, 1e-12) << k;
+    EXPECT_NEAR(reanchor_of<Full>(p, rj, ri, t).shift, reanchor_of<Full>(p, rj, ri, b.s).shift,
+                1e-12)
+        << k;
     for (int m = 0; m < 3; ++m)
       EXPECT_NEAR(t.normal[m], b.s.normal[m], 1e-9 * (std::fabs(b.s.normal[m]) + 1e-12)) << k;
   }
@@ -538,7 +540,7 @@ TEST(Symmetry, NAxisIncrementAndSwappedFrame)
   EXPECT_NEAR(n_axis_increment(-std::cos(a), -std::sin(a), -std::cos(a + da), -std::sin(a + da)),
               da, 1e-15);
   ContactState s = first_touch(std::cos(a), std::sin(a), 0.0);
-  advance(s, 0.02, -0.01, std::cos(a + da), std::sin(a + da));
+  advance(s, Reanchor{}, 0.02, -0.01, std::cos(a + da), std::sin(a + da));
   EXPECT_NEAR(s.theta_i, 0.02 - da, 1e-15);
   EXPECT_NEAR(s.theta_j, -0.01 - da, 1e-15);
 }
@@ -772,7 +774,7 @@ TEST(Reanchor, ABondInTensionKeepsItsRotations)
   for (int k = 0; k < 20; ++k) {
     const ContactResult res = d.step(-2e-6, 1e-3, -1e-3);
     ASSERT_GT(res.tension_width, 0.0);
-    EXPECT_EQ(d.s.reanchor, 0.0);
+    EXPECT_FALSE(reanchor_of<Undamped>(d.p, r, r, d.s).active);
   }
   EXPECT_NEAR(d.s.theta_i, 0.02, 1e-12);
 }
@@ -788,13 +790,14 @@ TEST(Reanchor, ABondThatRolledOffItsWidthMovesWithItsMaterial)
   const double rpi = ri - delta * rj / (ri + rj), rpj = rj - delta * ri / (ri + rj);
   ContactResult res;
   int k = 0;
-  for (; k < 200 && d.s.reanchor_shift == 0.0; ++k) res = d.step(delta, dti, -dti * rpi / rpj);
+  for (; k < 200 && reanchor_of<Undamped>(d.p, ri, rj, d.s).shift == 0.0; ++k)
+    res = d.step(delta, dti, -dti * rpi / rpj);
   ASSERT_LT(k, 200) << "never re-anchored";
   ASSERT_GT(res.tension_width, 0.0);
   EXPECT_GT(rpi * std::fabs(d.s.theta_i), res.width);                // rolled past the width
   EXPECT_LT(rpi * std::fabs(d.s.theta_i), res.width + rpi * dti);    // by less than a step
   const double m = 0.5 * (rpi * std::sin(d.s.theta_i) - rpj * std::sin(d.s.theta_j));
-  EXPECT_NEAR(d.s.reanchor_shift, m, 1e-15);
+  EXPECT_NEAR(reanchor_of<Undamped>(d.p, ri, rj, d.s).shift, m, 1e-15);
   const IntervalSet before = region_in_plane(d.s);
   // the same configuration from the new reference: no further turn, same approach
   const ContactResult again = d.step(delta, 0.0, 0.0);
