@@ -12,6 +12,11 @@ target_include_directories(test_law_under_stress PRIVATE core)
 target_link_libraries(test_law_under_stress PRIVATE planedem_core GTest::gtest_main)
 gtest_discover_tests(test_law_under_stress PROPERTIES LABELS "unit")
 
+add_executable(test_fast_paths core/test_fast_paths.cpp)
+target_include_directories(test_fast_paths PRIVATE core)
+target_link_libraries(test_fast_paths PRIVATE planedem_core GTest::gtest_main)
+gtest_discover_tests(test_fast_paths PROPERTIES LABELS "unit")
+
 if(PLANEDEM_HAVE_LAMMPS)
   add_subdirectory(lammps)
   add_subdirectory(examples)

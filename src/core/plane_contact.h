@@ -218,10 +218,11 @@ namespace detail {
     const double ri = g.ri, rj = g.rj, sum = ri + rj, xo = s.origin;
     k.kappa = sum / (ri * rj);
     k.rmin = std::min(ri, rj);
-    k.rpi = ri - g.delta * rj / sum;
-    k.rpj = rj - g.delta * ri / sum;
-    k.rpi0 = ri - s.delta_prev * rj / sum;
-    k.rpj0 = rj - s.delta_prev * ri / sum;
+    const double inv = 1.0 / sum;
+    k.rpi = ri - g.delta * rj * inv;
+    k.rpj = rj - g.delta * ri * inv;
+    k.rpi0 = ri - s.delta_prev * rj * inv;
+    k.rpj0 = rj - s.delta_prev * ri * inv;
     k.ti = sin_omc(s.theta_i);
     k.tj = sin_omc(s.theta_j);
     k.ti0 = sin_omc(s.theta_i_prev);
@@ -557,12 +558,12 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   ContactResult out;
   const double xo = s.origin, delta = g.delta;
   s.delta = delta;
-  if (!(g.ri - delta * g.rj / (g.ri + g.rj) > 0.0 && g.rj - delta * g.ri / (g.ri + g.rj) > 0.0)) {
+  const detail::Kinematics k = detail::kinematics(g, s);
+  if (!(k.rpi > 0.0 && k.rpj > 0.0)) {
     out.flags |= too_deep;
     out.alive = true;
     return out;
   }
-  const detail::Kinematics k = detail::kinematics(g, s);
   const double rpi = k.rpi, rpj = k.rpj, rpi0 = k.rpi0, rpj0 = k.rpj0;
 
   // An overlapping pair whose region emptied (width_prev == 0, not first touch) re-forms its
@@ -572,9 +573,9 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   const bool dormant = s.width_prev == 0.0 && s.region.empty();
   const bool regrow = !dormant || k.dun(-xo) > 0.0;
 
-  const double bstar = detail::damping_width<F>(p, g, k, s.width_prev, regrow);
-  double eta_n_dt = 0.0, eta_s_dt = 0.0;    // eta / dt
+  double eta_n_dt = 0.0, eta_s_dt = 0.0, bstar = 0.0;    // eta / dt, and b* it comes from
   if constexpr (F::damping) {
+    bstar = detail::damping_width<F>(p, g, k, s.width_prev, regrow);
     if (bstar > 0.0 && g.dt > 0.0) {
       eta_n_dt = p.zeta_n * 2.0 * std::sqrt(g.mean_mass * p.kn / bstar) / g.dt;
       eta_s_dt = p.zeta_s * 2.0 * std::sqrt(g.mean_mass * p.ks / bstar) / g.dt;

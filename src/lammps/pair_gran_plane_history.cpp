@@ -361,15 +361,23 @@ void PairGranPlaneHistory::init_style()
 
   neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
 
-  if (!layout_fixed) {
-    // the history stores what the coefficients of the first run use (docs: later runs whose
-    // coefficients need more stop in setup())
+  if (!history_started) {
+    // Until the first force computation stores contacts, the history layout follows the
+    // coefficients: it stores what they use (docs; later runs whose coefficients need more
+    // stop in setup()). An init before that (reset_atoms, a run with other coefficients that
+    // never computed forces) may have created the fix with another layout: it holds nothing
+    // yet and is created again in its place.
     bool damping_used, cohesion_used, tangential_used;
     features_in_use(damping_used, cohesion_used, tangential_used);
     hist_tangential = tangential && tangential_used;
     hist_cohesion = cohesion && cohesion_used;
-    size_history = pd::state_size(hist_tangential, hist_cohesion);
-    layout_fixed = true;
+    const int size = pd::state_size(hist_tangential, hist_cohesion);
+    if (fix_history && size != size_history) {
+      fix_history = dynamic_cast<FixNeighHistory *>(
+          modify->add_fix(fmt::format("{} all NEIGH_HISTORY {}", history_id, size)));
+      fix_history->pair = this;
+    }
+    size_history = size;
   }
   if (fix_history == nullptr) {
     auto cmd = fmt::format("{} all NEIGH_HISTORY {}", history_id, size_history);
@@ -537,6 +545,7 @@ template <bool D, bool C, bool T> void PairGranPlaneHistory::dispatch_slip(int e
 void PairGranPlaneHistory::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  history_started = true;
   if (run_damping)
     dispatch_cohesion<true>(eflag, vflag);
   else
@@ -996,7 +1005,7 @@ void PairGranPlaneHistory::read_restart_settings(FILE *fp)
         hist_tangential = t;
         hist_cohesion = c;
         size_history = layout;
-        layout_fixed = found = true;
+        history_started = found = true;
       }
   if (!found)
     error->all(FLERR,

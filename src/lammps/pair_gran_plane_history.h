@@ -80,9 +80,9 @@ class PairGranPlaneHistory : public Pair {
   int **explicit_flag = nullptr;    // 1 if set by pair_coeff (not mixed)
   double *maxrad = nullptr;         // largest radius per type
   double max_stretch = 0.0;         // largest pull-off stretch T / kn over type pairs
-  // what the per-contact history stores, fixed when FixNeighHistory is created (the first run,
-  // or a restart file): tangential fields, the normal offset and a region of several pieces
-  bool hist_tangential = true, hist_cohesion = true, layout_fixed = false;
+  // what the per-contact history stores: tangential fields, the normal offset and a region of
+  // several pieces; fixed by the first force computation (or a restart file)
+  bool hist_tangential = true, hist_cohesion = true, history_started = false;
   int size_history = planedem::full_state_size;    // doubles per contact in FixNeighHistory
 
   std::string history_id;    // NEIGH_HISTORY_PLANE<k>, k counted within this LAMMPS instance

@@ -999,3 +999,97 @@ run 1000
   EXPECT_EQ(s.compute_vector("cp", 2), 1.0);
   EXPECT_EQ(s.equal("c_dsum"), 2.0);    // both discs lost their only bond
 }
+
+// The cumulative entries of compute pair accumulate on each rank between the steps that report
+// them: reported every step or every 7th, the totals at the end agree to round-off.
+TEST(Statistics, CumulativeTotalsDoNotDependOnHowOftenTheyAreReported)
+{
+  const int entries[] = {2, 3, 4, 6, 8};    // broken, dashpot, slip, released, work
+  std::vector<double> every, seventh;
+  for (int pass = 0; pass < 2; ++pass) {
+    LammpsSession s;
+    load_cluster(s, 0);
+    s.cmd("thermo_style custom step c_cp[3] c_cp[4] c_cp[5] c_cp[7] c_cp[9]");
+    s.cmd(pass == 0 ? "thermo 1" : "thermo 7");
+    s.cmd("run 400");
+    for (int k : entries) (pass == 0 ? every : seventh).push_back(s.compute_vector("cp", k));
+  }
+  for (size_t k = 0; k < every.size(); ++k)
+    EXPECT_NEAR(every[k], seventh[k], 1e-12 * std::fabs(every[k])) << "entry " << entries[k] + 1;
+  EXPECT_GT(every[1], 0.0);    // the dashpots worked: the comparison is not between zeros
+  EXPECT_NE(every[4], 0.0);
+}
+
+// The log names the kernel that runs, and a feature switched on but used by no coefficient.
+TEST(Kernel, TheLogNamesTheKernelAndTheHistoryLayout)
+{
+  const std::string log = tmpdir() + "/kernel.log";
+  {
+    LammpsSession s(log);
+    load_cluster(s, 0);
+    s.cmd("pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5 0");
+    s.cmd("run 10");
+  }
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("kernel: damping yes, cohesion unused, tangential yes, slip plastic"),
+            std::string::npos);
+  EXPECT_NE(text.find("23 history values per contact"), std::string::npos);
+}
+
+// The first run fixes what the history stores; a later run whose coefficients need more
+// stops with an error that names the cause and the cure.
+TEST(Kernel, ALaterRunThatNeedsMoreHistoryStops)
+{
+  const std::string deck = good_setup() + R"(
+create_atoms 1 single 0.069 0.05 0
+set type 1 diameter 0.02
+pair_style gran/plane/history
+pair_coeff 1 1 1e10 0 0.1 0.1 0.5 0
+comm_modify vel yes
+fix 1 all nve/sphere disc
+run 1
+pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5 0
+run 1
+)";
+  const std::string e = error_of(deck);
+  EXPECT_NE(e.find("now use tangential (ks > 0), which the per-contact history does not store"),
+            std::string::npos)
+      << e;
+}
+
+// A restart file of a reduced history layout (unbonded contacts: 23 values) continues like the
+// uninterrupted run.
+TEST(Restart, AnUnbondedLayoutContinuesLikeTheUninterruptedRun)
+{
+  std::vector<std::vector<double>> one, two;
+  const std::string file = tmpdir() + "/unbonded.restart";
+  const char *coeff = "pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5 0";
+  {
+    LammpsSession s;
+    load_cluster(s, 0);
+    s.cmd(coeff);
+    s.cmd("run 600");
+    one = s.atoms();
+  }
+  {
+    LammpsSession s;
+    load_cluster(s, 0);
+    s.cmd(coeff);
+    s.cmd("run 300");
+    s.cmd("write_restart " + file);
+  }
+  {
+    LammpsSession s;
+    s.cmds("read_restart " + file + R"(
+comm_modify vel yes
+neighbor 0.002 bin
+neigh_modify delay 0 every 1 check yes
+fix integrate all nve/sphere disc
+fix plane all enforce2d
+run 300
+)");
+    two = s.atoms();
+  }
+  EXPECT_LT(max_diff(one, two, 0, 2, 0.2), 1e-12);
+}
