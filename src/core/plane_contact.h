@@ -342,6 +342,27 @@ namespace detail {
     bool gross_sliding = false;                  // every point of the region at the cap
   };
 
+  // sorts the interior points v[1 .. n-2] of a short list whose ends are v[0] and v[n-1]
+  inline void sort_interior(double *v, int n)
+  {
+    for (int q = 2; q < n - 1; ++q)
+      for (int r = q; r > 1 && v[r] < v[r - 1]; --r) std::swap(v[r], v[r - 1]);
+  }
+
+  // (t0, t1) is wider than round-off: segments of a few ulp (two break points that coincide
+  // but for rounding) carry nothing and have no well-defined branch at their midpoint
+  inline bool wide(double t0, double t1)
+  {
+    return t1 - t0 > 1e-15 * std::max(std::fabs(t0), std::fabs(t1));
+  }
+
+  // the branch of clamp(v, -cap, cap) at tm
+  inline Poly clamp_branch(const Poly &v, const Poly &cap, double tm)
+  {
+    const double vm = v(tm), capm = cap(tm);
+    return vm > capm ? cap : (vm < -capm ? -1.0 * cap : v);
+  }
+
   template <class F>
   inline TangentialResult tangential(const ContactParams &p, const IntervalSet &R, const Poly &fn,
                                      const Poly &spring_trial, const Poly &dashpot_s,
@@ -359,74 +380,102 @@ namespace detail {
     const double centre = 0.5 * (R.lo() + R.hi()), half = 0.5 * (R.hi() - R.lo());
     const double inv = half > 0.0 ? 1.0 / half : 0.0;
     out.gross_sliding = R.n > 0;
+
+    // one segment on which every branch is fixed: its integrals
+    auto segment = [&](double t0, double t1, const Poly &spring, const Poly &f) {
+      // the dashpot's work: all of it in the literal mode, the part within the cap here
+      const Poly damper = F::plastic ? f - spring : dashpot_s;
+      const Poly dslip = (1.0 / p.ks) * (spring_trial - spring);    // point-wise slip
+      const bool slips =
+          F::plastic && (dslip.c[0] != 0.0 || dslip.c[1] != 0.0 || dslip.c[2] != 0.0);
+      const GaussNodes g = gauss_nodes(t0, t1);
+      for (int k = 0; k < 3; ++k) {
+        const double t = g.t[k], w = g.w[k], sp = spring(t);
+        out.Fs += w * f(t);
+        if (energy) out.energy += w * sp * sp;
+        if constexpr (F::damping) out.dissipated_damping += w * damper(t) * dus(t);
+        if (slips) {
+          const double ds = dslip(t), xi = (t - centre) * inv, wds = w * ds;
+          out.dissipated_slip += wds * sp;
+          out.slip_moments[0] += wds;
+          out.slip_moments[1] += wds * xi;
+          out.slip_moments[2] += wds * xi * xi;
+        }
+      }
+    };
+
+    // (t0, t1) under one cap: split where a branch of the clamps changes. Plastic: first the
+    // zones of the spring (stuck: |spring trial| <= cap, or held at +cap or -cap), then within
+    // each zone the crossings of the force's clamp that can occur there: spring + dashpot = +-cap
+    // where stuck; dashpot = 0 and dashpot = -+2 cap where held at +-cap.
+    auto capped = [&](double t0, double t1, const Poly &cap) {
+      if constexpr (F::plastic) {
+        double z[6];
+        int nz = 0;
+        z[nz++] = t0;
+        add_roots(spring_trial - cap, t0, t1, z, nz);
+        add_roots(spring_trial + cap, t0, t1, z, nz);
+        z[nz++] = t1;
+        sort_interior(z, nz);
+        for (int q = 0; q + 1 < nz; ++q) {
+          const double z0 = z[q], z1 = z[q + 1];
+          if (!wide(z0, z1)) continue;
+          const double zm = 0.5 * (z0 + z1), stm = spring_trial(zm), capm = cap(zm);
+          const int held = stm > capm ? 1 : (stm < -capm ? -1 : 0);
+          const Poly spring = held == 0 ? spring_trial : (held > 0 ? cap : -1.0 * cap);
+          double pts[6];
+          int np = 0;
+          pts[np++] = z0;
+          if (held == 0) {
+            if constexpr (F::damping) {    // without dashpots the force is the stuck spring
+              add_roots(total - cap, z0, z1, pts, np);
+              add_roots(total + cap, z0, z1, pts, np);
+            }
+            out.gross_sliding = false;
+          } else if constexpr (F::damping) {
+            add_roots(dashpot_s, z0, z1, pts, np);
+            add_roots(held > 0 ? dashpot_s + 2.0 * cap : dashpot_s - 2.0 * cap, z0, z1, pts, np);
+          }
+          pts[np++] = z1;
+          sort_interior(pts, np);
+          for (int r = 0; r + 1 < np; ++r) {
+            const double s0 = pts[r], s1 = pts[r + 1];
+            if (!wide(s0, s1)) continue;
+            segment(s0, s1, spring, clamp_branch(spring + dashpot_s, cap, 0.5 * (s0 + s1)));
+          }
+        }
+      } else {
+        double pts[6];
+        int np = 0;
+        pts[np++] = t0;
+        add_roots(total - cap, t0, t1, pts, np);
+        add_roots(total + cap, t0, t1, pts, np);
+        pts[np++] = t1;
+        sort_interior(pts, np);
+        for (int r = 0; r + 1 < np; ++r) {
+          const double s0 = pts[r], s1 = pts[r + 1];
+          if (!wide(s0, s1)) continue;
+          const double sm = 0.5 * (s0 + s1);
+          const Poly f = clamp_branch(total, cap, sm);
+          if (std::fabs(total(sm)) <= cap(sm)) out.gross_sliding = false;
+          segment(s0, s1, f - dashpot_s, f);
+        }
+      }
+    };
+
     for (int m = 0; m < R.n; ++m) {
       const double a = R.piece[m].lo, b = R.piece[m].hi;
-      // break points: f_n = 0 and every crossing of a branch of the clamps. Only the caps that
-      // occur on the piece count; a zero cap (tension without cohesion) clamps to zero and has
-      // no crossings. Without cohesion the region is {f_n >= 0} and f_n has no root inside.
-      double pts[24];
+      // the cap is c + mu f_n where f_n > 0 and c elsewhere: split the piece where f_n changes
+      // sign (without cohesion the region is {f_n >= 0}: no root inside)
+      double pts[4];
       int np = 0;
       pts[np++] = a;
       if constexpr (F::cohesion) add_roots(fn, a, b, pts, np);
-      const bool compressed = np > 1 || fn(0.5 * (a + b)) > 0.0;
-      const bool open = F::cohesion && coh > 0.0 && (np > 1 || !compressed);
-      for (int c = 0; c < 2; ++c) {
-        if (!(c == 0 ? compressed : open)) continue;
-        const Poly &cap = c == 0 ? cap_c : coh_p;
-        add_roots(total - cap, a, b, pts, np);
-        add_roots(total + cap, a, b, pts, np);
-        if constexpr (F::plastic) {
-          add_roots(spring_trial - cap, a, b, pts, np);
-          add_roots(spring_trial + cap, a, b, pts, np);
-          if constexpr (F::damping) {
-            add_roots(dashpot_s + 2.0 * cap, a, b, pts, np);
-            add_roots(dashpot_s - 2.0 * cap, a, b, pts, np);
-          }
-        }
-      }
-      if constexpr (F::plastic && F::damping) add_roots(dashpot_s, a, b, pts, np);
       pts[np++] = b;
-      for (int q = 2; q < np - 1; ++q)    // insertion sort of the roots between a and b
-        for (int r = q; r > 1 && pts[r] < pts[r - 1]; --r) std::swap(pts[r], pts[r - 1]);
       for (int q = 0; q + 1 < np; ++q) {
         const double t0 = pts[q], t1 = pts[q + 1];
-        if (!(t1 > t0)) continue;
-        const double tm = 0.5 * (t0 + t1);
-        const Poly &cap = fn(tm) > 0.0 ? cap_c : coh_p;
-        const double capm = cap(tm);
-        auto clamp = [&](const Poly &v) {    // the branch of clamp(v, -cap, cap) on (t0, t1)
-          const double vm = v(tm);
-          return vm > capm ? cap : (vm < -capm ? -1.0 * cap : v);
-        };
-        Poly spring, f;
-        if constexpr (F::plastic) {
-          spring = clamp(spring_trial);
-          f = clamp(spring + dashpot_s);
-          if (std::fabs(spring_trial(tm)) <= capm) out.gross_sliding = false;
-        } else {
-          f = clamp(total);
-          spring = f - dashpot_s;
-          if (std::fabs(total(tm)) <= capm) out.gross_sliding = false;
-        }
-        // the dashpot's work: all of it in the literal mode, the part within the cap here
-        const Poly damper = F::plastic ? f - spring : dashpot_s;
-        const Poly dslip = (1.0 / p.ks) * (spring_trial - spring);    // point-wise slip
-        const bool slips =
-            F::plastic && (dslip.c[0] != 0.0 || dslip.c[1] != 0.0 || dslip.c[2] != 0.0);
-        const GaussNodes g = gauss_nodes(t0, t1);
-        for (int k = 0; k < 3; ++k) {
-          const double t = g.t[k], w = g.w[k], sp = spring(t);
-          out.Fs += w * f(t);
-          if (energy) out.energy += w * sp * sp;
-          if constexpr (F::damping) out.dissipated_damping += w * damper(t) * dus(t);
-          if (slips) {
-            const double ds = dslip(t), xi = (t - centre) * inv, wds = w * ds;
-            out.dissipated_slip += wds * sp;
-            out.slip_moments[0] += wds;
-            out.slip_moments[1] += wds * xi;
-            out.slip_moments[2] += wds * xi * xi;
-          }
-        }
+        if (!wide(t0, t1)) continue;
+        capped(t0, t1, fn(0.5 * (t0 + t1)) > 0.0 ? cap_c : coh_p);
       }
     }
     return out;
