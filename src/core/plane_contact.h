@@ -433,8 +433,13 @@ namespace detail {
             }
             out.gross_sliding = false;
           } else if constexpr (F::damping) {
-            add_roots(dashpot_s, z0, z1, pts, np);
-            add_roots(held > 0 ? dashpot_s + 2.0 * cap : dashpot_s - 2.0 * cap, z0, z1, pts, np);
+            // held at +cap, the force leaves the cap only where the (linear) dashpot pulls
+            // back, d < 0: where d >= 0 at both ends of the zone, f = cap throughout
+            const double d0 = dashpot_s(z0), d1 = dashpot_s(z1);
+            if (held > 0 ? (d0 < 0.0 || d1 < 0.0) : (d0 > 0.0 || d1 > 0.0)) {
+              add_roots(dashpot_s, z0, z1, pts, np);
+              add_roots(held > 0 ? dashpot_s + 2.0 * cap : dashpot_s - 2.0 * cap, z0, z1, pts, np);
+            }
           }
           pts[np++] = z1;
           sort_interior(pts, np);
