@@ -1,12 +1,11 @@
 #!/usr/bin/env python3
-"""planedem benchmarks: timings as ratios against a baseline measured in the same run.
+"""planedem: error against run time of a head-on collision.
 
   python3 bench/bench.py            # after tools/setup.sh; writes a Markdown table to stdout
 
-1. Cost per step of gran/plane/history (all features, and with features switched off) relative
-   to LAMMPS's gran/hooke/history on the same bonded packing (1600 discs, 2000 steps).
-2. Error against run time: the contact duration of a head-on collision (closed form, 3/2-power
-   law) at timesteps resolving the contact with 12 to 200 steps.
+The contact duration and peak overlap of a head-on collision (closed form, 3/2-power law) at
+timesteps resolving the contact with 12 to 200 steps. The cost against LAMMPS's own styles is
+bench/compare.py.
 """
 import math
 import os
@@ -34,29 +33,6 @@ def run(deck, variables, repeat=3):
         t = float(re.search(r"Loop time of (\S+)", text).group(1))
         best = t if best is None else min(best, t)
     return best, text
-
-
-def cost_table():
-    deck = os.path.join(REPO, "bench", "packing.lmp")
-    cases = [
-        ("gran/hooke/history (LAMMPS, baseline)",
-         "pair_style gran/hooke/history 1e7 NULL 0 NULL 0.5 0", "pair_coeff * *"),
-        ("gran/plane/history, all features", "pair_style gran/plane/history",
-         "pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5 1e5"),
-        ("gran/plane/history, damping no", "pair_style gran/plane/history damping no",
-         "pair_coeff 1 1 1e10 5e9 0 0 0.5 1e5"),
-        ("gran/plane/history, normal springs only",
-         "pair_style gran/plane/history damping no cohesion no tangential no",
-         "pair_coeff 1 1 1e10 0 0 0 0 0"),
-    ]
-    rows, base = [], None
-    for name, pair, coeff in cases:
-        t, _ = run(deck, {"pair": pair, "coeff": coeff})
-        base = t if base is None else base
-        rows.append((name, t, t / base))
-    out = ["| pair style | loop time (s) | ratio to baseline |", "| --- | --- | --- |"]
-    out += [f"| {n} | {t:.3f} | {r:.2f} |" for n, t, r in rows]
-    return "\n".join(out)
 
 
 COLLISION = """
@@ -121,7 +97,5 @@ def convergence_table():
 if __name__ == "__main__":
     if not os.path.exists(os.path.join(REPO, "build", "planedem.env")):
         sys.exit("run tools/setup.sh first")
-    print("## Cost per step (1600 bonded discs, 2000 steps, best of 3)\n")
-    print(cost_table())
-    print("\n## Error against run time (head-on collision, contact duration)\n")
+    print("## Error against run time (head-on collision, contact duration)\n")
     print(convergence_table())

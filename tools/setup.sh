@@ -25,7 +25,7 @@ done <"$conf"
 
 # ---------------------------------------------------------------- Debian packages
 packages=(build-essential cmake openmpi-bin libopenmpi-dev libpng-dev libjpeg-dev zlib1g-dev
-  libgtest-dev xz-utils curl ca-certificates python3 python3-numpy python3-ase)
+  libgtest-dev xz-utils curl ca-certificates python3 python3-numpy python3-ase python3-matplotlib)
 [ "$kspace" = 1 ] && packages+=(libfftw3-dev)
 missing=()
 for p in "${packages[@]}"; do
