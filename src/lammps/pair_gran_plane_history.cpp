@@ -359,6 +359,15 @@ void PairGranPlaneHistory::init_style()
                "continue the run from a restart file",
                STYLE);
 
+  // special_bonds: a pair excluded by a weight of 0 (a deck that bonds atoms with a bond style)
+  // has no plane contact; a contact cannot be weakened by a fraction
+  for (int k = 1; k <= 3; ++k)
+    if (force->special_lj[k] != 0.0 && force->special_lj[k] != 1.0)
+      error->all(FLERR,
+                 "Pair style {} takes special_bonds lj weights of 0 (no contact between the "
+                 "pair) or 1 (a full contact), not {} for 1-{} pairs",
+                 STYLE, force->special_lj[k], k + 1);
+
   neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
 
   if (!history_started) {
@@ -606,6 +615,11 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
     double *allhist = firsthist[i];
 
     for (int jj = 0; jj < jnum; ++jj) {
+      // a pair that special_bonds weights 0 has no contact (the weights are 0 or 1)
+      if (sbmask(jlist[jj]) && force->special_lj[sbmask(jlist[jj])] == 0.0) {
+        touch[jj] = 0;
+        continue;
+      }
       const int j = jlist[jj] & NEIGHMASK;
       const double dx = x[j][0] - xi, dy = x[j][1] - yi;    // from i to j
       const double rsq = dx * dx + dy * dy;
@@ -925,10 +939,11 @@ void PairGranPlaneHistory::state_of_pair(int i, int j, pd::ContactState &state, 
 }
 
 double PairGranPlaneHistory::single(int i, int j, int itype, int jtype, double rsq,
-                                    double /*factor_coul*/, double /*factor_lj*/, double &fforce)
+                                    double /*factor_coul*/, double factor_lj, double &fforce)
 {
   fforce = 0.0;
   for (int k = 0; k < single_extra; ++k) svector[k] = 0.0;
+  if (factor_lj == 0.0) return 0.0;    // excluded by special_bonds: no contact
   pd::ContactState state;
   bool found = false;
   state_of_pair(i, j, state, found);

@@ -1093,3 +1093,63 @@ run 300
   }
   EXPECT_LT(max_diff(one, two, 0, 2, 0.2), 1e-12);
 }
+
+// Two overlapping discs joined by a bond of a bond style: special_bonds lj 0 excludes the pair,
+// so there is no plane contact between them (LAMMPS keeps the pair in the list for coul 1);
+// with lj 1 the contact acts. A fractional weight stops with an error.
+std::string bonded_pair(const std::string &special)
+{
+  return R"(
+units si
+dimension 2
+atom_style bpm/sphere
+atom_modify map array
+boundary f f p
+comm_modify vel yes
+region box block -0.05 0.05 -0.05 0.05 -0.001 0.001
+create_box 1 box bond/types 1 extra/bond/per/atom 2 extra/special/per/atom 4
+create_atoms 1 single -0.0099 0 0
+create_atoms 1 single 0.0099 0 0
+set type 1 diameter 0.02
+set type 1 density/disc 2600
+pair_style gran/plane/history
+pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5 0
+bond_style zero
+bond_coeff *
+special_bonds lj 0 1 1 coul 0 1 1
+create_bonds single/bond 1 1 2
+)" + special + R"(
+neighbor 0.001 bin
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+timestep 1e-6
+compute cp all pair gran/plane/history
+thermo_style custom step c_cp[1]
+run 0
+)";
+}
+
+TEST(SpecialBonds, APairExcludedByWeightZeroHasNoContact)
+{
+  double f_excluded = 0.0, f_included = 0.0, n_excluded = -1, n_included = -1;
+  for (int pass = 0; pass < 2; ++pass) {
+    LammpsSession s;
+    s.cmds(bonded_pair(pass == 0 ? "special_bonds lj 0 1 1 coul 1 1 1"
+                                 : "special_bonds lj 1 1 1 coul 1 1 1"));
+    const auto a = s.atoms();
+    (pass == 0 ? f_excluded : f_included) = a[1][5];
+    (pass == 0 ? n_excluded : n_included) = s.compute_vector("cp", 0);
+  }
+  EXPECT_EQ(f_excluded, 0.0);
+  EXPECT_EQ(n_excluded, 0.0);
+  EXPECT_LT(f_included, 0.0);    // the contact pushes atom 1 to -x
+  EXPECT_EQ(n_included, 1.0);
+}
+
+TEST(SpecialBonds, AFractionalWeightStops)
+{
+  const std::string e = error_of(bonded_pair("special_bonds lj 0.5 1 1 coul 1 1 1"));
+  EXPECT_NE(e.find("special_bonds lj weights of 0 (no contact between the pair) or 1"),
+            std::string::npos)
+      << e;
+}
