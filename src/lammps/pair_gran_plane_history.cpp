@@ -243,7 +243,11 @@ void PairGranPlaneHistory::coeff(int narg, char **arg)
   parse_coeffs(ilo, ihi, jlo, jhi, narg, arg, 2);
 }
 
-// Lines "name_a name_b kn ks zeta_n zeta_s mu c [tension T]"; '#' starts a comment.
+// Lines "name_a name_b kn ks zeta_n zeta_s mu c [tension T]"; '#' starts a comment. The first
+// line is LAMMPS's potential file header ("# DATE: ... UNITS: si ..."): utils::open_potential
+// stops with LAMMPS's error when its UNITS differ from the deck's (no conversion: every value
+// of a material file would need its own factor); a file without UNITS is taken as the deck's
+// units, with a warning.
 void PairGranPlaneHistory::read_potential_file(const std::string &file,
                                                const std::vector<std::string> &names)
 {
@@ -265,6 +269,12 @@ void PairGranPlaneHistory::read_potential_file(const std::string &file,
         why = fmt::format("cannot read potential file {}: {}", file, utils::getsyserror());
       }
       fclose(fp);
+      if (ok &&
+          utils::get_potential_units(utils::get_potential_file_path(file), "potential").empty())
+        error->warning(FLERR,
+                       "Pair coeff {}: potential file {} has no UNITS: in its first line: its "
+                       "values are taken as {} units (the units in use)",
+                       STYLE, file, update->unit_style);
     }
   }
   MPI_Bcast(&ok, 1, MPI_INT, 0, world);

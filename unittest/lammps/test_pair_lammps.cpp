@@ -1094,6 +1094,99 @@ run 300
   EXPECT_LT(max_diff(one, two, 0, 2, 0.2), 1e-12);
 }
 
+// ---------------------------------------------------------------- units of material files
+
+namespace {
+
+// potentials/ on LAMMPS_POTENTIALS, as tools/lmp sets it: material files found by name
+void find_potentials()
+{
+  setenv("LAMMPS_POTENTIALS", PLANEDEM_POTENTIALS_DIR, 1);
+}
+
+// good_setup() in other units
+std::string setup_in(const std::string &units)
+{
+  std::string deck = good_setup();
+  return "units " + units + deck.substr(deck.find('\n'));
+}
+
+}    // namespace
+
+// The first line of a material file names its units (LAMMPS's potential file header) and
+// LAMMPS checks them against the deck's: a cgs deck read the SI numbers of potentials/ without
+// a word (issue 11).
+TEST(PotentialFile, OtherUnitsThanTheFilesStop)
+{
+  find_potentials();
+  const std::string ps = "pair_style gran/plane/history\n";
+  for (const char *file :
+       {"glass_beads.plane glass", "sandstone.plane sandstone", "soil.plane sand"}) {
+    const std::string name = std::string(file).substr(0, std::string(file).find(' '));
+    for (const char *units : {"cgs", "metal"}) {
+      const std::string msg = error_of(setup_in(units) + ps + "pair_coeff * * " + file);
+      EXPECT_NE(msg.find("Potential file " + name + " requires si units but " + units +
+                         " units are in use"),
+                std::string::npos)
+          << msg;
+    }
+    // the same deck in SI units reads it, without a warning
+    const std::string log = tmpdir() + "/units_si.log";
+    EXPECT_EQ(error_of(good_setup() + ps + "pair_coeff * * " + file + "\nrun 0"), "") << file;
+    {
+      LammpsSession s(log);
+      s.cmds(good_setup() + ps + "pair_coeff * * " + file);
+    }
+    const std::string text = read_text(log);
+    EXPECT_NE(text.find("Reading potential file " + name + " with DATE: "), std::string::npos)
+        << text;
+    EXPECT_EQ(text.find("WARNING"), std::string::npos) << text;
+  }
+}
+
+// Under the file's units the values are those of the file's line (soil.plane's clay: the same
+// trajectories as its numbers given to pair_coeff).
+TEST(PotentialFile, TheFilesUnitsReadAsBefore)
+{
+  find_potentials();
+  std::vector<std::vector<double>> a, b;
+  for (int pass = 0; pass < 2; ++pass) {
+    LammpsSession s;
+    load_cluster(s, 0);
+    s.cmd(pass == 0 ? "pair_coeff 1 1 1e10 4e9 0.3 0.3 0.5 1e5 tension 1e5"
+                    : "pair_coeff * * soil.plane clay");
+    s.cmd("run 300");
+    (pass == 0 ? a : b) = s.atoms();
+  }
+  ASSERT_FALSE(b.empty());
+  EXPECT_EQ(max_diff(a, b, 0, 8, 1.0), 0.0);
+}
+
+// A material file without UNITS: in its first line (as LAMMPS allows for its potential files)
+// is read in the deck's units, and the log says so.
+TEST(PotentialFile, NoUnitsTagWarnsAndReadsTheDecksUnits)
+{
+  const std::string pot = tmpdir() + "/nounits.plane";
+  FILE *fp = fopen(pot.c_str(), "w");
+  fprintf(fp, "# rock, no header\nrock rock 1e10 5e9 0.1 0.1 0.5 1e5\n");
+  fclose(fp);
+  const std::string ps = "pair_style gran/plane/history\n";
+  for (const char *units : {"si", "cgs"}) {
+    const std::string log = tmpdir() + "/nounits_" + units + ".log";
+    {
+      LammpsSession s(log);
+      s.cmds(setup_in(units) + ps + "pair_coeff * * " + pot + " rock\nrun 0");
+      EXPECT_EQ(s.equal("count(all)"), 1.0);
+    }
+    const std::string text = read_text(log);
+    EXPECT_NE(text.find("WARNING: Pair coeff gran/plane/history: potential file " + pot +
+                        " has no UNITS: in its first line: its values are taken as " + units +
+                        " units (the units in use)"),
+              std::string::npos)
+        << text;
+  }
+}
+
 // Two overlapping discs joined by a bond of a bond style: special_bonds lj 0 excludes the pair,
 // so there is no plane contact between them (LAMMPS keeps the pair in the list for coul 1);
 // with lj 1 the contact acts. A fractional weight stops with an error.
