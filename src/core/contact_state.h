@@ -43,6 +43,9 @@ struct ContactState {
   // Resultants of the last evaluation (F_n, F_s, M): the start of the trapezoid that gives the
   // work of the next step (ContactResult::work).
   double Fn_last = 0.0, Fs_last = 0.0, M_last = 0.0;
+  // Which pair of elements the history belongs to (the adaptor's hash of the two atom IDs,
+  // the same from both sides): a renumbering that hands it to another pair is detected.
+  double pair_key = 0.0;
   IntervalSet region;    // contact region now (III of the next step), in t
 };
 
@@ -57,7 +60,7 @@ struct ContactState {
   X(theta_i, swaps_with, theta_j) X(theta_j, swaps_with, theta_i)                              \
   X(theta_i_prev, swaps_with, theta_j_prev) X(theta_j_prev, swaps_with, theta_i_prev)          \
   X(delta, even, _) X(delta_prev, even, _) X(origin, odd, _) X(width_prev, even, _)            \
-  X(nx, odd, _) X(ny, odd, _) X(Fn_last, even, _) X(M_last, odd, _)
+  X(nx, odd, _) X(ny, odd, _) X(Fn_last, even, _) X(M_last, odd, _) X(pair_key, even, _)
 #define PLANEDEM_TANGENTIAL_FIELDS(X)                                                           \
   X(slip[0], even, _) X(slip[1], odd, _) X(slip[2], even, _) X(slip_prev[0], even, _)          \
   X(slip_prev[1], odd, _) X(slip_prev[2], even, _) X(common, even, _) X(Fs_last, even, _)      \
@@ -71,7 +74,7 @@ namespace layout {
   constexpr int tangential = 0 PLANEDEM_TANGENTIAL_FIELDS(PLANEDEM_COUNT);
   constexpr int cohesion = 0 PLANEDEM_COHESION_FIELDS(PLANEDEM_COUNT);
 #undef PLANEDEM_COUNT
-  static_assert(core == 12 && tangential == 9 && cohesion == 3, "history fields miscounted");
+  static_assert(core == 13 && tangential == 9 && cohesion == 3, "history fields miscounted");
   // the region: lo, hi of one piece; or the number of pieces and capacity pieces
   constexpr int region(bool cohesion)
   {

@@ -29,6 +29,16 @@ namespace pd = planedem;
 
 static const char *const STYLE = "gran/plane/history";
 
+// The pair's key in its history: a hash of the two atom IDs, the same from both sides, that a
+// double holds exactly (53 bits of a 64-bit mix of the IDs; 0 is left for "no key").
+static double pair_key(tagint a, tagint b)
+{
+  const uint64_t lo = static_cast<uint64_t>(std::min(a, b));
+  const uint64_t hi = static_cast<uint64_t>(std::max(a, b));
+  const uint64_t mixed = (lo * 0x9E3779B97F4A7C15ULL) ^ (hi * 0xBF58476D1CE4E5B9ULL + (lo << 7));
+  return static_cast<double>(mixed >> 11) + 1.0;
+}
+
 // A contact that starts now: one step before, the pair approached at its current normal
 // relative speed (docs/model.md, first touch).
 static pd::ContactState new_contact(double **v, int i, int j, double nx, double ny, double delta,
@@ -650,10 +660,21 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
                    STYLE, tag[i], tag[j]);
       const double nx = dx / r, ny = dy / r;
       pd::ContactState state;
+      const double key = pair_key(tag[i], tag[j]);
       if (!touch[jj]) {
         state = new_contact(v, i, j, nx, ny, radsum - r, dt);
+        state.pair_key = key;
       } else {
         state = pd::unpack<F::tangential, F::cohesion>(hist);
+        // FixNeighHistory finds a pair's history by the atom IDs: renumbering atoms
+        // (delete_atoms compress yes, reset_atoms id) hands it to whichever pair has the IDs now
+        if (state.pair_key != key)
+          error->one(FLERR,
+                     "Pair {}: atoms {} and {} hold the contact history of another pair: atoms "
+                     "were renumbered while contacts carried history (delete_atoms with compress "
+                     "yes, reset_atoms id); use delete_atoms ... compress no, or renumber before "
+                     "contacts form",
+                     STYLE, tag[i], tag[j]);
         // the history is the last step's: its approach can differ from the pair's only by one
         // step's motion, far less than the skin; otherwise it belongs to another pair
         if (std::fabs(state.delta - (radsum - r)) > neighbor->skin)

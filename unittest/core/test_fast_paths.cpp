@@ -212,9 +212,9 @@ TEST(Layout, RoundTripAndSwapInvolution)
   for (int t = 0; t < 2; ++t)
     for (int c = 0; c < 2; ++c) {
       ContactState s;
-      double *fields[] = {&s.theta_i, &s.theta_j,    &s.theta_i_prev, &s.theta_j_prev,
-                          &s.delta,   &s.delta_prev, &s.origin,       &s.width_prev,
-                          &s.nx,      &s.ny,         &s.Fn_last,      &s.M_last};
+      double *fields[] = {&s.theta_i,    &s.theta_j, &s.theta_i_prev, &s.theta_j_prev, &s.delta,
+                          &s.delta_prev, &s.origin,  &s.width_prev,   &s.nx,           &s.ny,
+                          &s.Fn_last,    &s.M_last,  &s.pair_key};
       for (double *f : fields) *f = U(rng);
       if (t) {
         for (int k = 0; k < 3; ++k) s.slip[k] = U(rng), s.slip_prev[k] = U(rng);

@@ -1034,7 +1034,7 @@ TEST(Kernel, TheLogNamesTheKernelAndTheHistoryLayout)
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("kernel: damping yes, cohesion unused, tangential yes, slip plastic"),
             std::string::npos);
-  EXPECT_NE(text.find("23 history values per contact"), std::string::npos);
+  EXPECT_NE(text.find("24 history values per contact"), std::string::npos);
 }
 
 // The first run fixes what the history stores; a later run whose coefficients need more
@@ -1245,4 +1245,36 @@ TEST(SpecialBonds, AFractionalWeightStops)
   EXPECT_NE(e.find("special_bonds lj weights of 0 (no contact between the pair) or 1"),
             std::string::npos)
       << e;
+}
+
+// Renumbering atoms while contacts carry history hands each history to whichever pair now has
+// the IDs (FixNeighHistory finds histories by ID): in a lattice the approaches are alike, so
+// only the pair key notices. The run stops with an error that names the commands and the cure.
+TEST(Bookkeeping, RenumberingAtomsWithContactsStops)
+{
+  const char *cases[] = {"reset_atoms id sort yes", "delete_atoms group gone compress yes"};
+  for (const char *renumber : cases) {
+    std::string e;
+    try {
+      LammpsSession s;
+      load_cluster(s, 0);
+      s.cmd("run 300");
+      s.cmd("group gone id 5");
+      s.cmd(renumber);
+      s.cmd("run 10");
+    } catch (LAMMPS_NS::LAMMPSException &ex) {
+      e = ex.what();
+    }
+    EXPECT_NE(e.find("hold the contact history of another pair: atoms were renumbered"),
+              std::string::npos)
+        << renumber << ": " << e;
+  }
+  // delete_atoms compress no keeps the IDs: the run goes on
+  LammpsSession s;
+  load_cluster(s, 0);
+  s.cmd("run 300");
+  s.cmd("group gone id 5");
+  s.cmd("delete_atoms group gone compress no");
+  s.cmd("run 10");
+  EXPECT_GT(s.compute_vector("cp", 0), 0.0);
 }
