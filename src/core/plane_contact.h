@@ -240,12 +240,26 @@ namespace detail {
     return k;
   }
 
-  // Stage 2, the damping width b* (see consistent_width; docs/model.md, open point 1), and
-  // the width of the elastically compressed face {u_n >= 0} where it was needed.
-  template <class F>
-  inline double damping_width(const ContactParams &p, const PairGeometry &g, const Kinematics &k,
-                              double lagged, bool regrow)
+  // Stage 2, the damping width b* (see consistent_width; docs/model.md, open point 1). Where
+  // the lagged width stands, the region {f_n >= 0} its damping produces is found on the way
+  // and handed on (`compressed`), so that the region rule need not find it again.
+  struct DampingWidth {
+    double bstar = 0.0;
+    bool have_compressed = false;
+    Interval compressed;    // {f_n >= 0} with the dashpot of bstar, where have_compressed
+  };
+
+  // eta / dt of a damping ratio zeta and stiffness kk for the width b: zeta 2 sqrt(m kk / b) / dt
+  inline double eta_over_dt(double zeta, double kk, double b, const PairGeometry &g)
   {
+    return zeta * 2.0 * std::sqrt(g.mean_mass * kk) / g.dt / std::sqrt(b);
+  }
+
+  template <class F>
+  inline DampingWidth damping_width(const ContactParams &p, const PairGeometry &g,
+                                    const Kinematics &k, double lagged, bool regrow)
+  {
+    DampingWidth out;
     double elastic = -1.0;    // width of {u_n >= 0}, found once when first needed
     auto elastic_width = [&]() {
       if (elastic < 0.0) elastic = intersect(superlevel(k.un, 0.0), k.plane).width();
@@ -254,10 +268,11 @@ namespace detail {
     double bstar = lagged;
     if constexpr (F::damping) {
       if (p.zeta_n > 0.0 && g.dt > 0.0 && regrow) {
-        const double c_eta = p.zeta_n * 2.0 * std::sqrt(g.mean_mass * p.kn) / g.dt;
-        auto width_for = [&](double b) {    // width of {f_n >= 0} on the plane, eta from b
-          return intersect(superlevel(p.kn * k.un + (c_eta / std::sqrt(b)) * k.dun, 0.0), k.plane)
-              .width();
+        auto compressed_for = [&](double b) {    // {f_n >= 0}, eta from b
+          return superlevel(p.kn * k.un + eta_over_dt(p.zeta_n, p.kn, b, g) * k.dun, 0.0);
+        };
+        auto width_for = [&](double b) {    // its width on the plane
+          return intersect(compressed_for(b), k.plane).width();
         };
         // The lagged width stands unless it is far below the region it produces: more than ten
         // times (a torn sliver pushed back into compression: eta ~ b*^-1/2 from b* = 1e-8 m
@@ -265,9 +280,12 @@ namespace detail {
         // the face is elastically compressed (a sliver turning across an open gap).
         bool lagged_ok = bstar > 0.0;
         if (lagged_ok) {
-          const double produced = width_for(bstar);
+          const Interval I = compressed_for(bstar);
+          const double produced = intersect(I, k.plane).width();
           lagged_ok =
               !(produced > 10.0 * bstar || (produced > 2.0 * bstar && !(elastic_width() > 0.0)));
+          out.have_compressed = lagged_ok;
+          out.compressed = I;
         }
         if (!lagged_ok) {
           const double b = consistent_width(width_for, std::max(bstar, 0.0), k.rmin);
@@ -276,7 +294,8 @@ namespace detail {
       }
     }
     if (!(bstar > 0.0)) bstar = elastic_width();
-    return bstar;
+    out.bstar = bstar;
+    return out;
   }
 
   // Normal spring energy that the parts of the region dropped in this step take away, minus
@@ -291,6 +310,13 @@ namespace detail {
     const Poly un0 = k.un - k.dun;
     double released = 0.0;
     auto spring = [&](double t) { return un0(t) * k.un(t); };
+    if (before.n == 1 && now.n == 1) {
+      // dropped minus added = int over before - int over now = int_a0^a + int_b^b0, oriented:
+      // two slivers at the ends, without asking which end grew (a single-piece region: every
+      // contact without cohesion)
+      const Interval &b0 = before.piece[0], &b1 = now.piece[0];
+      return 0.5 * kn * (gauss3(b0.lo, b1.lo, spring) + gauss3(b1.hi, b0.hi, spring));
+    }
     for (int m = 0; m < before.n; ++m)
       now.for_each_outside(before.piece[m],
                            [&](double a, double b) { released += gauss3(a, b, spring); });
@@ -518,8 +544,8 @@ inline Reanchor reanchor_of(const ContactParams &p, double ri, double rj, const 
 {
   using detail::linear;
   Reanchor r;
-  const double ti = s.theta_i, tj = s.theta_j, xo = s.origin, sum = ri + rj;
-  const double rpi = ri - s.delta * rj / sum, rpj = rj - s.delta * ri / sum;
+  const double ti = s.theta_i, tj = s.theta_j, xo = s.origin, sum = ri + rj, inv = 1.0 / sum;
+  const double rpi = ri - s.delta * rj * inv, rpj = rj - s.delta * ri * inv;
   const bool has_normal = s.normal[0] != 0.0 || s.normal[1] != 0.0 || s.normal[2] != 0.0;
   if (!(ti != 0.0 || tj != 0.0 || has_normal || s.common != 0.0)) return r;
   if (!(rpi > 0.0 && rpj > 0.0)) return r;    // too deep: nothing was evaluated
@@ -628,11 +654,13 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   const bool regrow = !dormant || k.dun(-xo) > 0.0;
 
   double eta_n_dt = 0.0, eta_s_dt = 0.0, bstar = 0.0;    // eta / dt, and b* it comes from
+  detail::DampingWidth dw;
   if constexpr (F::damping) {
-    bstar = detail::damping_width<F>(p, g, k, s.width_prev, regrow);
+    dw = detail::damping_width<F>(p, g, k, s.width_prev, regrow);
+    bstar = dw.bstar;
     if (bstar > 0.0 && g.dt > 0.0) {
-      eta_n_dt = p.zeta_n * 2.0 * std::sqrt(g.mean_mass * p.kn / bstar) / g.dt;
-      eta_s_dt = p.zeta_s * 2.0 * std::sqrt(g.mean_mass * p.ks / bstar) / g.dt;
+      eta_n_dt = detail::eta_over_dt(p.zeta_n, p.kn, bstar, g);
+      eta_s_dt = detail::eta_over_dt(p.zeta_s, p.ks, bstar, g);
     }
   }
   out.damping_width = eta_n_dt > 0.0 || eta_s_dt > 0.0 ? bstar : 0.0;
@@ -640,7 +668,8 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   const Poly fn = p.kn * k.un + dashpot_n;
 
   // Stage 3, contact region: (I u III) n II = I u (III n II), since I lies inside II
-  const Interval region_I = regrow ? detail::superlevel(fn, 0.0) : Interval{};
+  const Interval region_I =
+      !regrow ? Interval{} : (dw.have_compressed ? dw.compressed : detail::superlevel(fn, 0.0));
   const bool had_region = !s.region.empty();
   IntervalSet R;
   bool overflowed = false;
@@ -648,8 +677,9 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
     R = s.region;
     R.intersect_with(detail::superlevel(fn, -p.tension));
     overflowed = R.unite_with(region_I);
-  } else {
-    R.unite_with(region_I);
+  } else if (!region_I.empty()) {    // R = I
+    R.n = 1;
+    R.piece[0] = region_I;
   }
   if (R.lo() < k.plane.lo || R.hi() > k.plane.hi) {
     out.flags |= too_wide;
