@@ -1259,7 +1259,7 @@ TEST(Bookkeeping, RenumberingAtomsWithContactsStops)
       LammpsSession s;
       load_cluster(s, 0);
       s.cmd("run 300");
-      s.cmd("group gone id 5");
+      s.cmd("group gone id 20:30");
       s.cmd(renumber);
       s.cmd("run 10");
     } catch (LAMMPS_NS::LAMMPSException &ex) {
@@ -1273,8 +1273,12 @@ TEST(Bookkeeping, RenumberingAtomsWithContactsStops)
   LammpsSession s;
   load_cluster(s, 0);
   s.cmd("run 300");
-  s.cmd("group gone id 5");
+  s.cmd("group gone id 20:30");
+  const double before = s.compute_vector("cp", 0);
   s.cmd("delete_atoms group gone compress no");
   s.cmd("run 10");
-  EXPECT_GT(s.compute_vector("cp", 0), 0.0);
+  const double after = s.compute_vector("cp", 0);
+  EXPECT_GT(after, 0.0);
+  EXPECT_LT(after, before);
+  EXPECT_GT(s.compute_vector("cp", 9), 0.0);    // the deleted atoms' bonds: lost, counted
 }
