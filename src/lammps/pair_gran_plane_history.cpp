@@ -151,12 +151,10 @@ void PairGranPlaneHistory::settings(int narg, char **arg)
     } else
       error->all(FLERR, "Pair style {}: unknown keyword {}", STYLE, key);
   }
-  if (damage) {
-    if (!domain->box_exist)
-      error->all(FLERR, "Pair style {} damage yes must come after the simulation box exists",
-                 STYLE);
-    ensure_damage_properties();
-  }
+  // fix property/atom may precede the box: damage yes before read_data lets read_data read the
+  // PLANEDEM_DAMAGE section of a data file written with it (read_data ... fix PLANEDEM_DAMAGE
+  // NULL PLANEDEM_DAMAGE)
+  if (damage) ensure_damage_properties();
 }
 
 // Per-atom damage lives in custom properties (fix property/atom), so that dumps can name them

@@ -1000,6 +1000,52 @@ run 1000
   EXPECT_EQ(s.equal("c_dsum"), 2.0);    // both discs lost their only bond
 }
 
+// The per-atom damage goes through a data file: write_data writes the PLANEDEM_DAMAGE section;
+// pair_style ... damage yes before read_data defines the property it is read into.
+TEST(Output, DamageRoundTripsThroughADataFile)
+{
+  const double kn = 1e10, T = 1e5;
+  const std::string file = tmpdir() + "/damage.data";
+  {
+    LammpsSession s;
+    s.cmds(std::string(two_disc_box) + fmt::format(R"(
+create_atoms 1 single 0 0 0
+create_atoms 1 single {} 0.0 0
+set type 1 diameter 0.02
+set type 1 density/disc 2600
+pair_style gran/plane/history damage yes
+pair_coeff 1 1 {} 0 0 0 0 {}
+neighbor 0.001 bin
+fix 2 all enforce2d
+group mover id 2
+fix f2 mover move linear 0.01 0 0
+timestep 1e-6
+run 3000
+write_data {}
+)",
+                                                   0.02 - T / kn, kn, T, file));
+  }
+  LammpsSession s;
+  s.cmds(fmt::format(R"(
+units si
+dimension 2
+atom_style sphere
+atom_modify map array
+boundary f f p
+comm_modify vel yes
+pair_style gran/plane/history damage yes
+read_data {} fix PLANEDEM_DAMAGE NULL PLANEDEM_DAMAGE
+compute dmg all property/atom d_damage d_bonds_max
+compute sum all reduce sum c_dmg[1] c_dmg[2]
+thermo_style custom step c_sum[1] c_sum[2]
+neighbor 0.001 bin
+run 0
+)",
+                     file));
+  EXPECT_EQ(s.equal("c_sum[1]"), 2.0);    // both detached, as written
+  EXPECT_EQ(s.equal("c_sum[2]"), 2.0);    // each had one bond at most
+}
+
 // The cumulative entries of compute pair accumulate on each rank between the steps that report
 // them: reported every step or every 7th, the totals at the end agree to round-off.
 TEST(Statistics, CumulativeTotalsDoNotDependOnHowOftenTheyAreReported)
@@ -1211,7 +1257,8 @@ bond_style zero
 bond_coeff *
 special_bonds lj 0 1 1 coul 0 1 1
 create_bonds single/bond 1 1 2
-)" + special + R"(
+)" + special +
+         R"(
 neighbor 0.001 bin
 fix 1 all nve/sphere disc
 fix 2 all enforce2d
