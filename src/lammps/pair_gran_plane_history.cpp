@@ -1068,6 +1068,27 @@ void PairGranPlaneHistory::read_restart_settings(FILE *fp)
   work_total = totals[4];
 }
 
+// Coefficients in restart files: one double each, in this order (not the struct's bytes, whose
+// layout is the compiler's); `rolling` is a setting and comes from the restart flags.
+static constexpr int NCOEFF = 7;
+
+static void coeffs_to(const pd::ContactParams &p, double v[NCOEFF])
+{
+  const double w[NCOEFF] = {p.kn, p.ks, p.zeta_n, p.zeta_s, p.mu, p.cohesion, p.tension};
+  for (int k = 0; k < NCOEFF; ++k) v[k] = w[k];
+}
+
+static void coeffs_from(const double v[NCOEFF], pd::ContactParams &p)
+{
+  p.kn = v[0];
+  p.ks = v[1];
+  p.zeta_n = v[2];
+  p.zeta_s = v[3];
+  p.mu = v[4];
+  p.cohesion = v[5];
+  p.tension = v[6];
+}
+
 void PairGranPlaneHistory::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
@@ -1076,7 +1097,9 @@ void PairGranPlaneHistory::write_restart(FILE *fp)
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       if (setflag[i][j]) {
         fwrite(&explicit_flag[i][j], sizeof(int), 1, fp);
-        fwrite(&params[i][j], sizeof(pd::ContactParams), 1, fp);
+        double v[NCOEFF];
+        coeffs_to(params[i][j], v);
+        fwrite(v, sizeof(double), NCOEFF, fp);
       }
     }
 }
@@ -1091,12 +1114,16 @@ void PairGranPlaneHistory::read_restart(FILE *fp)
       if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
       if (setflag[i][j]) {
+        double v[NCOEFF];
         if (me == 0) {
           utils::sfread(FLERR, &explicit_flag[i][j], sizeof(int), 1, fp, nullptr, error);
-          utils::sfread(FLERR, &params[i][j], sizeof(pd::ContactParams), 1, fp, nullptr, error);
+          utils::sfread(FLERR, v, sizeof(double), NCOEFF, fp, nullptr, error);
         }
         MPI_Bcast(&explicit_flag[i][j], 1, MPI_INT, 0, world);
-        MPI_Bcast(&params[i][j], sizeof(pd::ContactParams), MPI_BYTE, 0, world);
+        MPI_Bcast(v, NCOEFF, MPI_DOUBLE, 0, world);
+        params[i][j] = pd::ContactParams();
+        coeffs_from(v, params[i][j]);
+        params[i][j].rolling = rolling;
         params[j][i] = params[i][j];
         explicit_flag[j][i] = explicit_flag[i][j];
       }
