@@ -27,3 +27,11 @@ add_executable(fuzz_contact core/fuzz_contact.cpp)
 target_link_libraries(fuzz_contact PRIVATE planedem_core)
 add_test(NAME fuzz_contact_short COMMAND fuzz_contact --evaluations 200000 --seed 1)
 set_tests_properties(fuzz_contact_short PROPERTIES LABELS "unit" TIMEOUT 300)
+
+# --- AddressSanitizer and UndefinedBehaviorSanitizer: a second build in build-sanitize/ with the
+# core tests, the fuzz driver, the LAMMPS tests and three decks (tools/sanitize.sh, ~2 minutes)
+if(PLANEDEM_HAVE_LAMMPS)
+  add_test(NAME sanitize COMMAND ${PROJECT_SOURCE_DIR}/tools/sanitize.sh)
+  set_tests_properties(sanitize PROPERTIES LABELS "sanitize" TIMEOUT 1800 RUN_SERIAL TRUE
+    ENVIRONMENT "PLANEDEM_BUILD=${CMAKE_BINARY_DIR}")
+endif()
