@@ -28,6 +28,12 @@ target_link_libraries(fuzz_contact PRIVATE planedem_core)
 add_test(NAME fuzz_contact_short COMMAND fuzz_contact --evaluations 200000 --seed 1)
 set_tests_properties(fuzz_contact_short PROPERTIES LABELS "unit" TIMEOUT 300)
 
+# --- seeded random driver of the coefficient parser and the material-file reader
+add_executable(fuzz_coefficients fuzz/fuzz_coefficients.cpp)
+target_link_libraries(fuzz_coefficients PRIVATE planedem_core)
+add_test(NAME fuzz_coefficients_short COMMAND fuzz_coefficients --executions 50000 --seed 1)
+set_tests_properties(fuzz_coefficients_short PROPERTIES LABELS "unit" TIMEOUT 300)
+
 # --- AddressSanitizer and UndefinedBehaviorSanitizer: a second build in build-sanitize/ with the
 # core tests, the fuzz driver, the LAMMPS tests and three decks (tools/sanitize.sh, ~2 minutes)
 if(PLANEDEM_HAVE_LAMMPS)

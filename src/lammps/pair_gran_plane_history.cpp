@@ -4,6 +4,8 @@
 
 #include "pair_gran_plane_history.h"
 
+#include "material_table.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -168,49 +170,13 @@ void PairGranPlaneHistory::ensure_damage_properties()
 
 /* ---------------------------------------------------------------------- coefficients */
 
-// Parses "kn ks zeta_n zeta_s mu c [tension T]"; returns what is wrong, or "" (pair_coeff
-// arguments and potential-file lines share it, each adding where the words came from).
-static std::string parse_params(const std::vector<std::string> &w, pd::ContactParams &p)
-{
-  if (w.size() != 6 && w.size() != 8)
-    return fmt::format("expected kn ks zeta_n zeta_s mu c [tension T], found {} values", w.size());
-  static const char *const names[] = {"kn", "ks", "zeta_n", "zeta_s", "mu", "c", "tension"};
-  double v[7];
-  for (int k = 0; k < 7; ++k) {
-    if (k == 6 && w.size() == 6) {
-      v[6] = v[5];    // the tensile strength defaults to the cohesion
-      break;
-    }
-    if (k == 6 && w[6] != "tension")
-      return fmt::format("unknown keyword {} (expected tension)", w[6]);
-    const std::string &word = w[k == 6 ? 7 : k];
-    if (!utils::is_double(word)) return fmt::format("{} is not a number: {}", names[k], word);
-    v[k] = std::stod(word);
-    if (!(v[k] >= 0.0) || !std::isfinite(v[k]))
-      return fmt::format("{} must be a finite number >= 0, not {}", names[k], word);
-    // far beyond any material in any unit system, and far enough from overflow that forces,
-    // dashpots and energies (products of a few such numbers and lengths) stay finite
-    if (v[k] > 1e100)
-      return fmt::format("{} = {} is out of range (at most 1e100): check the units", names[k],
-                         word);
-  }
-  if (!(v[0] > 0.0)) return "kn must be > 0";
-  p.kn = v[0];
-  p.ks = v[1];
-  p.zeta_n = v[2];
-  p.zeta_s = v[3];
-  p.mu = v[4];
-  p.cohesion = v[5];
-  p.tension = v[6];
-  return "";
-}
-
 // pair_coeff I J kn ks zeta_n zeta_s mu c [tension T]: the values start at arg[first]
 void PairGranPlaneHistory::parse_coeffs(int ilo, int ihi, int jlo, int jhi, int narg, char **arg,
                                         int first)
 {
   pd::ContactParams p;
-  const std::string why = parse_params(std::vector<std::string>(arg + first, arg + narg), p);
+  const std::string why =
+      pd::parse_coefficients(std::vector<std::string>(arg + first, arg + narg), p);
   if (!why.empty()) error->all(FLERR, "Pair coeff {}: {}", STYLE, why);
   int count = 0;
   for (int i = ilo; i <= ihi; i++)
@@ -292,30 +258,9 @@ void PairGranPlaneHistory::read_potential_file(const std::string &file,
   content.resize(len);
   MPI_Bcast(&content[0], len, MPI_CHAR, 0, world);
 
-  std::map<std::pair<std::string, std::string>, pd::ContactParams> table;
-  std::map<std::pair<std::string, std::string>, int> line_of;
-  int lineno = 0;
-  std::vector<std::string> all_lines = utils::split_lines(content);
-  for (const auto &raw : all_lines) {
-    ++lineno;
-    std::string line = utils::trim_comment(raw);
-    auto words = utils::split_words(line);
-    if (words.empty()) continue;
-    if (words.size() < 2)
-      error->all(FLERR, "Pair coeff {}: {} line {}: expected name_a name_b and coefficients", STYLE,
-                 file, lineno);
-    pd::ContactParams p;
-    const std::string why =
-        parse_params(std::vector<std::string>(words.begin() + 2, words.end()), p);
-    if (!why.empty()) error->all(FLERR, "Pair coeff {}: {} line {}: {}", STYLE, file, lineno, why);
-    auto seen = line_of.find({words[0], words[1]});
-    if (seen != line_of.end())
-      error->all(FLERR, "Pair coeff {}: {} line {}: materials {} {} were given already on line {}",
-                 STYLE, file, lineno, words[0], words[1], seen->second);
-    line_of[{words[0], words[1]}] = line_of[{words[1], words[0]}] = lineno;
-    table[{words[0], words[1]}] = p;
-    table[{words[1], words[0]}] = p;
-  }
+  pd::MaterialTable table;
+  const std::string bad = pd::read_material_lines(content, table);
+  if (!bad.empty()) error->all(FLERR, "Pair coeff {}: {} {}", STYLE, file, bad);
 
   const int n = atom->ntypes;
   for (int i = 1; i <= n; ++i)
@@ -329,7 +274,7 @@ void PairGranPlaneHistory::read_potential_file(const std::string &file,
         if (a == table.end() || b == table.end())
           error->all(FLERR, "Pair coeff {}: {} has no entry for materials {} {}", STYLE, file,
                      names[i - 1], names[j - 1]);
-        params[i][j] = params[j][i] = mix(a->second, b->second);
+        params[i][j] = params[j][i] = pd::mix(a->second, b->second);
       }
       setflag[i][j] = 1;
       explicit_flag[i][j] = explicit_flag[j][i] = 1;
@@ -338,20 +283,6 @@ void PairGranPlaneHistory::read_potential_file(const std::string &file,
 
 // Mixing for I != J without its own pair_coeff (docs): stiffnesses in series (harmonic mean),
 // damping ratios and friction geometric, strengths the weaker one.
-pd::ContactParams PairGranPlaneHistory::mix(const pd::ContactParams &a,
-                                            const pd::ContactParams &b) const
-{
-  auto harmonic = [](double x, double y) { return (x + y) > 0 ? 2 * x * y / (x + y) : 0.0; };
-  pd::ContactParams m;
-  m.kn = harmonic(a.kn, b.kn);
-  m.ks = harmonic(a.ks, b.ks);
-  m.zeta_n = std::sqrt(a.zeta_n * b.zeta_n);
-  m.zeta_s = std::sqrt(a.zeta_s * b.zeta_s);
-  m.mu = std::sqrt(a.mu * b.mu);
-  m.cohesion = std::min(a.cohesion, b.cohesion);
-  m.tension = std::min(a.tension, b.tension);
-  return m;
-}
 
 /* ---------------------------------------------------------------------- init */
 
@@ -456,7 +387,7 @@ double PairGranPlaneHistory::init_one(int i, int j)
   if (!explicit_flag[i][j]) {
     if (!setflag[i][i] || !setflag[j][j])
       error->all(FLERR, "Pair {}: no coefficients for atom types {} {}", STYLE, i, j);
-    params[i][j] = params[j][i] = mix(params[i][i], params[j][j]);
+    params[i][j] = params[j][i] = pd::mix(params[i][i], params[j][j]);
   }
   params[i][j].rolling = params[j][i].rolling = rolling;
   const double cut = maxrad[i] + maxrad[j] + max_stretch;

@@ -120,8 +120,6 @@ class PairGranPlaneHistory : public Pair {
   void allocate();
   void parse_coeffs(int ilo, int ihi, int jlo, int jhi, int narg, char **arg, int first);
   void read_potential_file(const std::string &file, const std::vector<std::string> &names);
-  planedem::ContactParams mix(const planedem::ContactParams &a,
-                              const planedem::ContactParams &b) const;
   void reduce_statistics();
   bool reporting_step(int eflag) const;
   static bool is_cumulative(int k);
