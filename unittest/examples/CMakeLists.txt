@@ -117,3 +117,19 @@ foreach(rolling yes no)
   set_tests_properties(example_repose_angle_${rolling} PROPERTIES LABELS "examples"
     FIXTURES_REQUIRED example_repose_${rolling})
 endforeach()
+
+# ---------------------------------------------------------------- accuracy (issue 10)
+# bench/accuracy.py --check (docs/accuracy.md): closed-form problems, a few seconds each.
+# accuracy_order: the period of a bonded pair oscillating with a fixed contact region (a linear
+# spring kn b) converges in dt with an observed order within 1.8-2.2 (velocity Verlet: 2), and
+# the region's width stays fixed. accuracy_recommended: at the recommended timestep (0.1 x
+# compute pair entry 6; T/kn / 20 per step of prescribed pull-off) the head-on collision's
+# duration, peak overlap and rebound speed, the oscillator's period and the pull-off peak force
+# are within 1% of their closed forms. Both run LAMMPS through ${lmp}; exit status 1 on failure.
+foreach(subset order recommended)
+  add_test(NAME accuracy_${subset}
+    COMMAND timeout 120 /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/accuracy.py
+      --check ${subset} --lmp ${lmp})
+  set_tests_properties(accuracy_${subset} PROPERTIES LABELS "examples" TIMEOUT 150
+    FAIL_REGULAR_EXPRESSION "FAILED|ERROR")
+endforeach()

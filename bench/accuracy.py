@@ -1,0 +1,736 @@
+#!/usr/bin/env python3
+"""planedem: error against run time for problems with an independent closed form.
+
+  /usr/bin/python3 bench/accuracy.py              # writes docs/accuracy.md and docs/accuracy/*.png
+  /usr/bin/python3 bench/accuracy.py --check      # short subset, exit status 1 if a check fails
+  /usr/bin/python3 bench/accuracy.py --check order        # or: --check recommended (CTest)
+  /usr/bin/python3 bench/accuracy.py --lmp PATH   # another lmp wrapper (default tools/lmp)
+
+Problems (decks in bench/accuracy/), each against a closed form derived from docs/model.md,
+never from the code's own output:
+  collision   head-on collision, normal springs only: contact duration, peak overlap and
+              rebound speed of the 3/2-power law F = K delta^(3/2)
+  oscillator  a bonded pair oscillating along the line of centres with a fixed region: a
+              linear spring k = kn b, period 2 pi sqrt(m_red / (kn b))
+  pulloff     quasi-static pull-off (positions prescribed): the peak tensile force
+              4/3 T sqrt(T / (kn kappa))
+For each: the error against the timestep (steps per contact / per period / per pull-off
+stretch) and against LAMMPS's Loop time, the observed order in dt, the cost of 1% and 0.1%.
+
+The runs are one LAMMPS process at a time. Each point is run once with per-step output (the
+error) and then `--repeat` times without output (the Loop time: the best of them); the
+per-step output of fix print costs several times the simulation itself for two discs.
+--check runs the oscillator at four timesteps (`order`: observed order within 1.8-2.2, region
+fixed) and each problem at the recommended timestep (`recommended`: error below 1%), without
+timing runs: a few seconds.
+"""
+import argparse
+import datetime
+import math
+import os
+import platform
+import re
+import subprocess
+import sys
+import tempfile
+
+BENCH = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.dirname(BENCH)
+DECKS = os.path.join(BENCH, "accuracy")
+LMP = os.path.join(REPO, "tools", "lmp")
+DOC = os.path.join(REPO, "docs", "accuracy.md")
+FIGS = os.path.join(REPO, "docs", "accuracy")
+
+# The recommended timestep (docs/accuracy.md states and justifies it; --check tests it):
+# dt = REC_FRACTION x compute pair entry 6 (for a collision: entry 6 at the largest overlap),
+# and a prescribed displacement per step of at most T/kn / REC_PULLOFF
+REC_FRACTION = 0.1
+REC_PULLOFF = 20
+
+# ---------------------------------------------------------------- running LAMMPS
+
+
+def lammps(deck, variables, lmp, tmp):
+    """Runs a deck once (cwd tmp); returns (sum of its Loop times, log text)."""
+    log = os.path.join(tmp, "log.lammps")
+    args = [lmp, "-in", os.path.join(DECKS, deck), "-log", log, "-screen", "none", "-nocite"]
+    for k, v in variables.items():
+        args += ["-var", k, str(v)]
+    res = subprocess.run(args, cwd=tmp, timeout=600, capture_output=True, text=True)
+    text = open(log).read() if os.path.exists(log) else ""
+    if res.returncode != 0 or "ERROR" in text:
+        sys.exit("LAMMPS failed: %s\n%s\n%s" % (" ".join(args), text[-2000:], res.stderr[-2000:]))
+    loops = [float(x) for x in re.findall(r"Loop time of (\S+)", text)]
+    return sum(loops), text
+
+
+def measure(deck, variables, opts, tmp):
+    """One run with output (returns its rows and log), then opts.repeat timing runs without."""
+    out = os.path.join(tmp, "rows.txt")
+    _, text = lammps(deck, dict(variables, out=out, record=1), opts.lmp, tmp)
+    rows = [[float(x) for x in l.split()] for l in open(out) if l.strip() and l[0] != "#"]
+    best = None
+    for _ in range(opts.repeat):
+        t, _ = lammps(deck, dict(variables, out="none", record=0), opts.lmp, tmp)
+        best = t if best is None else min(best, t)
+    return rows, text, best
+
+
+def result(text, pattern):
+    m = re.search("^" + pattern, text, re.M)
+    if not m:
+        sys.exit("not found in the log: " + pattern)
+    return [float(g) for g in m.groups()]
+
+# ---------------------------------------------------------------- analysis helpers
+
+
+def crossings(t, y, cubic=False):
+    """Times where y changes sign (both directions), interpolated linearly or by the cubic
+    through the four samples around the crossing."""
+    out = []
+    for k in range(1, len(y)):
+        a, b = y[k - 1], y[k]
+        if (a < 0 <= b) or (a > 0 >= b):
+            tl = t[k - 1] + (t[k] - t[k - 1]) * a / (a - b)
+            if cubic and 2 <= k <= len(y) - 2:
+                ts, ys = t[k - 2:k + 2], y[k - 2:k + 2]
+                tc = tl
+                for _ in range(30):    # Newton on the Lagrange cubic, from the linear root
+                    f = df = 0.0
+                    for i in range(4):
+                        li, dli = 1.0, 0.0
+                        for j in range(4):
+                            if j == i:
+                                continue
+                            d = ts[i] - ts[j]
+                            dli = dli * (tc - ts[j]) / d + li / d
+                            li *= (tc - ts[j]) / d
+                        f += ys[i] * li
+                        df += ys[i] * dli
+                    step = f / df
+                    tc -= step
+                    if abs(step) < 1e-15 * abs(ts[3] - ts[0]):
+                        break
+                if t[k - 1] - 1e-9 * (t[k] - t[k - 1]) <= tc <= t[k] + 1e-9 * (t[k] - t[k - 1]):
+                    tl = tc
+            out.append(tl)
+    return out
+
+
+def parabola_peak(y):
+    """The maximum of the parabola through the largest sample and its two neighbours."""
+    k = max(range(len(y)), key=lambda i: y[i])
+    if k == 0 or k == len(y) - 1:
+        return y[k]
+    a, b, c = y[k - 1], y[k], y[k + 1]
+    den = a - 2 * b + c
+    return b if den == 0 else b - (c - a) ** 2 / (8 * den)
+
+
+def fit_order(h, err, floor=1e-9):
+    """Least-squares slope of log|err| against log h over the points above floor."""
+    pts = [(math.log(x), math.log(abs(e))) for x, e in zip(h, err) if abs(e) > floor]
+    if len(pts) < 2:
+        return float("nan")
+    n = len(pts)
+    mx = sum(p[0] for p in pts) / n
+    my = sum(p[1] for p in pts) / n
+    sxx = sum((p[0] - mx) ** 2 for p in pts)
+    return sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx
+
+
+def cost_to_reach(steps, times, err, thr):
+    """(steps, wall time) at which |err| falls below thr for good, interpolated log-log between
+    the last point above and the first point below; None if not reached; ("<=", ...) if the
+    coarsest point is already below."""
+    idx = sorted(range(len(steps)), key=lambda i: steps[i])
+    s = [steps[i] for i in idx]
+    t = [times[i] for i in idx]
+    e = [abs(err[i]) for i in idx]
+    first = None
+    for i in range(len(e)):
+        if all(x < thr for x in e[i:]):
+            first = i
+            break
+    if first is None:
+        return None
+    if first == 0:
+        return ("<=", s[0], t[0])
+    a, b = first - 1, first
+    # log e linear in log steps between a and b
+    la, lb = math.log(e[a]), math.log(max(e[b], 1e-300))
+    f = (math.log(thr) - la) / (lb - la)
+    ls = math.log(s[a]) + f * (math.log(s[b]) - math.log(s[a]))
+    lt = math.log(t[a]) + (ls - math.log(s[a])) / (math.log(s[b]) - math.log(s[a])) * \
+        (math.log(t[b]) - math.log(t[a]))
+    return ("=", math.exp(ls), math.exp(lt))
+
+
+def fmt_cost(c, unit="steps"):
+    if c is None:
+        return "not reached"
+    tag, s, t = c
+    if tag == "<=":
+        return f"reached at the coarsest point ({s:.0f} {unit}, {t * 1e3:.3g} ms)"
+    return f"{s:.3g} {unit}, {t * 1e3:.3g} ms"
+
+# ---------------------------------------------------------------- the problems
+
+R, RHO = 0.01, 2600.0           # disc radius (m), density per unit thickness (kg/m^3)
+M = RHO * math.pi * R * R       # disc mass per unit thickness (kg/m)
+KAPPA = 2 / R                   # (r_i + r_j) / (r_i r_j), equal discs
+
+
+def collision_closed_form():
+    kn, v = 1e11, 0.05          # the deck's kn; each disc at v
+    V, mred = 2 * v, M / 2
+    K = 4.0 / 3.0 * kn * math.sqrt(2 / KAPPA)        # F = K delta^(3/2)
+    dmax = (5 * mred * V * V / (4 * K)) ** 0.4
+    c = 0.4 * math.gamma(0.4) * math.gamma(0.5) / math.gamma(0.9)  # int_0^1 (1-x^2.5)^-1/2
+    tc = 2 * c * dmax / V
+    bmax = 2 * math.sqrt(2 * dmax / KAPPA)
+    I = M * R * R / 2
+    lam = kn * bmax * (2 / M) + kn * (bmax ** 3 / 12) * (2 / I)     # docs/model.md, entry 6
+    return dict(kn=kn, v=v, V=V, K=K, dmax=dmax, c=c, tc=tc, dt_stable=2 / math.sqrt(lam))
+
+
+def collision(per, opts, tmp):
+    cf = collision_closed_form()
+    dt = cf["tc"] / per
+    gap = 2.5 * cf["V"] * dt
+    n = int(1.6 * per) + 10
+    rows, _, loop = measure("collision.lmp", {
+        "x1": repr(-R - gap / 2), "x2": repr(R + gap / 2), "v": repr(cf["v"]), "dt": repr(dt),
+        "n": n}, opts, tmp)
+    t = [r[0] * dt for r in rows]
+    ov = [r[1] for r in rows]
+    cr = crossings(t, ov)
+    if len(cr) < 2 or ov[-1] >= 0:
+        sys.exit(f"collision at {per} steps per contact: no clean contact ({cr})")
+    dur = cr[1] - cr[0]
+    e6 = [r[3] for r in rows if r[3] > 0]
+    return dict(per=per, dt=dt, steps=n, loop=loop, dt_stable=min(e6) if e6 else float("nan"),
+                e_dur=dur / cf["tc"] - 1,
+                e_peak=parabola_peak(ov) / cf["dmax"] - 1,
+                e_peak_raw=max(ov) / cf["dmax"] - 1,
+                e_reb=abs(rows[-1][2]) / cf["V"] - 1)
+
+
+OSC = dict(kn=1e10, T=1e5, delta0=3e-6, periods=5)
+
+
+def oscillator_closed_form():
+    kn, d0 = OSC["kn"], OSC["delta0"]
+    b = 2 * math.sqrt(2 * d0 / KAPPA)   # width of {u_n >= 0} at delta0
+    mred = M / 2
+    omega = math.sqrt(kn * b / mred)
+    I = M * R * R / 2
+    lam = kn * b * (2 / M) + kn * (b ** 3 / 12) * (2 / I)
+    return dict(b=b, omega=omega, P=2 * math.pi / omega, dt_stable=2 / math.sqrt(lam),
+                A=0.1 * d0)
+
+
+def oscillator(per, opts, tmp):
+    cf = oscillator_closed_form()
+    dt = cf["P"] / per
+    n = int(OSC["periods"] * per) + 10
+    vkick = cf["A"] * cf["omega"]      # amplitude A about the force-free overlap delta0 / 3
+    rows, text, loop = measure("oscillator.lmp", {
+        "kn": OSC["kn"], "T": OSC["T"], "delta0": OSC["delta0"], "vkick": repr(vkick),
+        "dt": repr(dt), "n": n}, opts, tmp)
+    b0, = result(text, r"RESULT bonded width (\S+)")
+    fn0, dts = result(text, r"RESULT force-free overlap: Fn (\S+) N/m, width \S+, dt_stable (\S+)")
+    t = [r[0] * dt for r in rows]
+    vr = [r[2] for r in rows]
+    widths = [r[3] for r in rows]
+    cr = crossings(t, vr, cubic=True)
+    K = 2 * int((len(cr) - 1) // 2)    # an even number of half periods
+    if K < 4:
+        sys.exit(f"oscillator at {per} steps per period: {len(cr)} crossings")
+    # least-squares slope of the crossing times against their index: half the period
+    js = list(range(K + 1))
+    mj = sum(js) / len(js)
+    mt = sum(cr[:K + 1]) / len(js)
+    half = sum((j - mj) * (c - mt) for j, c in zip(js, cr)) / sum((j - mj) ** 2 for j in js)
+    P = 2 * half
+    wd = cf["omega"] * dt
+    verlet = 2 * math.pi / (math.acos(1 - wd * wd / 2) / dt) / cf["P"] - 1
+    return dict(per=per, dt=dt, steps=n, loop=loop, e_P=P / cf["P"] - 1, verlet=verlet,
+                frac=dt / dts, dt_stable=dts, b0=b0, fn0=fn0,
+                wspread=(max(widths) - min(widths)) / cf["b"], b_err=b0 / cf["b"] - 1,
+                amp=(max(r[1] for r in rows) - min(r[1] for r in rows)) / 2,
+                ovmax=max(r[1] for r in rows), ovmin=min(r[1] for r in rows))
+
+
+PO = dict(kn=1e11, T=1e6, u=0.005)
+
+
+def pulloff_closed_form():
+    kn, T = PO["kn"], PO["T"]
+    D = T / kn
+    F = 4.0 / 3.0 * T * math.sqrt(T / (kn * KAPPA))
+
+    def force(delta):   # tension at overlap delta in (-D, 0] of a bond formed at >= D/2
+        a = math.sqrt(2 * (delta + D) / KAPPA)
+        return -kn * (2 * a * delta - KAPPA * a ** 3 / 3)
+    return dict(D=D, F=F, force=force)
+
+
+def pulloff(per, opts, tmp, u=None):
+    cf = pulloff_closed_form()
+    u = PO["u"] if u is None else u
+    dt = cf["D"] / (per * u)
+    rows, _, loop = measure("pulloff.lmp", {
+        "kn": PO["kn"], "T": PO["T"], "u": repr(u), "dt": repr(dt), "npush": per,
+        "npull": int(2.3 * per) + 2}, opts, tmp)
+    fmax = max(r[2] for r in rows)
+    # the samples' own error: the largest closed-form force on the pull-out grid
+    # delta_k = D - k D / per (what prescribed positions visit)
+    grid = [cf["D"] - k * cf["D"] / per for k in range(per, 2 * per)]
+    fgrid = max(cf["force"](d) for d in grid if d > -cf["D"])
+    return dict(per=per, dt=dt, u=u, steps=per + int(2.3 * per) + 2, loop=loop,
+                e_F=fmax / cf["F"] - 1, sampled=fgrid / cf["F"] - 1)
+
+# ---------------------------------------------------------------- report
+
+
+def machine():
+    cpu = "unknown CPU"
+    try:
+        for l in open("/proc/cpuinfo"):
+            if l.startswith("model name"):
+                cpu = l.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return f"{platform.node()}, {cpu}, {os.cpu_count()} cores, {platform.system()} " \
+           f"{platform.release()}"
+
+
+def git(*args):
+    try:
+        return subprocess.run(["git", "-C", REPO] + list(args), capture_output=True, text=True,
+                              timeout=30).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return ""
+
+
+def plot(fname, title, series, xlabel_dt, ref_lines):
+    """series: list of (label, steps, times, errors). Two panels: error against Loop time and
+    against steps per unit (log-log), with the 1% and 0.1% lines."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return False
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+    for label, per, times, err in series:
+        pts = [(p, t, abs(e)) for p, t, e in zip(per, times, err) if abs(e) > 0]
+        ax[0].loglog([p[1] * 1e3 for p in pts], [p[2] for p in pts], "o-", label=label)
+        ax[1].loglog([p[0] for p in pts], [p[2] for p in pts], "o-", label=label)
+    for label, per, err in ref_lines:
+        ax[1].loglog(per, [abs(e) for e in err], "k:", label=label)
+    for a in ax:
+        a.axhline(1e-2, color="grey", lw=0.8, ls="--")
+        a.axhline(1e-3, color="grey", lw=0.8, ls="--")
+        a.set_ylabel("|relative error|")
+        a.grid(True, which="both", alpha=0.3)
+    ax[0].set_xlabel("LAMMPS Loop time (ms)")
+    ax[1].set_xlabel(xlabel_dt)
+    ax[1].legend(fontsize=8)
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(fname, dpi=110)
+    plt.close(fig)
+    return True
+
+
+def pct(x, d=3):
+    return f"{x * 100:+.{d}g}%" if x != 0 else "0"
+
+
+def recommended(opts, tmp, probe_col=None, probe_osc=None):
+    """The three problems at the recommended timestep: dt = REC_FRACTION x entry 6 as LAMMPS
+    reports it (the collision: its smallest value, at the largest overlap, from a probe run),
+    and REC_PULLOFF (even: the peak sampled) and REC_PULLOFF + 1 (odd: the peak halfway
+    between samples, the worst case) steps per T/kn."""
+    ccf, ocf = collision_closed_form(), oscillator_closed_form()
+    probe_col = probe_col or collision(40, opts, tmp)
+    probe_osc = probe_osc or oscillator(40, opts, tmp)
+    c = collision(ccf["tc"] / (REC_FRACTION * probe_col["dt_stable"]), opts, tmp)
+    o = oscillator(ocf["P"] / (REC_FRACTION * probe_osc["dt_stable"]), opts, tmp)
+    p = [pulloff(n, opts, tmp) for n in (REC_PULLOFF, REC_PULLOFF + 1)]
+    return dict(col=c, osc=o, po=p, e6_col=probe_col["dt_stable"], e6_osc=probe_osc["dt_stable"])
+
+
+def plugin_stamp():
+    plugin = os.path.join(REPO, "build", "planedemplugin.so")
+    try:
+        return datetime.datetime.fromtimestamp(os.path.getmtime(plugin)).strftime(
+            "%Y-%m-%d %H:%M:%S")
+    except OSError:
+        return "?"
+
+
+def full(opts):
+    start = datetime.datetime.now()
+    stamp0 = plugin_stamp()
+    os.makedirs(FIGS, exist_ok=True)
+    doc = []
+    ccf, ocf, pcf = collision_closed_form(), oscillator_closed_form(), pulloff_closed_form()
+    cper = (5, 7, 10, 14, 20, 28, 40, 57, 80, 113, 160, 226, 320, 400)
+    oper = (10, 14, 20, 28, 40, 57, 80, 113, 160, 226, 320, 400)
+    # pull-off: odd numbers of steps per stretch put the peak halfway between samples
+    pper = (3, 5, 7, 9, 13, 19, 27, 39, 55, 79, 111, 161, 401)
+    with tempfile.TemporaryDirectory() as tmp:
+        col = [collision(p, opts, tmp) for p in cper]
+        osc = [oscillator(p, opts, tmp) for p in oper]
+        pof = [pulloff(p, opts, tmp) for p in pper]
+        pspeed = [pulloff(7, opts, tmp, u=u) for u in (0.0005, 0.05, 0.5)]
+        rec = recommended(opts, tmp, col[cper.index(40)], osc[oper.index(40)])
+    elapsed = (datetime.datetime.now() - start).total_seconds()
+    stamp1 = plugin_stamp()
+
+    head = git("rev-parse", "--short", "HEAD") or "unknown"
+    dirty = git("status", "--porcelain", "--", "src")
+
+    # figures
+    plot(os.path.join(FIGS, "collision.png"), "Head-on collision (3/2-power law)",
+         [(name, [c["per"] for c in col], [c["loop"] for c in col], [c[key] for c in col])
+          for name, key in (("contact duration", "e_dur"), ("peak overlap", "e_peak"),
+                            ("rebound speed", "e_reb"))],
+         "steps per contact duration", [])
+    plot(os.path.join(FIGS, "oscillator.png"), "Bonded pair: period of the normal oscillation",
+         [("period", [o["per"] for o in osc], [o["loop"] for o in osc],
+           [o["e_P"] for o in osc])],
+         "steps per period",
+         [("Verlet's dispersion, closed form", [o["per"] for o in osc],
+           [o["verlet"] for o in osc])])
+    plot(os.path.join(FIGS, "pulloff.png"), "Quasi-static pull-off: peak tensile force",
+         [("peak force", [p["per"] for p in pof], [p["loop"] for p in pof],
+           [p["e_F"] for p in pof])],
+         "steps per pull-off stretch T/kn",
+         [("closed-form force sampled on the grid", [p["per"] for p in pof],
+           [p["sampled"] for p in pof])])
+
+    def order(rows, key, lo):
+        return fit_order([r["dt"] for r in rows if r["per"] >= lo],
+                         [r[key] for r in rows if r["per"] >= lo])
+    o_dur, o_peak, o_reb = (order(col, k, 20) for k in ("e_dur", "e_peak", "e_reb"))
+    o_osc = order(osc, "e_P", 10)
+    o_po = order(pof, "e_F", 3)
+
+    def costs(rows, key):
+        s = [r["per"] for r in rows]
+        t = [r["loop"] for r in rows]
+        e = [r[key] for r in rows]
+        return cost_to_reach(s, t, e, 1e-2), cost_to_reach(s, t, e, 1e-3)
+
+    def frac(c, per_e6):   # the cost as a fraction of entry 6 (per_e6: units per entry 6)
+        if c is None:
+            return "not reached"
+        return ("<= " if c[0] == "<=" else "") + f"{per_e6 / c[1]:.3g} x entry 6"
+
+    col_e6 = ccf["tc"] / rec["e6_col"]       # contact duration in units of entry 6
+    osc_e6 = ocf["P"] / rec["e6_osc"]        # period in units of entry 6
+
+    w = doc.append
+    w("# Accuracy: error against run time\n")
+    w("Generated by `/usr/bin/python3 bench/accuracy.py` (decks in `bench/accuracy/`); "
+      "`/usr/bin/python3 bench/accuracy.py --check` runs the subset that CTest runs "
+      "(CTest: `accuracy_order` and `accuracy_recommended`, label `examples`).\n")
+    w(f"- date: {start.strftime('%Y-%m-%d %H:%M')}, {elapsed:.0f} s for the whole report")
+    w(f"- machine: {machine()}; one LAMMPS process at a time, 1 MPI rank")
+    note = ""
+    if dirty:
+        note = (f" with uncommitted changes in src/ (the plugin: `build/planedemplugin.so` of "
+                f"{stamp0}")
+        note += ")" if stamp0 == stamp1 else f", rebuilt during the report, at {stamp1})"
+    w(f"- commit: `{head}`{note}")
+    w(f"- LAMMPS: `tools/lmp` (LAMMPS 4Feb2025 with the plugin); wall time is LAMMPS's `Loop "
+      f"time` (the sum over the deck's runs), the best of {opts.repeat} runs without per-step "
+      "output; the errors come from one more run with per-step output (fix print), whose own "
+      "cost (several times that of simulating two discs) is not counted.\n")
+    w("Every reference below is a closed form derived from the model's equations "
+      "(docs/model.md), not from the code's output. For two discs the Loop time is LAMMPS's "
+      "per-step overhead (0.3 to 0.5 us per step here) and nearly proportional to the number "
+      "of steps, which is the portable measure of cost. \"entry 6\" is `compute pair` entry 6, "
+      "the stable timestep estimate (docs/model.md; for an isolated pair the Verlet limit "
+      "2/omega of its stiffest mode).\n")
+    w("Observed order: least-squares slope of log|error| against log dt (the collision over "
+      "the rows with at least 20 steps per contact, the others over all rows; errors below "
+      "1e-9 are left out). Cost of 1% and 0.1%: the steps per unit, and the Loop time, where "
+      "|error| falls below that level for good, interpolated linearly on the log-log curve "
+      "between the two sweep points around it.\n")
+
+    # ---- collision
+    w("## 1. Head-on collision (normal springs only)\n")
+    w("Two discs of radius r = 0.01 m (2600 kg/m^3 per unit thickness, m = rho pi r^2) fly at "
+      "each other at 0.05 m/s each (`bench/accuracy/collision.lmp`: `damping no cohesion no "
+      "tangential no`, kn = 1e11 Pa/m, the set-up of bench/bench.py). Without rotation u_n(x) = "
+      "delta - kappa x^2 / 2 (kappa = 2 / r), the region is {u_n >= 0} of half-width "
+      "a = sqrt(2 delta / kappa), and F = kn int (delta - kappa x^2/2) dx = 4/3 kn a delta = "
+      "K delta^(3/2), K = 4/3 kn sqrt(2 / kappa). Energy conservation with m_red = m/2 and the "
+      "relative speed V = 0.1 m/s gives\n")
+    w(f"    delta_max = (5 m_red V^2 / (4 K))^(2/5) = {ccf['dmax']:.6e} m")
+    w(f"    t_c = 2 (delta_max / V) int_0^1 (1 - x^(5/2))^(-1/2) dx = 2 x {ccf['c']:.6f} "
+      f"delta_max / V = {ccf['tc']:.6e} s")
+    w("    rebound speed = V (no dissipation)\n")
+    w("(the integral is (2/5) B(2/5, 1/2) = (2/5) Gamma(2/5) Gamma(1/2) / Gamma(9/10); "
+      "bench/bench.py and the test use 1.4716, 2.6e-5 low). Measured: the duration between "
+      "the zero crossings of the overlap (interpolated linearly; the overlap is linear in time "
+      "outside the contact), the peak overlap from the parabola through the three largest "
+      "samples (the largest sample itself in brackets), the rebound speed at the end of the "
+      "run (the discs apart).\n")
+    w("| steps per contact | dt (s) | dt / entry 6 at delta_max | steps | duration error | "
+      "peak overlap error | (largest sample) | rebound speed error | Loop time (ms) |")
+    w("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    for c in col:
+        w(f"| {c['per']} | {c['dt']:.3e} | {c['dt'] / rec['e6_col']:.3f} | {c['steps']} | "
+          f"{pct(c['e_dur'])} | {pct(c['e_peak'])} | {pct(c['e_peak_raw'])} | "
+          f"{pct(c['e_reb'])} | {c['loop'] * 1e3:.3f} |")
+    w("")
+    w(f"Entry 6 at the largest overlap: {rec['e6_col']:.5e} s as LAMMPS reports it (smallest "
+      f"value over the contact at 40 steps per contact), {ccf['dt_stable']:.5e} s from its "
+      f"formula in docs/model.md at delta_max: t_c = {col_e6:.3f} x entry 6. Entry 6 is 0 "
+      "before the discs touch, so a deck that sets its timestep from it needs the contacts "
+      "present (or the closed-form t_c).\n")
+    w("| quantity | observed order | 1% reached at | 0.1% reached at |")
+    w("| --- | --- | --- | --- |")
+    for name, key, o in (("contact duration", "e_dur", o_dur), ("peak overlap", "e_peak", o_peak),
+                         ("rebound speed", "e_reb", o_reb)):
+        c1, c2 = costs(col, key)
+        w(f"| {name} | {o:.2f} | {fmt_cost(c1, 'steps per contact')} ({frac(c1, col_e6)}) | "
+          f"{fmt_cost(c2, 'steps per contact')} ({frac(c2, col_e6)}) |")
+    w("")
+    c20 = col[cper.index(20)]
+    w("The rebound speed converges faster than second order in this sweep, but its error "
+      "depends on where the contact ends between two steps: the recommended run below, at "
+      f"{rec['col']['per']:.2f} steps per contact, gives {pct(rec['col']['e_reb'])} against "
+      f"{pct(c20['e_reb'])} at 20 (with an integer number of steps per contact after 2.5 "
+      "steps of approach, every run of the sweep begins and ends its contact about half-way "
+      "between two steps; the recommended run ends it elsewhere). Its "
+      "fitted order is that of this sweep, not a property of the scheme; it stays far below "
+      "the two others.\n")
+    w("![collision](accuracy/collision.png)\n")
+
+    # ---- oscillator
+    d0, A = OSC["delta0"], ocf["A"]
+    w("## 2. Bonded pair: small-amplitude normal oscillation\n")
+    w(f"Two equal discs (r = 0.01 m, 2600 kg/m^3) are created overlapping by delta0 = {d0:g} "
+      f"m at rest, with kn = {OSC['kn']:g} Pa/m and T = c = {OSC['T']:g} Pa (`damping no "
+      "tangential no`; `bench/accuracy/oscillator.lmp`). They bond at setup over the region "
+      "I = {u_n >= 0} of that overlap, [-a0, a0] with a0 = sqrt(2 delta0 / kappa), b = 2 a0. "
+      "Disc 2 is then moved out (prescribed, 20 steps) to delta0/3, where the bond carries "
+      "no force, given a relative speed V0 = A omega along the line of centres "
+      f"(A = delta0/10), and both discs are integrated for {OSC['periods']} periods.\n")
+    w("**The closed form.** docs/model.md's region rule is region = I u (III n II), III the "
+      "region of the step before, II = {f_n >= -T}, f_n = kn u_n without dashpots. While "
+      "delta <= delta0, I lies inside [-a0, a0], and the edges x = +-a0 carry f_n = "
+      "kn (delta - kappa a0^2/2) = kn (delta - delta0) >= -T as long as delta0 - delta <= "
+      "T / kn: the region stays [-a0, a0]. The normal force is the integral of kn u_n over "
+      "it,\n")
+    w("    F_n(delta) = kn int_{-a0}^{a0} (delta - kappa x^2 / 2) dx = kn (b delta - "
+      "kappa a0^3 / 3)\n")
+    w("linear in delta with dF_n/d delta = kn b (per unit thickness): the bond is a linear "
+      "spring of stiffness k = kn b, at rest at the overlap kappa a0^2 / 6 = delta0 / 3. Two "
+      "equal masses m on a spring have m_red = m/2, so\n")
+    w(f"    omega = sqrt(kn b / m_red) = {ocf['omega']:.6f} rad/s,   P = 2 pi sqrt(m_red / "
+      f"(kn b)) = {ocf['P']:.6e} s   (b = {ocf['b']:.6e} m, m = {M:.6f} kg/m)\n")
+    lo, hi = d0 / 3 - A, d0 / 3 + A
+    w(f"The overlap stays within [delta0/3 - A, delta0/3 + A] = [{lo:.3g}, {hi:.3g}] m (seen: "
+      f"[{min(o['ovmin'] for o in osc):.4g}, {max(o['ovmax'] for o in osc):.4g}]): below "
+      f"delta0, and the edges' tension reaches kn (delta0 - {lo:.3g}) = "
+      f"{OSC['kn'] * (d0 - lo) / OSC['T']:.2f} T at most. Checked in every run: the width that "
+      "`compute pair/local` p4 reports is the closed-form b (largest difference "
+      f"{max(abs(o['b_err']) for o in osc):.1e} of b) and does not change over the run "
+      f"(largest spread {max(o['wspread'] for o in osc):.1e} of b); the force at the rest "
+      f"overlap is {max(abs(o['fn0']) for o in osc):.1e} N/m. The period is measured from the "
+      "zero crossings of the relative velocity (each located by the cubic through the four "
+      "samples around it), as twice the least-squares slope of the crossing times against "
+      "their index.\n")
+    w("Velocity Verlet on a linear spring has a closed-form error of its own: its positions "
+      "obey x_{k+1} - 2 x_k + x_{k-1} = -(omega dt)^2 x_k, a sinusoid of frequency omega_h = "
+      "acos(1 - (omega dt)^2 / 2) / dt, so P_h / P - 1 = -(omega dt)^2 / 24 + ... = "
+      "-pi^2 / (6 N^2) for N steps per period (the column \"Verlet\"): the measured error is "
+      "the integrator's, nothing else.\n")
+    w("| steps per period | dt (s) | dt / entry 6 | steps | period error | Verlet P_h / P - 1 | "
+      "Loop time (ms) |")
+    w("| --- | --- | --- | --- | --- | --- | --- |")
+    for o in osc:
+        w(f"| {o['per']} | {o['dt']:.3e} | {o['frac']:.4f} | {o['steps']} | {pct(o['e_P'], 4)} | "
+          f"{pct(o['verlet'], 4)} | {o['loop'] * 1e3:.3f} |")
+    w("")
+    w(f"Entry 6 reported by LAMMPS for this contact: {rec['e6_osc']:.6e} s (its formula in "
+      f"docs/model.md: {ocf['dt_stable']:.6e} s, 2/omega less the disc rotations' share): "
+      f"P = {osc_e6:.4f} x entry 6, so f x entry 6 is {osc_e6:.3f} / f steps per period.\n")
+    c1, c2 = costs(osc, "e_P")
+    w("| quantity | observed order | 1% reached at | 0.1% reached at |")
+    w("| --- | --- | --- | --- |")
+    w(f"| period | {o_osc:.3f} | {fmt_cost(c1, 'steps per period')} ({frac(c1, osc_e6)}) | "
+      f"{fmt_cost(c2, 'steps per period')} ({frac(c2, osc_e6)}) |")
+    w("\n![oscillator](accuracy/oscillator.png)\n")
+
+    # ---- pull-off
+    w("## 3. Quasi-static pull-off\n")
+    w("The set-up of `PullOff.LargestTensileForceMatchesClosedForm` "
+      "(unittest/lammps/test_pair_lammps.cpp), in `bench/accuracy/pulloff.lmp`: two discs of "
+      f"r = 0.01 m, kn = {PO['kn']:g} Pa/m, ks = kn/2, mu = 0.5, T = c = {PO['T']:g} Pa, "
+      "no damping; disc 1 held, disc 2 (prescribed, fix move) pressed in from touching to "
+      f"delta = D = T/kn = {pcf['D']:g} m in N steps at u = {PO['u']:g} m/s, then pulled out "
+      "at the same speed until the bond breaks. Pulled to delta = -s (0 < s < D), the region "
+      "is II = {f_n >= -T}, |x| <= a(s) = sqrt(2 (D - s) / kappa), which lies inside the "
+      "bonded region, and the tension is F(s) = kn a (2 D + 4 s) / 3, largest at s = D/2:\n")
+    w(f"    F_max = 4/3 T sqrt(T / (kn kappa)) = {pcf['F']:.6f} N/m\n")
+    w("The same peak holds for any bond formed at an overlap of at least D/2. Without "
+      "dashpots the law has no rate, and with prescribed positions the force at every sample "
+      "is the closed form at that overlap: the only error is that the samples delta_k = "
+      "D - k D/N miss the peak. An odd N puts the peak halfway between two samples, the worst "
+      "case, -3/(8 N^2) to leading order (F''/F = -3/D^2 at the peak); an even N samples it "
+      "exactly. The timestep enters only through the pull per step u dt = D / N, so the "
+      "pulling speed and dt are one variable, and entry 6 (the discs' dynamics) plays no "
+      "part. (Derived, not run: with free discs and no dashpots the peak is the same, "
+      "reached when the stretch first passes D/2, since the parts torn off before do not "
+      "come back; there too only its sampling depends on dt.)\n")
+    w("| steps per D | dt (s) | steps | peak force error | closed form on the same grid | "
+      "Loop time (ms) |")
+    w("| --- | --- | --- | --- | --- | --- |")
+    for p in pof:
+        w(f"| {p['per']} | {p['dt']:.3e} | {p['steps']} | {pct(p['e_F'], 4)} | "
+          f"{pct(p['sampled'], 4)} | {p['loop'] * 1e3:.3f} |")
+    w("")
+    w("Pulling speed at a fixed number of steps per D (N = 7), and an even N:\n")
+    w("| u (m/s) | dt (s) | steps per D | peak force error |")
+    w("| --- | --- | --- | --- |")
+    for p in [pof[pper.index(7)]] + pspeed + [rec["po"][0]]:
+        w(f"| {p['u']:g} | {p['dt']:.3e} | {p['per']} | {p['e_F']:+.6e} |")
+    w("")
+    c1, c2 = costs(pof, "e_F")
+    w("| quantity | observed order | 1% reached at | 0.1% reached at |")
+    w("| --- | --- | --- | --- |")
+    w(f"| peak tensile force (odd N) | {o_po:.3f} | {fmt_cost(c1, 'steps per D')} | "
+      f"{fmt_cost(c2, 'steps per D')} |")
+    w("\n![pulloff](accuracy/pulloff.png)\n")
+
+    # ---- beam
+    w("## 4. Elastic beam against Euler-Bernoulli: not done\n")
+    w("Not run. One resolution of `examples/beam/in.elastic` takes about 40 s (603 discs, "
+      "60000 steps, examples/beam/README.md); at a fixed aspect ratio and disc size the discs "
+      "grow as the rows squared and the settling steps as the rows (the bending period), so "
+      "a sweep up to 12 rows would cost several minutes (an estimate: 12 rows alone about 8 x "
+      "40 s), beyond this report's budget of about 5. There is also no closed-form reference for that deck: its modulus is the one "
+      "examples/tension measures (with tangential springs; the lattice closed form holds for "
+      "normal springs only), and the comparison carries known model differences of a few "
+      "percent (shear deformation, the grips' gauge length; examples/beam/README.md). It "
+      "would measure the discretisation of the continuum, not the timestep. The test suite "
+      "checks one resolution (`example_beam_elastic`, ratio 1.145 within 15%).\n")
+
+    # ---- summary
+    rc, ro, rp = rec["col"], rec["osc"], rec["po"]
+    w("## Summary and recommended timestep\n")
+    w("Until now the docs recommended no timestep (examples/brazilian and "
+      "examples/common/bonded_strip.lmp, shared by the beam and tension decks, use 0.3 x "
+      "entry 6; examples/collapse and examples/repose a fixed 5e-6 s; "
+      "examples/collision/in.threshold 1/400 of the contact duration). The recommendation "
+      f"here: **dt = {REC_FRACTION:g} x entry 6** (for a collision, entry 6 at the largest "
+      f"overlap: about t_c / {col_e6 / REC_FRACTION:.0f}), and under prescribed quasi-static "
+      f"loading a displacement per step of at most **T/kn / {REC_PULLOFF}**. Measured there "
+      "(`--check` and CTest test these runs):\n")
+    w("| problem | observed order | 1% at | 0.1% at | recommended dt | error there |")
+    w("| --- | --- | --- | --- | --- | --- |")
+    cd1, cd2 = costs(col, "e_dur")
+    co1, co2 = costs(osc, "e_P")
+    cp1, cp2 = costs(pof, "e_F")
+    w(f"| collision: contact duration | {o_dur:.2f} | {frac(cd1, col_e6)}, "
+      f"{fmt_cost(cd1, 'steps per contact')} | {frac(cd2, col_e6)}, "
+      f"{fmt_cost(cd2, 'steps per contact')} | {REC_FRACTION:g} x entry 6 = "
+      f"{rc['per']:.1f} steps per contact, {rc['loop'] * 1e3:.3g} ms | duration "
+      f"{pct(rc['e_dur'])}, peak overlap {pct(rc['e_peak'])}, rebound {pct(rc['e_reb'])} |")
+    w(f"| bonded oscillator: period | {o_osc:.2f} | {frac(co1, osc_e6)}, "
+      f"{fmt_cost(co1, 'steps per period')} | {frac(co2, osc_e6)}, "
+      f"{fmt_cost(co2, 'steps per period')} | {REC_FRACTION:g} x entry 6 = "
+      f"{ro['per']:.1f} steps per period, {ro['loop'] * 1e3:.3g} ms | {pct(ro['e_P'])} |")
+    w(f"| pull-off: peak force | {o_po:.2f} | {fmt_cost(cp1, 'steps per D')} | "
+      f"{fmt_cost(cp2, 'steps per D')} | T/kn / {REC_PULLOFF} per step | "
+      f"{pct(rp[1]['e_F'])} at N = {rp[1]['per']} (odd, worst case), {rp[0]['e_F']:+.0e} at "
+      f"N = {rp[0]['per']} |")
+    w("")
+    e03 = -math.pi ** 2 / (6 * (osc_e6 / 0.3) ** 2)
+    w(f"The collision and the bonded oscillator are second order in dt, as velocity Verlet "
+      "should be; the pull-off's order 2 is that of sampling a smooth maximum (with "
+      "prescribed positions nothing is integrated). At "
+      f"{REC_FRACTION:g} x entry 6 the collision and the bonded oscillator are resolved to "
+      f"about 0.1-0.2%, at least 5 times below 1%; 0.1% needs about {float(frac(cd2, col_e6).split()[0]):.2g} "
+      f"(collision) and {float(frac(co2, osc_e6).split()[0]):.2g} (bond) x entry 6. The "
+      f"examples' 0.3 x entry 6 gives {osc_e6 / 0.3:.1f} steps per period of an isolated bond: "
+      f"a period error of {pct(e03, 2)} (Verlet's closed form above), more than 1%: a "
+      "stability margin rather than an accuracy target. In a packing, entry 6 is a Gershgorin "
+      "bound over each disc's contacts (docs/model.md), below 2/omega of any single "
+      "contact, so the same fraction resolves each contact's own oscillation at least as well "
+      "as here.\n")
+    open(DOC, "w").write("\n".join(doc) + "\n")
+    print(f"wrote {DOC} and {FIGS}/*.png in {elapsed:.0f} s")
+
+# ---------------------------------------------------------------- --check
+
+
+def check(opts, which="all"):
+    """The CTest subset. order: the oscillator's observed order in dt (1.8 to 2.2) and its
+    fixed region; recommended: each closed-form problem within 1% at the recommended dt."""
+    opts.repeat = 0
+    ok = True
+
+    def say(good, text):
+        nonlocal ok
+        ok &= good
+        print(text + (" ok" if good else " FAILED"))
+
+    with tempfile.TemporaryDirectory() as tmp:
+        pers = (20, 40, 80, 160) if which in ("all", "order") else (40,)
+        osc = [oscillator(p, opts, tmp) for p in pers]
+        if which in ("all", "order"):
+            order = fit_order([o["dt"] for o in osc], [o["e_P"] for o in osc])
+            say(1.8 <= order <= 2.2,
+                f"oscillator: period errors {', '.join(pct(o['e_P'], 4) for o in osc)} at "
+                f"{', '.join(map(str, pers))} steps per period: observed order {order:.3f} "
+                "(expected 1.8 to 2.2)")
+            wmax = max(o["wspread"] for o in osc)
+            say(wmax < 1e-9, f"oscillator: width spread over the runs {wmax:.1e} of b "
+                "(expected < 1e-9: the region is fixed)")
+        if which in ("all", "recommended"):
+            rec = recommended(opts, tmp, None, osc[pers.index(40)])
+            c, o = rec["col"], rec["osc"]
+            say(abs(o["e_P"]) < 0.01, f"oscillator at dt = {REC_FRACTION:g} x entry 6 "
+                f"({o['per']:.2f} steps per period): period error {pct(o['e_P'], 4)} "
+                "(expected below 1%)")
+            for name, key in (("duration", "e_dur"), ("peak overlap", "e_peak"),
+                              ("rebound speed", "e_reb")):
+                say(abs(c[key]) < 0.01, f"collision at dt = {REC_FRACTION:g} x entry 6 "
+                    f"({c['per']:.2f} steps per contact): {name} error {pct(c[key], 4)} "
+                    "(expected below 1%)")
+            for p in rec["po"]:
+                say(abs(p["e_F"]) < 0.01, f"pull-off at {p['per']} steps per T/kn: peak force "
+                    f"error {pct(p['e_F'], 4)} (expected below 1%)")
+    print("accuracy checks: " + ("passed" if ok else "FAILED"))
+    return 0 if ok else 1
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--check", nargs="?", const="all", choices=("all", "order", "recommended"),
+                    help="short subset for CTest (default all): exit status 1 if a check fails")
+    ap.add_argument("--lmp", default=LMP, help="lmp wrapper (default tools/lmp)")
+    ap.add_argument("--repeat", type=int, default=3, help="timing runs per point (best kept)")
+    opts = ap.parse_args()
+    if opts.lmp == LMP and not os.path.exists(os.path.join(REPO, "build", "planedem.env")) \
+            and not os.environ.get("PLANEDEM_BUILD"):
+        sys.exit("run tools/setup.sh first (tools/lmp needs build/planedem.env)")
+    if opts.check:
+        sys.exit(check(opts, opts.check))
+    full(opts)
+
+
+if __name__ == "__main__":
+    main()
