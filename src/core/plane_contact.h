@@ -42,9 +42,12 @@ struct PairGeometry {
 };
 
 enum ContactFlag : int {
-  too_deep = 1,          // r'_i or r'_j <= 0: outside the model, nothing computed
-  too_wide = 2,          // region reached |x| = min(ri, rj) and was clipped there
-  region_overflow = 4    // the region needed more pieces than it can store
+  too_deep = 1,           // r'_i or r'_j <= 0: outside the model, nothing computed
+  too_wide = 2,           // region reached |x| = min(ri, rj) and was clipped there
+  region_overflow = 4,    // the region needed more pieces than it can store
+  // overlap beyond the smaller radius: far outside the model (a parabolic gap of small
+  // overlaps), where a fast impact would pass the discs through each other
+  beyond_validity = 8
 };
 
 struct ContactResult {
@@ -639,6 +642,7 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   const double xo = s.origin, delta = g.delta;
   s.delta = delta;
   const detail::Kinematics k = detail::kinematics(g, s);
+  if (delta > k.rmin) out.flags |= beyond_validity;
   if (!(k.rpi > 0.0 && k.rpj > 0.0)) {
     out.flags |= too_deep;
     out.alive = true;

@@ -63,7 +63,7 @@ PairGranPlaneHistory::PairGranPlaneHistory(LAMMPS *lmp) : Pair(lmp)
 
   single_extra = 5;    // Fn, Fs, M, width, tension fraction
   svector = new double[single_extra];
-  nextra = LOST + 1;    // compute pair entries 1 to 10
+  nextra = CLIPPED + 1;    // compute pair entries 1 to 11
   pvector = new double[nextra];
   for (int k = 0; k < nextra; ++k) pvector[k] = 0.0;
 
@@ -635,16 +635,20 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
                    "Pair {}: the contact force between atoms {} and {} is not finite (overlap "
                    "{:.6g}, radii {:.6g} {:.6g}): check the coefficients and the timestep",
                    STYLE, tag[i], tag[j], g.delta, radi, radius[j]);
-      if (res.flags & pd::too_deep)
+      if (res.flags & (pd::too_deep | pd::beyond_validity))
         error->one(FLERR,
-                   "Pair {}: atoms {} and {} overlap by {:.6g}, beyond the plane contact model "
-                   "(r' <= 0): the timestep is too large or kn too small",
-                   STYLE, tag[i], tag[j], g.delta);
+                   "Pair {}: atoms {} and {} overlap by {:.6g}, more than the smaller radius "
+                   "{:.6g}: far outside the plane contact model, and a fast impact would pass "
+                   "the discs through each other. Reduce the timestep or the impact speed, or "
+                   "raise kn (compute pair entry 11 counts contacts clipped at the smaller "
+                   "radius before this)",
+                   STYLE, tag[i], tag[j], g.delta, std::min(radi, radius[j]));
       if ((res.flags & pd::too_wide) && !warned_wide) {
         warned_wide = true;
         error->warning(FLERR,
                        "Pair {}: contact region of atoms {} and {} reached the smaller radius "
-                       "and was clipped there (parabolic gap no longer valid)",
+                       "and was clipped there (parabolic gap no longer valid; compute pair "
+                       "entry 11 counts such contacts and steps)",
                        STYLE, tag[i], tag[j]);
       }
       if (res.alive && r - radsum > neighbor->skin)
@@ -678,6 +682,7 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
         }
         if (res.broken) stat[BROKEN] += w;
         if (res.flags & pd::region_overflow) stat[OVERFLOW] += w;
+        if (res.flags & pd::too_wide) stat[CLIPPED] += w;
         stat[DISS_DAMPING] += w * res.dissipated_damping;
         stat[DISS_SLIP] += w * res.dissipated_slip;
         stat[RELEASED] += w * res.released;
@@ -755,7 +760,7 @@ void PairGranPlaneHistory::finish()
 bool PairGranPlaneHistory::is_cumulative(int k)
 {
   return k == BROKEN || k == DISS_DAMPING || k == DISS_SLIP || k == RELEASED || k == OVERFLOW ||
-         k == WORK || k == FORMED;
+         k == WORK || k == FORMED || k == CLIPPED;
 }
 
 // damage = 1 - (contacts now) / (most contacts the atom ever had): 0 intact, 1 detached
@@ -825,6 +830,8 @@ void PairGranPlaneHistory::reduce_statistics()
     }
   }
   pvector[LOST] = root ? lost_total : 0.0;
+  clipped_total += global[CLIPPED];
+  pvector[CLIPPED] = root ? clipped_total : 0.0;
 
   if (overflow_total > 0.0 && !warned_overflow) {
     warned_overflow = true;

@@ -55,9 +55,10 @@ class PairGranPlaneHistory : public Pair {
     RELEASED,
     OVERFLOW,
     WORK,
-    LOST,      // bonds that vanished without breaking (entry 10)
-    BONDS,     // live bonds now (not an entry)
-    FORMED,    // bonds formed in this step (not an entry)
+    LOST,       // bonds that vanished without breaking (entry 10)
+    CLIPPED,    // contact-steps with the region clipped at the smaller radius (entry 11)
+    BONDS,      // live bonds now (not an entry)
+    FORMED,     // bonds formed in this step (not an entry)
     NSTAT
   };
 
@@ -96,6 +97,7 @@ class PairGranPlaneHistory : public Pair {
   double overflow_total = 0.0;    // region pieces dropped (not in restart files)
   double work_total = 0.0;        // work of the discs on the contacts
   double lost_total = 0.0;        // bonds that vanished without breaking (not in restart files)
+  double clipped_total = 0.0;     // contact-steps clipped at the smaller radius (not in restart)
   double bonds_last = 0.0;        // live bonds after the last force computation
   bool warned_lost = false;
   bool warned_overflow = false;

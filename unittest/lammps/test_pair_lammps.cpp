@@ -1329,3 +1329,53 @@ TEST(Bookkeeping, RenumberingAtomsWithContactsStops)
   EXPECT_LT(after, before);
   EXPECT_GT(s.compute_vector("cp", 9), 0.0);    // the deleted atoms' bonds: lost, counted
 }
+
+// A head-on impact fast enough to overlap the discs beyond the smaller radius stops with an
+// error instead of passing them through each other; a slower one between unequal discs, whose
+// region reaches the smaller radius before the overlap does, is counted (entry 11) and goes on.
+std::string unequal_head_on(double v, double dsmall)
+{
+  return std::string(two_disc_box) + fmt::format(R"(
+create_atoms 1 single -0.021 0 0
+create_atoms 1 single {} 0 0
+set atom 1 diameter 0.04
+set atom 2 diameter {}
+set type 1 density/disc 2600
+velocity all set 0 0 0 units box
+group right id 2
+velocity right set {} 0 0 units box
+pair_style gran/plane/history damping no cohesion no tangential no
+pair_coeff 1 1 1e9 0 0 0 0 0
+neighbor 0.001 bin
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+compute cp all pair gran/plane/history
+thermo_style custom step c_cp[1] c_cp[11]
+thermo 100
+timestep 2e-7
+run 6000
+)",
+                                                 0.5 * dsmall + 0.0005, dsmall, -v);
+}
+
+TEST(Stability, AFastImpactStopsInsteadOfPassingThrough)
+{
+  const std::string e =
+      error_of(head_on(0.0101, 50.0,
+                       "pair_style gran/plane/history damping no cohesion no tangential no\n"
+                       "pair_coeff 1 1 1e9 0 0 0 0 0") +
+               "timestep 1e-7\nrun 20000\n");
+  EXPECT_NE(e.find("more than the smaller radius"), std::string::npos) << e;
+}
+
+TEST(Stability, ARegionClippedAtTheSmallerRadiusIsCounted)
+{
+  // small disc r = 0.005 on a large one r = 0.02: the region reaches |x| = 0.005 at an overlap
+  // of kappa r^2 / 2 = 3.1e-3, below the smaller radius
+  LammpsSession s;
+  s.cmds(unequal_head_on(18.0, 0.01));
+  EXPECT_GT(s.compute_vector("cp", 10), 0.0);
+  // and the small disc came back
+  const auto a = s.atoms();
+  EXPECT_GT(a[2][2], 0.0);
+}
