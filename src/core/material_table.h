@@ -43,14 +43,19 @@ inline bool is_decimal(const std::string &w)
 // stay finite.
 constexpr double largest_coefficient = 1e100;
 
-// Parses "kn ks zeta_n zeta_s mu c [tension T]"; returns what is wrong, or "" (p is set only
-// then).
-inline std::string parse_coefficients(const std::vector<std::string> &w, ContactParams &p)
+// Parses "kn ks zeta_n zeta_s mu c [tension T]", or the modulus form "modulus E kratio zeta_n
+// zeta_s mu c [tension T]" (kn = E / (r_i + r_j) per contact, ks = kn / kratio); returns what
+// is wrong, or "" (p is set only then).
+inline std::string parse_coefficients(const std::vector<std::string> &words, ContactParams &p)
 {
+  const bool modulus = !words.empty() && words[0] == "modulus";
+  const std::vector<std::string> w(words.begin() + (modulus ? 1 : 0), words.end());
   if (w.size() != 6 && w.size() != 8)
-    return "expected kn ks zeta_n zeta_s mu c [tension T], found " + std::to_string(w.size()) +
-           " values";
-  static const char *const names[] = {"kn", "ks", "zeta_n", "zeta_s", "mu", "c", "tension"};
+    return std::string(modulus ? "expected modulus E kratio" : "expected kn ks") +
+           " zeta_n zeta_s mu c [tension T], found " + std::to_string(w.size()) + " values";
+  static const char *const stiffness[] = {"kn", "ks", "zeta_n", "zeta_s", "mu", "c", "tension"};
+  static const char *const moduli[] = {"E", "kratio", "zeta_n", "zeta_s", "mu", "c", "tension"};
+  const char *const *names = modulus ? moduli : stiffness;
   double v[7];
   for (int k = 0; k < 7; ++k) {
     if (k == 6 && w.size() == 6) {
@@ -67,9 +72,17 @@ inline std::string parse_coefficients(const std::vector<std::string> &w, Contact
       return std::string(names[k]) + " = " + word +
              " is out of range (at most 1e100): check the units";
   }
-  if (!(v[0] > 0.0)) return "kn must be > 0";
-  p.kn = v[0];
-  p.ks = v[1];
+  if (!(v[0] > 0.0)) return std::string(names[0]) + " must be > 0";
+  if (modulus && !(v[1] > 0.0))
+    return "kratio must be > 0 (kn / ks; tangential no switches ks off)";
+  p = ContactParams();
+  if (modulus) {
+    p.modulus = v[0];
+    p.kratio = v[1];
+  } else {
+    p.kn = v[0];
+    p.ks = v[1];
+  }
   p.zeta_n = v[2];
   p.zeta_s = v[3];
   p.mu = v[4];
@@ -84,6 +97,8 @@ inline std::string parse_coefficients(const std::vector<std::string> &w, Contact
 // mixed with itself keeps its coefficients whatever their size).
 inline ContactParams mix(const ContactParams &a, const ContactParams &b)
 {
+  // (both forms mix alike: kn and E harmonically; ks = kn / kratio harmonically, which gives
+  // kratio = E / ks of the mixture; a material of each form cannot be mixed: is_mixable)
   auto harmonic = [](double x, double y) {    // in a fixed order: symmetric to the last bit
     const double lo = std::min(x, y), hi = std::max(x, y);
     return hi > 0.0 ? 2.0 * lo * (hi / (lo + hi)) : 0.0;
@@ -98,7 +113,22 @@ inline ContactParams mix(const ContactParams &a, const ContactParams &b)
   m.cohesion = std::min(a.cohesion, b.cohesion);
   m.tension = std::min(a.tension, b.tension);
   m.rolling = a.rolling && b.rolling;
+  if (a.modulus > 0.0 && b.modulus > 0.0) {
+    m.modulus = harmonic(a.modulus, b.modulus);
+    const double shear = harmonic(a.modulus / a.kratio, b.modulus / b.kratio);
+    const double kratio = m.modulus / shear;
+    // (extreme values overflow E / kratio: then the geometric mean of the ratios)
+    m.kratio = a.modulus == b.modulus && a.kratio == b.kratio ? a.kratio
+               : std::isfinite(kratio) && kratio > 0.0        ? kratio
+                                                              : geometric(a.kratio, b.kratio);
+  }
   return m;
+}
+
+// Two materials mix only if both give stiffnesses, or both the modulus form.
+inline bool is_mixable(const ContactParams &a, const ContactParams &b)
+{
+  return (a.modulus > 0.0) == (b.modulus > 0.0);
 }
 
 // The coefficients of a material file by pairs of material names (both orders).

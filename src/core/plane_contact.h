@@ -30,7 +30,25 @@ struct ContactParams {
   // contacts that cannot hold tension keep their relative turn within the roll window (the
   // paper's rolling moment); false: they restart their plane every step (no rolling moment)
   bool rolling = true;
+  // The modulus form (size-independent material): where modulus > 0, each contact takes
+  // kn = modulus / (r_i + r_j) from its own radii and ks = kn / kratio (at_radii()); kn and ks
+  // above are then unused.
+  double modulus = 0.0;    // E* (pressure)
+  double kratio = 0.0;     // kn / ks (> 0)
 };
+
+// The coefficients of one contact: those of its type pair, with the modulus form resolved for
+// its radii (docs/model.md: kn = E* / (r_i + r_j), so that the bond stiffness kn b and the
+// strength do not depend on the size of the elements).
+inline ContactParams at_radii(const ContactParams &p, double ri, double rj)
+{
+  ContactParams q = p;
+  if (p.modulus > 0.0) {
+    q.kn = p.modulus / (ri + rj);
+    q.ks = p.kratio > 0.0 ? q.kn / p.kratio : 0.0;
+  }
+  return q;
+}
 
 // What changes from step to step for one pair.
 struct PairGeometry {

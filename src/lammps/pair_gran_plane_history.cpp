@@ -205,11 +205,11 @@ void PairGranPlaneHistory::coeff(int narg, char **arg)
     read_potential_file(arg[2], names);
     return;
   }
-  if (!utils::is_double(arg[2]))
+  if (!utils::is_double(arg[2]) && strcmp(arg[2], "modulus") != 0)
     error->all(FLERR,
                "Pair coeff {}: {} is neither a coefficient nor a potential file: material files "
                "end in .plane (pair_coeff * * file.plane names), coefficients are kn ks zeta_n "
-               "zeta_s mu c [tension T]",
+               "zeta_s mu c [tension T] or modulus E kratio zeta_n zeta_s mu c [tension T]",
                STYLE, arg[2]);
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
@@ -274,6 +274,11 @@ void PairGranPlaneHistory::read_potential_file(const std::string &file,
         if (a == table.end() || b == table.end())
           error->all(FLERR, "Pair coeff {}: {} has no entry for materials {} {}", STYLE, file,
                      names[i - 1], names[j - 1]);
+        if (!pd::is_mixable(a->second, b->second))
+          error->all(FLERR,
+                     "Pair coeff {}: {} gives materials {} and {} in different forms (kn ks, "
+                     "modulus E kratio) and no line for the pair: they cannot be mixed",
+                     STYLE, file, names[i - 1], names[j - 1]);
         params[i][j] = params[j][i] = pd::mix(a->second, b->second);
       }
       setflag[i][j] = 1;
@@ -359,7 +364,9 @@ void PairGranPlaneHistory::init_style()
       for (int j = i; j <= n; ++j)
         if (setflag[i][j] || (setflag[i][i] && setflag[j][j])) {
           const pd::ContactParams &p = params[i][j];
-          if (p.kn > 0) max_stretch = std::max(max_stretch, p.tension / p.kn);
+          // the modulus form: the softest contact is that of the largest discs
+          const double kn = p.modulus > 0.0 ? p.modulus / (maxrad[i] + maxrad[j]) : p.kn;
+          if (kn > 0) max_stretch = std::max(max_stretch, p.tension / kn);
         }
   if (max_stretch >= neighbor->skin)
     error->all(FLERR,
@@ -387,6 +394,12 @@ double PairGranPlaneHistory::init_one(int i, int j)
   if (!explicit_flag[i][j]) {
     if (!setflag[i][i] || !setflag[j][j])
       error->all(FLERR, "Pair {}: no coefficients for atom types {} {}", STYLE, i, j);
+    if (!pd::is_mixable(params[i][i], params[j][j]))
+      error->all(FLERR,
+                 "Pair {}: atom types {} and {} give one stiffnesses (kn ks) and the other the "
+                 "modulus form (modulus E kratio): they cannot be mixed; give pair_coeff {} {} "
+                 "its own coefficients",
+                 STYLE, i, j, i, j);
     params[i][j] = params[j][i] = pd::mix(params[i][i], params[j][j]);
   }
   params[i][j].rolling = params[j][i].rolling = rolling;
@@ -420,7 +433,7 @@ void PairGranPlaneHistory::features_in_use(bool &damping_used, bool &cohesion_us
       const pd::ContactParams &p = params[i][j];
       damping_used = damping_used || p.zeta_n > 0.0 || p.zeta_s > 0.0;
       cohesion_used = cohesion_used || p.cohesion > 0.0 || p.tension > 0.0;
-      tangential_used = tangential_used || p.ks > 0.0;
+      tangential_used = tangential_used || p.ks > 0.0 || (p.modulus > 0.0 && p.kratio > 0.0);
     }
 }
 
@@ -457,7 +470,7 @@ void PairGranPlaneHistory::setup()
   for (int i = 1; i <= n; ++i)
     for (int j = 1; j <= n; ++j) {
       pd::ContactParams q = params[i][j];
-      if (!run_tangential) q.ks = 0.0;
+      if (!run_tangential) q.ks = q.kratio = 0.0;
       if (!run_cohesion) q.cohesion = q.tension = 0.0;
       if (!run_damping) q.zeta_n = q.zeta_s = 0.0;
       kernel_params[i * (n + 1) + j] = q;
@@ -627,7 +640,11 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
       g.mean_mass = 0.5 * (rmass[i] + rmass[j]);
       g.dt = dt;
       g.energy = eflag != 0;
-      const pd::ContactParams &p = kparams[itype * ntp1 + jtype];
+      // the modulus form takes kn and ks from this pair's radii
+      const pd::ContactParams &ptype = kparams[itype * ntp1 + jtype];
+      pd::ContactParams pradii;
+      if (ptype.modulus > 0.0) pradii = pd::at_radii(ptype, radi, radius[j]);
+      const pd::ContactParams &p = ptype.modulus > 0.0 ? pradii : ptype;
       const pd::ContactResult res = pd::evaluate<F>(p, g, state);
 
       if (!std::isfinite(res.Fn) || !std::isfinite(res.Fs) || !std::isfinite(res.M))
@@ -931,7 +948,7 @@ double PairGranPlaneHistory::single(int i, int j, int itype, int jtype, double r
   g.delta = g.ri + g.rj - r;
   g.mean_mass = 0.5 * (atom->rmass[i] + atom->rmass[j]);
   g.dt = update->dt;
-  const pd::ContactParams &p = params[itype][jtype];
+  const pd::ContactParams p = pd::at_radii(params[itype][jtype], g.ri, g.rj);
   // re-evaluate the last step (no advance): the forces of the last compute(); a switched-off
   // feature is the same as its parameters at zero
   pd::ContactParams q = p;
@@ -1008,11 +1025,12 @@ void PairGranPlaneHistory::read_restart_settings(FILE *fp)
 
 // Coefficients in restart files: one double each, in this order (not the struct's bytes, whose
 // layout is the compiler's); `rolling` is a setting and comes from the restart flags.
-static constexpr int NCOEFF = 7;
+static constexpr int NCOEFF = 9;
 
 static void coeffs_to(const pd::ContactParams &p, double v[NCOEFF])
 {
-  const double w[NCOEFF] = {p.kn, p.ks, p.zeta_n, p.zeta_s, p.mu, p.cohesion, p.tension};
+  const double w[NCOEFF] = {p.kn,       p.ks,      p.zeta_n,  p.zeta_s, p.mu,
+                            p.cohesion, p.tension, p.modulus, p.kratio};
   for (int k = 0; k < NCOEFF; ++k) v[k] = w[k];
 }
 
@@ -1025,6 +1043,8 @@ static void coeffs_from(const double v[NCOEFF], pd::ContactParams &p)
   p.mu = v[4];
   p.cohesion = v[5];
   p.tension = v[6];
+  p.modulus = v[7];
+  p.kratio = v[8];
 }
 
 void PairGranPlaneHistory::write_restart(FILE *fp)
@@ -1070,8 +1090,12 @@ void PairGranPlaneHistory::read_restart(FILE *fp)
 
 static void write_coeff_line(FILE *fp, const pd::ContactParams &p)
 {
-  fmt::print(fp, " {:.16g} {:.16g} {:.16g} {:.16g} {:.16g} {:.16g} tension {:.16g}\n", p.kn, p.ks,
-             p.zeta_n, p.zeta_s, p.mu, p.cohesion, p.tension);
+  if (p.modulus > 0.0)
+    fmt::print(fp, " modulus {:.16g} {:.16g}", p.modulus, p.kratio);
+  else
+    fmt::print(fp, " {:.16g} {:.16g}", p.kn, p.ks);
+  fmt::print(fp, " {:.16g} {:.16g} {:.16g} {:.16g} tension {:.16g}\n", p.zeta_n, p.zeta_s, p.mu,
+             p.cohesion, p.tension);
 }
 
 // Data files hold coefficients, not the per-contact history: say what a read_data of this file

@@ -49,14 +49,16 @@ std::vector<std::string> random_words()
   if (w.size() == 8 && std::uniform_int_distribution<int>(0, 1)(rng)) w[6] = "tension";
   if (w.size() >= 6 && std::uniform_int_distribution<int>(0, 2)(rng) == 0)
     for (size_t k = 0; k < w.size() && k < 6; ++k) w[k] = "1.5e3";    // mostly valid
+  if (std::uniform_int_distribution<int>(0, 3)(rng) == 0) w.insert(w.begin(), "modulus");
   return w;
 }
 
 bool in_range(const ContactParams &p)
 {
-  for (double v : {p.kn, p.ks, p.zeta_n, p.zeta_s, p.mu, p.cohesion, p.tension})
+  for (double v :
+       {p.kn, p.ks, p.zeta_n, p.zeta_s, p.mu, p.cohesion, p.tension, p.modulus, p.kratio})
     if (!(std::isfinite(v) && v >= 0.0 && v <= largest_coefficient)) return false;
-  return p.kn > 0.0;
+  return p.modulus > 0.0 ? p.kratio > 0.0 && p.kn == 0.0 : p.kn > 0.0;
 }
 
 int failures = 0;
@@ -83,34 +85,46 @@ void check_words(const std::vector<std::string> &w)
   }
   if (!in_range(p)) fail("accepted out of range: " + joined(w));
   // an independent reading: the words are decimal numbers, strtod gives their values
-  const double expect[7] = {std::strtod(w[0].c_str(), nullptr),
-                            std::strtod(w[1].c_str(), nullptr),
-                            std::strtod(w[2].c_str(), nullptr),
-                            std::strtod(w[3].c_str(), nullptr),
-                            std::strtod(w[4].c_str(), nullptr),
-                            std::strtod(w[5].c_str(), nullptr),
-                            std::strtod((w.size() == 8 ? w[7] : w[5]).c_str(), nullptr)};
-  const double got[7] = {p.kn, p.ks, p.zeta_n, p.zeta_s, p.mu, p.cohesion, p.tension};
+  const bool modulus = w[0] == "modulus";
+  const std::vector<std::string> v(w.begin() + (modulus ? 1 : 0), w.end());
+  if (v.size() != 6 && v.size() != 8) {
+    fail("accepted a wrong count: " + joined(w));
+    return;
+  }
+  auto num = [&](size_t k) { return std::strtod(v[k].c_str(), nullptr); };
+  const double expect[7] = {
+      num(0), num(1), num(2), num(3), num(4), num(5), num(v.size() == 8 ? 7 : 5)};
+  const double got[7] = {modulus ? p.modulus : p.kn,
+                         modulus ? p.kratio : p.ks,
+                         p.zeta_n,
+                         p.zeta_s,
+                         p.mu,
+                         p.cohesion,
+                         p.tension};
   for (int k = 0; k < 7; ++k)
     if (got[k] != expect[k]) fail("value differs from the words: " + joined(w));
-  if (w.size() == 8 && w[6] != "tension")
+  if (v.size() == 8 && v[6] != "tension")
     fail("accepted without the tension keyword: " + joined(w));
-  for (size_t k = 0; k < w.size(); ++k)
-    if (!(w.size() == 8 && k == 6))
+  for (size_t k = 0; k < v.size(); ++k)
+    if (!(v.size() == 8 && k == 6))
       for (const char *bad : {"inf", "nan", "x", ","})
-        if (w[k].find(bad) != std::string::npos) fail("accepted a non-number: " + joined(w));
+        if (v[k].find(bad) != std::string::npos) fail("accepted a non-number: " + joined(w));
   // mixing keeps coefficients in range and symmetric; a material with itself is unchanged
+  std::vector<std::string> ref = {"2e9", "1e9", "0.1", "0.2", "0.5", "1e5"};
+  if (modulus) ref.insert(ref.begin(), "modulus");
   ContactParams q;
-  if (parse_coefficients({"2e9", "1e9", "0.1", "0.2", "0.5", "1e5"}, q) != "") fail("reference");
+  if (parse_coefficients(ref, q) != "") fail("reference");
+  if (!is_mixable(p, q)) fail("materials of the same form not mixable: " + joined(w));
   const ContactParams m = mix(p, q), n = mix(q, p), s = mix(p, p);
-  if (!(m.kn > 0.0) || !in_range(m)) fail("mix out of range: " + joined(w));
-  const double a[7] = {m.kn, m.ks, m.zeta_n, m.zeta_s, m.mu, m.cohesion, m.tension};
-  const double b[7] = {n.kn, n.ks, n.zeta_n, n.zeta_s, n.mu, n.cohesion, n.tension};
-  for (int k = 0; k < 7; ++k)
-    if (a[k] != b[k]) fail("mix not symmetric: " + joined(w));
-  const double self[7] = {s.kn, s.ks, s.zeta_n, s.zeta_s, s.mu, s.cohesion, s.tension};
-  for (int k = 0; k < 7; ++k)
-    if (std::fabs(self[k] - got[k]) > 1e-15 * std::fabs(got[k]))
+  if (!in_range(m)) fail("mix out of range: " + joined(w));
+  auto all = [](const ContactParams &c) {
+    return std::vector<double>{c.kn,       c.ks,      c.zeta_n,  c.zeta_s, c.mu,
+                               c.cohesion, c.tension, c.modulus, c.kratio};
+  };
+  if (all(m) != all(n)) fail("mix not symmetric: " + joined(w));
+  const auto self = all(s), own = all(p);
+  for (size_t k = 0; k < own.size(); ++k)
+    if (std::fabs(self[k] - own[k]) > 1e-15 * std::fabs(own[k]))
       fail("a material mixed with itself changes: " + joined(w));
 }
 

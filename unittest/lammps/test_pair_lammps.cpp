@@ -1379,3 +1379,82 @@ TEST(Stability, ARegionClippedAtTheSmallerRadiusIsCounted)
   const auto a = s.atoms();
   EXPECT_GT(a[2][2], 0.0);
 }
+
+// The modulus form (pair_coeff ... modulus E kratio ...) takes kn = E / (r_i + r_j) per contact:
+// a bonded pair and the same pair scaled up 10 times (formed at an overlap scaled alike) have
+// the same bond modulus (the slope of force against approach while the region stays fixed,
+// kn b) and the same strength (pull-off peak over the diameter), within 2%; with a fixed kn
+// (the stiffness form) they differ by the scale's square root. Closed form of the strength:
+// F_max / d = 2/3 T sqrt(T / E) (the PullOff closed form with kn = E / d, kappa = 4 / d).
+struct BondScale {
+  double modulus, strength;
+};
+
+BondScale bond_at_scale(double scale, bool modulus_form)
+{
+  const double d = 0.02 * scale, E = 1e9, T = 1e6, kratio = 2.0;
+  const double kn = modulus_form ? E / d : E / 0.02;    // the stiffness form: kn of scale 1
+  const double D = T / kn, nsteps = 1000, dt = 1e-6, u = D / (nsteps * dt);
+  const std::string out = tmpdir() + fmt::format("/bond_scale_{}_{}.txt", scale, modulus_form);
+  const std::string coeff =
+      modulus_form ? fmt::format("pair_coeff 1 1 modulus {} {} 0 0 0.5 {}", E, kratio, T)
+                   : fmt::format("pair_coeff 1 1 {} {} 0 0 0.5 {}", kn, kn / kratio, T);
+  {
+    LammpsSession s;
+    s.cmds(fmt::format(R"(
+units si
+dimension 2
+atom_style sphere
+atom_modify map array
+boundary f f p
+comm_modify vel yes
+region box block {} {} {} {} -0.001 0.001
+create_box 1 box
+create_atoms 1 single 0 0 0
+create_atoms 1 single {} 0 0
+set type 1 diameter {}
+set type 1 density/disc 2600
+group fixed id 1
+group mover id 2
+pair_style gran/plane/history damping no
+{}
+neighbor {} bin
+timestep {}
+fix f1 fixed move linear 0 0 0
+fix f2 mover move linear {} 0 0
+fix 2 all enforce2d
+variable f1 equal fx[1]
+variable ov equal {}-(x[2]-x[1])
+fix p all print 1 "${{ov}} ${{f1}}" file {} screen no
+run {}
+unfix f2
+fix f2 mover move linear {} 0 0
+run {}
+)",
+                       -3 * d, 3 * d, -3 * d, 3 * d, d, d, coeff, 0.05 * d, dt, -u, d, out,
+                       (int)nsteps, u, (int)(2.3 * nsteps)));
+  }
+  const auto rows = read_columns(out);
+  double fmax = 0.0, f_top = NAN, f_low = NAN;
+  for (size_t k = nsteps; k < rows.size(); ++k) {    // the pull
+    fmax = std::max(fmax, rows[k][1]);
+    if (std::isnan(f_top) && rows[k][0] < 0.9 * D) f_top = rows[k][1];
+    if (std::isnan(f_low) && rows[k][0] < 0.3 * D) f_low = rows[k][1];
+  }
+  // force on disc 1 along +x: -F_n (compression pushes it to -x, tension pulls it to +x)
+  return {(f_low - f_top) / (0.6 * D), fmax / d};
+}
+
+TEST(Materials, TheModulusFormGivesTheSameBondAtEverySize)
+{
+  const BondScale small = bond_at_scale(1.0, true), large = bond_at_scale(10.0, true);
+  EXPECT_GT(small.modulus, 0.0);
+  EXPECT_NEAR(large.modulus / small.modulus, 1.0, 0.02);
+  EXPECT_NEAR(large.strength / small.strength, 1.0, 0.02);
+  const double E = 1e9, T = 1e6;
+  EXPECT_NEAR(small.strength / (2.0 / 3.0 * T * std::sqrt(T / E)), 1.0, 0.01);
+  // the stiffness form of the same material at scale 1 is a different material at scale 10
+  const BondScale fixed_small = bond_at_scale(1.0, false), fixed_large = bond_at_scale(10.0, false);
+  EXPECT_NEAR(fixed_small.strength / small.strength, 1.0, 0.01);    // same kn at scale 1
+  EXPECT_NEAR(fixed_large.strength / fixed_small.strength, 1.0 / std::sqrt(10.0), 0.02);
+}
