@@ -133,3 +133,13 @@ foreach(subset order recommended)
   set_tests_properties(accuracy_${subset} PROPERTIES LABELS "examples" TIMEOUT 150
     FAIL_REGULAR_EXPRESSION "FAILED|ERROR")
 endforeach()
+
+# ---------------------------------------------------------------- Python (issue 11)
+# examples/python: a parameter study through LAMMPS's own Python module, 4 points against the
+# closed form of the bond strength (within 1%)
+add_test(NAME example_python_strength
+  COMMAND timeout 120 ${PROJECT_SOURCE_DIR}/tools/python
+    ${PROJECT_SOURCE_DIR}/examples/python/strength_vs_overlap.py --points 4 --check
+    --out ${CMAKE_CURRENT_BINARY_DIR}/python_strength)
+set_tests_properties(example_python_strength PROPERTIES LABELS "examples" TIMEOUT 150
+  FAIL_REGULAR_EXPRESSION "FAILED|ERROR|Traceback")
