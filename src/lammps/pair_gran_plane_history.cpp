@@ -679,7 +679,11 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
       const double w = owns_j ? 1.0 : 0.5;
       // bonds (pairs that can hold tension and have a region), for the bookkeeping of
       // reduce_statistics: live = live before + formed - broken
-      const bool is_bond = F::cohesion && p.tension > 0.0 && res.width > 0.0;
+      // (a setup keeps the stored state of an existing contact: it is a bond as stored, and one
+      // that forms only in the setup's evaluation, after a change of timestep or coefficients,
+      // forms at the first step)
+      const bool is_bond =
+          F::cohesion && p.tension > 0.0 && (advancing || !touch[jj] ? res.width > 0.0 : was_bond);
       if (is_bond) stat[BONDS] += w;
       if (is_bond && !was_bond && (advancing || !touch[jj])) stat[FORMED] += w;
       if (!advancing) {

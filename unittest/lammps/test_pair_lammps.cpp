@@ -1458,3 +1458,37 @@ TEST(Materials, TheModulusFormGivesTheSameBondAtEverySize)
   EXPECT_NEAR(fixed_small.strength / small.strength, 1.0, 0.01);    // same kn at scale 1
   EXPECT_NEAR(fixed_large.strength / fixed_small.strength, 1.0 / std::sqrt(10.0), 0.02);
 }
+
+// Stability on stiff and extreme cases (unittest/lammps/extreme.lmp): a bonded patch vibrating at
+// 0.8 of the stable timestep estimate, with a disc 8 times larger, kn 1e10 to 1e14, discs of
+// 20 um in the modulus form, no dashpots or overdamped ones. The energy (kinetic, rotational,
+// stored) never grows beyond round-off of the integrator (1%), nothing is lost, and every run
+// ends without an error. A bond formed anew in a setup after the timestep changed counts once.
+TEST(Stability, ExtremeCasesStayBoundedAtFourFifthsOfTheEstimate)
+{
+  const std::vector<std::vector<std::pair<std::string, std::string>>> cases = {
+      {},
+      {{"ratio", "8"}},
+      {{"kn", "1e14"}},
+      {{"d", "2e-5"}, {"modulus", "1e9"}},
+      {{"zeta", "0"}},
+      {{"zeta", "1"}},
+      {{"zeta", "0"}, {"ratio", "8"}, {"kn", "1e13"}},
+  };
+  for (const auto &c : cases) {
+    std::string name;
+    LammpsSession s;
+    for (const auto &kv : c) {
+      s.var(kv.first, kv.second);
+      name += kv.first + "=" + kv.second + " ";
+    }
+    s.var("steps", "3000");
+    s.file(test_dir + "/extreme.lmp");
+    const double e0 = s.equal("v_e0"), e1 = s.equal("v_etot");
+    EXPECT_TRUE(std::isfinite(e1)) << name;
+    EXPECT_GT(e0, 0.0) << name;
+    EXPECT_LT(e1, 1.01 * e0) << name;
+    EXPECT_EQ(s.compute_vector("cp", 9), 0.0) << name;    // no bond lost
+    EXPECT_GT(s.compute_vector("cp", 0), 0.0) << name;
+  }
+}
