@@ -41,3 +41,16 @@ if(PLANEDEM_HAVE_LAMMPS)
   set_tests_properties(sanitize PROPERTIES LABELS "sanitize" TIMEOUT 1800 RUN_SERIAL TRUE
     ENVIRONMENT "PLANEDEM_BUILD=${CMAKE_BINARY_DIR}")
 endif()
+
+# --- the stability suite: stiff and extreme cases through LAMMPS (unittest/stability,
+# docs/stability.md), one CTest test per case
+if(PLANEDEM_HAVE_LAMMPS)
+  execute_process(COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/unittest/stability/stability.py
+    --list OUTPUT_VARIABLE stability_cases OUTPUT_STRIP_TRAILING_WHITESPACE)
+  string(REPLACE "\n" ";" stability_cases "${stability_cases}")
+  foreach(case ${stability_cases})
+    add_test(NAME stability_${case}
+      COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/unittest/stability/stability.py --case ${case})
+    set_tests_properties(stability_${case} PROPERTIES LABELS "stability" TIMEOUT 600)
+  endforeach()
+endif()

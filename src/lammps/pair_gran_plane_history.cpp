@@ -624,8 +624,9 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
                      "Pair {}: the contact history of atoms {} and {} does not fit them (approach "
                      "{:.6g} stored, {:.6g} now): atoms were renumbered while in contact "
                      "(delete_atoms with compress yes, reset_atoms id: use compress no, or "
-                     "renumber before contacts form) or moved by hand (displace_atoms, set ... x: "
-                     "move them with fix move or velocities)",
+                     "renumber before contacts form), moved by hand (displace_atoms, set ... x: "
+                     "move them with fix move or velocities), or moved more than the skin in one "
+                     "step (a diverging run, or speeds too high for the timestep)",
                      STYLE, tag[i], tag[j], state.delta, radsum - r);
         if (advancing)
           pd::advance<F>(kparams[itype * ntp1 + type[j]], radi, radius[j], state, omega[i][2] * dt,
