@@ -43,6 +43,26 @@ inline bool is_decimal(const std::string &w)
 // stay finite.
 constexpr double largest_coefficient = 1e100;
 
+// The coefficients in a fixed order: kn ks zeta_n zeta_s mu c T E kratio (restart files, the
+// parser); `rolling` is a setting, not a coefficient.
+constexpr int coefficient_count = 9;
+
+inline void to_array(const ContactParams &p, double v[coefficient_count])
+{
+  const double w[coefficient_count] = {p.kn,       p.ks,      p.zeta_n,  p.zeta_s, p.mu,
+                                       p.cohesion, p.tension, p.modulus, p.kratio};
+  for (int k = 0; k < coefficient_count; ++k) v[k] = w[k];
+}
+
+inline ContactParams from_array(const double v[coefficient_count])
+{
+  ContactParams p;
+  double *fields[coefficient_count] = {&p.kn,       &p.ks,      &p.zeta_n,  &p.zeta_s, &p.mu,
+                                       &p.cohesion, &p.tension, &p.modulus, &p.kratio};
+  for (int k = 0; k < coefficient_count; ++k) *fields[k] = v[k];
+  return p;
+}
+
 // Parses "kn ks zeta_n zeta_s mu c [tension T]", or the modulus form "modulus E kratio zeta_n
 // zeta_s mu c [tension T]" (kn = E / (r_i + r_j) per contact, ks = kn / kratio); returns what
 // is wrong, or "" (p is set only then).
@@ -75,19 +95,10 @@ inline std::string parse_coefficients(const std::vector<std::string> &words, Con
   if (!(v[0] > 0.0)) return std::string(names[0]) + " must be > 0";
   if (modulus && !(v[1] > 0.0))
     return "kratio must be > 0 (kn / ks; tangential no switches ks off)";
-  p = ContactParams();
-  if (modulus) {
-    p.modulus = v[0];
-    p.kratio = v[1];
-  } else {
-    p.kn = v[0];
-    p.ks = v[1];
-  }
-  p.zeta_n = v[2];
-  p.zeta_s = v[3];
-  p.mu = v[4];
-  p.cohesion = v[5];
-  p.tension = v[6];
+  const double all[coefficient_count] = {
+      modulus ? 0.0 : v[0], modulus ? 0.0 : v[1], v[2], v[3], v[4], v[5], v[6],
+      modulus ? v[0] : 0.0, modulus ? v[1] : 0.0};
+  p = from_array(all);
   return "";
 }
 

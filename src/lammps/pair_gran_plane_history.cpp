@@ -1028,29 +1028,9 @@ void PairGranPlaneHistory::read_restart_settings(FILE *fp)
   work_total = totals[4];
 }
 
-// Coefficients in restart files: one double each, in this order (not the struct's bytes, whose
-// layout is the compiler's); `rolling` is a setting and comes from the restart flags.
-static constexpr int NCOEFF = 9;
-
-static void coeffs_to(const pd::ContactParams &p, double v[NCOEFF])
-{
-  const double w[NCOEFF] = {p.kn,       p.ks,      p.zeta_n,  p.zeta_s, p.mu,
-                            p.cohesion, p.tension, p.modulus, p.kratio};
-  for (int k = 0; k < NCOEFF; ++k) v[k] = w[k];
-}
-
-static void coeffs_from(const double v[NCOEFF], pd::ContactParams &p)
-{
-  p.kn = v[0];
-  p.ks = v[1];
-  p.zeta_n = v[2];
-  p.zeta_s = v[3];
-  p.mu = v[4];
-  p.cohesion = v[5];
-  p.tension = v[6];
-  p.modulus = v[7];
-  p.kratio = v[8];
-}
+// Coefficients in restart files: one double each, in the order of pd::to_array (not the
+// struct's bytes, whose layout is the compiler's); `rolling` comes from the restart flags.
+static constexpr int NCOEFF = pd::coefficient_count;
 
 void PairGranPlaneHistory::write_restart(FILE *fp)
 {
@@ -1061,7 +1041,7 @@ void PairGranPlaneHistory::write_restart(FILE *fp)
       if (setflag[i][j]) {
         fwrite(&explicit_flag[i][j], sizeof(int), 1, fp);
         double v[NCOEFF];
-        coeffs_to(params[i][j], v);
+        pd::to_array(params[i][j], v);
         fwrite(v, sizeof(double), NCOEFF, fp);
       }
     }
@@ -1084,8 +1064,7 @@ void PairGranPlaneHistory::read_restart(FILE *fp)
         }
         MPI_Bcast(&explicit_flag[i][j], 1, MPI_INT, 0, world);
         MPI_Bcast(v, NCOEFF, MPI_DOUBLE, 0, world);
-        params[i][j] = pd::ContactParams();
-        coeffs_from(v, params[i][j]);
+        params[i][j] = pd::from_array(v);
         params[i][j].rolling = rolling;
         params[j][i] = params[i][j];
         explicit_flag[j][i] = explicit_flag[i][j];
