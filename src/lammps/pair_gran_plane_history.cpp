@@ -19,6 +19,7 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "output.h"
+#include "timer.h"
 #include "update.h"
 #include "utils.h"
 
@@ -63,7 +64,7 @@ PairGranPlaneHistory::PairGranPlaneHistory(LAMMPS *lmp) : Pair(lmp)
 
   single_extra = 5;    // Fn, Fs, M, width, tension fraction
   svector = new double[single_extra];
-  nextra = CLIPPED + 1;    // compute pair entries 1 to 11
+  nextra = RESOLVED + 1;    // compute pair entries 1 to 13
   pvector = new double[nextra];
   for (int k = 0; k < nextra; ++k) pvector[k] = 0.0;
 
@@ -760,6 +761,13 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
   if (damage) update_damage();
   for (int k = 0; k < NSTAT; ++k) pending[k] = is_cumulative(k) ? pending[k] + stat[k] : stat[k];
   if (report) reduce_statistics();
+  if (!advancing) {    // a run begins: its ledger starts here
+    ke_run_start = kinetic_energy();
+    work_run_start = work_total;
+    fewest_steps = HUGE_VAL;
+    dt_ratio_max = 0.0;
+    pvector[BALANCE] = 0.0;
+  }
 }
 
 // Steps on which the statistics are reduced: those on which LAMMPS tallies energy (thermo
@@ -773,9 +781,47 @@ bool PairGranPlaneHistory::reporting_step(int eflag) const
          (output->restart_flag && now == output->next_restart);
 }
 
+// At the end of every run: the run's energy balance, the worst resolution of its contacts and
+// the pair style's share of the loop time, in one line next to LAMMPS's timing.
 void PairGranPlaneHistory::finish()
 {
   reduce_statistics();
+  const double ke = kinetic_energy();
+  const double change = ke - ke_run_start + (work_total - work_run_start);
+  const double scale = std::max(std::max(ke, ke_run_start), std::fabs(work_total - work_run_start));
+  if (comm->me == 0) {
+    pvector[BALANCE] = change;
+    const double loop = timer->get_wall(Timer::TOTAL), pair = timer->get_wall(Timer::PAIR);
+    std::string resolution = "no contacts";
+    if (std::isfinite(fewest_steps))
+      resolution = fmt::format("{:.3g} steps per contact period at the fewest (dt {:.3g} times "
+                               "the stable estimate at most)",
+                               fewest_steps, dt_ratio_max);
+    utils::logmesg(lmp,
+                   "Pair {}: energy balance of the run: kinetic energy {:+.6g} and work on the "
+                   "contacts {:+.6g}, together {:+.4g} ({:.3g} of the energy; the work of fixes, "
+                   "walls and other forces and the integration error, compute pair entry 12); "
+                   "{} (entry 13); pair {:.1f}% of the loop time\n",
+                   STYLE, ke - ke_run_start, work_total - work_run_start, change,
+                   scale > 0.0 ? std::fabs(change) / scale : 0.0, resolution,
+                   loop > 0.0 ? 100.0 * pair / loop : 0.0);
+  }
+}
+
+// Kinetic energy of all atoms, translation and rotation, with a disc's moment of inertia
+// m r^2 / 2 (the dimension is 2).
+double PairGranPlaneHistory::kinetic_energy() const
+{
+  double local = 0.0;
+  double **v = atom->v, **omega = atom->omega;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const double m = atom->rmass[i], r = atom->radius[i];
+    local += 0.5 * m * (v[i][0] * v[i][0] + v[i][1] * v[i][1]) +
+             0.25 * m * r * r * omega[i][2] * omega[i][2];
+  }
+  double all = 0.0;
+  MPI_Allreduce(&local, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
 }
 
 // entries summed over steps (the others describe the current step)
@@ -808,13 +854,20 @@ void PairGranPlaneHistory::reduce_statistics()
   for (int k = 0; k < NSTAT; ++k)
     if (is_cumulative(k)) pending[k] = 0.0;
   if (stab_step == update->ntimestep) {
-    double dtmin = HUGE_VAL;
+    // the estimate, and the shortest contact period (2 pi / sqrt(lambda), undamped)
+    double local_min[2] = {HUGE_VAL, HUGE_VAL}, global_min[2];
     for (int i = 0; i < atom->nlocal; ++i)
       if (stab_lambda[i] > 0.0) {
-        const double z = stab_zeta[i];
-        dtmin = std::min(dtmin, 2.0 / std::sqrt(stab_lambda[i]) * (std::sqrt(1 + z * z) - z));
+        const double z = stab_zeta[i], t = 2.0 / std::sqrt(stab_lambda[i]);
+        local_min[0] = std::min(local_min[0], t * (std::sqrt(1 + z * z) - z));
+        local_min[1] = std::min(local_min[1], t);
       }
-    MPI_Allreduce(&dtmin, &dt_stable, 1, MPI_DOUBLE, MPI_MIN, world);
+    MPI_Allreduce(local_min, global_min, 2, MPI_DOUBLE, MPI_MIN, world);
+    dt_stable = global_min[0];
+    if (std::isfinite(global_min[1]) && update->dt > 0.0) {
+      fewest_steps = std::min(fewest_steps, M_PI * global_min[1] / update->dt);
+      dt_ratio_max = std::max(dt_ratio_max, update->dt / dt_stable);
+    }
   }
   broken_total += global[BROKEN];
   diss_damping_total += global[DISS_DAMPING];
@@ -852,6 +905,7 @@ void PairGranPlaneHistory::reduce_statistics()
     }
   }
   pvector[LOST] = root ? lost_total : 0.0;
+  pvector[RESOLVED] = (root && std::isfinite(fewest_steps)) ? fewest_steps : 0.0;
   clipped_total += global[CLIPPED];
   pvector[CLIPPED] = root ? clipped_total : 0.0;
 

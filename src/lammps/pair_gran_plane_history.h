@@ -55,10 +55,12 @@ class PairGranPlaneHistory : public Pair {
     RELEASED,
     OVERFLOW,
     WORK,
-    LOST,       // bonds that vanished without breaking (entry 10)
-    CLIPPED,    // contact-steps with the region clipped at the smaller radius (entry 11)
-    BONDS,      // live bonds now (not an entry)
-    FORMED,     // bonds formed in this step (not an entry)
+    LOST,        // bonds that vanished without breaking (entry 10)
+    CLIPPED,     // contact-steps with the region clipped at the smaller radius (entry 11)
+    BALANCE,     // change of kinetic energy + work on the contacts since the run began (12)
+    RESOLVED,    // fewest steps per contact period seen in the run (13)
+    BONDS,       // live bonds now (not an entry)
+    FORMED,      // bonds formed in this step (not an entry)
     NSTAT
   };
 
@@ -123,6 +125,9 @@ class PairGranPlaneHistory : public Pair {
   void parse_coeffs(int ilo, int ihi, int jlo, int jhi, int narg, char **arg, int first);
   void read_potential_file(const std::string &file, const std::vector<std::string> &names);
   void reduce_statistics();
+  double kinetic_energy() const;    // translational + rotational (discs), all ranks
+  // the run's ledger (entries 12, 13, and the line finish() prints)
+  double ke_run_start = 0.0, work_run_start = 0.0, fewest_steps = HUGE_VAL, dt_ratio_max = 0.0;
   bool reporting_step(int eflag) const;
   static bool is_cumulative(int k);
   void warn_history_not_in_data();

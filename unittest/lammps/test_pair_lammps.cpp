@@ -1492,3 +1492,41 @@ TEST(Stability, ExtremeCasesStayBoundedAtFourFifthsOfTheEstimate)
     EXPECT_GT(s.compute_vector("cp", 0), 0.0) << name;
   }
 }
+
+// Every run reports its energy balance (entry 12: change of kinetic energy plus the work on the
+// contacts; zero but for the integration error in a closed scene) and its worst resolution
+// (entry 13: fewest steps per contact period): the balance of a head-on collision stopped near
+// its largest overlap falls as dt^2, and a run at twice the stable estimate shows fewer than pi
+// steps per period.
+TEST(RunReport, TheEnergyBalanceFallsAsDtSquaredAndTheResolutionFlagsLargeSteps)
+{
+  auto collide = [](double dt, double &balance, double &steps) {
+    LammpsSession s;
+    s.cmds(head_on(0.0102, 0.5,
+                   "pair_style gran/plane/history damping no cohesion no tangential no\n"
+                   "pair_coeff 1 1 1e10 0 0 0 0 0"));
+    s.cmd("compute cp all pair gran/plane/history");
+    s.cmd(fmt::format("timestep {}", dt));
+    s.cmd(fmt::format("run {}", (int)std::lround(6.4e-4 / dt)));    // into the contact
+    balance = s.compute_vector("cp", 11);
+    steps = s.compute_vector("cp", 12);
+  };
+  double b1, s1, b2, s2;
+  collide(4e-6, b1, s1);
+  collide(2e-6, b2, s2);
+  EXPECT_NE(b1, 0.0);
+  const double order = std::log2(std::fabs(b1 / b2));
+  EXPECT_GT(order, 1.7) << b1 << " " << b2;
+  EXPECT_LT(order, 2.3) << b1 << " " << b2;
+  EXPECT_NEAR(s2 / s1, 2.0, 0.2);    // half the step: twice the steps per period
+  // twice the stable estimate: fewer than pi steps per period (velocity Verlet needs pi)
+  LammpsSession s;
+  load_cluster(s, 0);
+  s.cmd("run 0");
+  s.cmd(fmt::format("timestep {}", 2.0 * s.compute_vector("cp", 5)));
+  try {
+    s.cmd("run 20");
+  } catch (LAMMPS_NS::LAMMPSException &) {
+  }
+  EXPECT_LT(s.compute_vector("cp", 12), M_PI);
+}
