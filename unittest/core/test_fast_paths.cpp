@@ -125,83 +125,64 @@ double largest_difference(const Trajectory &t, const ContactParams &pg, const Co
   return scale > 0.0 ? worst / scale : 0.0;
 }
 
+// The largest difference over `count` random trajectories (every `bonded_every`-th bonded; 0:
+// none), with the coefficients make(t) for both kernels.
+template <class G, class Fa, class MakeParams>
+double worst_over(unsigned seed, int count, int bonded_every, MakeParams &&make)
+{
+  std::mt19937_64 rng(seed);
+  double worst = 0.0;
+  for (int n = 0; n < count; ++n) {
+    const Trajectory t = random_trajectory(rng, bonded_every > 0 && n % bonded_every == 0);
+    const ContactParams z = make(t);
+    worst = std::max(worst, largest_difference<G, Fa>(t, z, z));
+  }
+  return worst;
+}
+
+using AllOn = Features<true, true, true, true>;
+
 TEST(FastPath, NoDampingKernelEqualsDampingWithZeroZeta)
 {
-  std::mt19937_64 rng(21);
-  double worst = 0.0;
-  for (int n = 0; n < 200; ++n) {
-    const Trajectory t = random_trajectory(rng, n % 2 == 0);
-    ContactParams z = t.p;
-    z.zeta_n = z.zeta_s = 0.0;
-    worst = std::max(
-        worst,
-        largest_difference<Features<true, true, true, true>, Features<false, true, true, true>>(
-            t, z, z));
-  }
-  EXPECT_LT(worst, 1e-12);
+  EXPECT_LT((worst_over<AllOn, Features<false, true, true, true>>(21, 200, 2,
+                                                                  [](const Trajectory &t) {
+                                                                    ContactParams z = t.p;
+                                                                    z.zeta_n = z.zeta_s = 0.0;
+                                                                    return z;
+                                                                  })),
+            1e-12);
 }
 
 TEST(FastPath, NoCohesionKernelEqualsCohesionWithZeroStrength)
 {
-  std::mt19937_64 rng(22);
-  double worst = 0.0;
-  for (int n = 0; n < 200; ++n) {
-    const Trajectory t = random_trajectory(rng, false);
-    worst = std::max(
-        worst,
-        largest_difference<Features<true, true, true, true>, Features<true, false, true, true>>(
-            t, t.p, t.p));
-    worst = std::max(
-        worst,
-        largest_difference<Features<true, true, true, false>, Features<true, false, true, false>>(
-            t, t.p, t.p));
-  }
-  EXPECT_LT(worst, 1e-12);
+  auto same = [](const Trajectory &t) { return t.p; };
+  EXPECT_LT((worst_over<AllOn, Features<true, false, true, true>>(22, 200, 0, same)), 1e-12);
+  EXPECT_LT((worst_over<Features<true, true, true, false>, Features<true, false, true, false>>(
+                22, 200, 0, same)),
+            1e-12);
 }
 
 TEST(FastPath, NoTangentialKernelEqualsTangentialWithZeroStiffness)
 {
-  std::mt19937_64 rng(23);
-  double worst = 0.0;
-  for (int n = 0; n < 200; ++n) {
-    const Trajectory t = random_trajectory(rng, n % 2 == 0);
-    ContactParams z = t.p;
-    z.ks = 0.0;
-    worst = std::max(
-        worst,
-        largest_difference<Features<true, true, true, true>, Features<true, true, false, true>>(
-            t, z, z));
-  }
-  EXPECT_LT(worst, 1e-12);
+  EXPECT_LT((worst_over<AllOn, Features<true, true, false, true>>(23, 200, 2,
+                                                                  [](const Trajectory &t) {
+                                                                    ContactParams z = t.p;
+                                                                    z.ks = 0.0;
+                                                                    return z;
+                                                                  })),
+            1e-12);
 }
 
 TEST(FastPath, NormalSpringsOnlyEqualsTheFullKernelWithOnlyKn)
 {
-  std::mt19937_64 rng(24);
-  double worst = 0.0;
-  for (int n = 0; n < 200; ++n) {
-    const Trajectory t = random_trajectory(rng, false);
-    const ContactParams z = params(t.p.kn);
-    worst = std::max(
-        worst,
-        largest_difference<Features<true, true, true, true>, Features<false, false, false, true>>(
-            t, z, z));
-  }
-  EXPECT_LT(worst, 1e-12);
+  EXPECT_LT((worst_over<AllOn, Features<false, false, false, true>>(
+                24, 200, 0, [](const Trajectory &t) { return params(t.p.kn); })),
+            1e-12);
 }
 
 TEST(FastPath, TheFullLayoutRoundTripsAStateUnchanged)
 {
-  std::mt19937_64 rng(25);
-  double worst = 0.0;
-  for (int n = 0; n < 100; ++n) {
-    const Trajectory t = random_trajectory(rng, true);
-    worst = std::max(
-        worst,
-        largest_difference<Features<true, true, true, true>, Features<true, true, true, true>>(
-            t, t.p, t.p));
-  }
-  EXPECT_EQ(worst, 0.0);
+  EXPECT_EQ((worst_over<AllOn, AllOn>(25, 100, 1, [](const Trajectory &t) { return t.p; })), 0.0);
 }
 
 // Every field a layout stores comes back; swap_view is an involution in each layout.

@@ -970,11 +970,11 @@ run 0
 }
 
 // pair_style ... damage yes: per-atom d_damage = 1 - contacts now / most contacts ever
-TEST(Output, DamagePerAtomFollowsTheBrokenBonds)
+// Two discs bonded at the pull-off stretch T / kn, with damage yes; disc 2 moves away at
+// 0.01 m/s (fix move): pulled beyond pull-off after about 1000 steps of 1e-6 s.
+std::string damaged_pair(double kn, double T)
 {
-  const double kn = 1e10, T = 1e5;
-  LammpsSession s;
-  s.cmds(std::string(two_disc_box) + fmt::format(R"(
+  return std::string(two_disc_box) + fmt::format(R"(
 create_atoms 1 single 0 0 0
 create_atoms 1 single {} 0.0 0
 set type 1 diameter 0.02
@@ -983,16 +983,23 @@ pair_style gran/plane/history damage yes
 pair_coeff 1 1 {} 0 0 0 0 {}
 neighbor 0.001 bin
 fix 2 all enforce2d
+group mover id 2
+fix f2 mover move linear 0.01 0 0
+timestep 1e-6
+)",
+                                                 0.02 - T / kn, kn, T);
+}
+
+TEST(Output, DamagePerAtomFollowsTheBrokenBonds)
+{
+  LammpsSession s;
+  s.cmds(damaged_pair(1e10, 1e5) + R"(
 compute cp all pair gran/plane/history
 compute dmg all property/atom d_damage
 compute dsum all reduce sum c_dmg
 thermo_style custom step c_cp[1] c_dsum
-group mover id 2
-fix f2 mover move linear 0.01 0 0
-timestep 1e-6
 run 1000
-)",
-                                                 0.02 - T / kn, kn, T));
+)");
   EXPECT_EQ(s.compute_vector("cp", 0), 1.0);
   EXPECT_EQ(s.equal("c_dsum"), 0.0);    // bonded: intact
   s.cmd("run 2000");                    // pulled beyond pull-off
@@ -1004,26 +1011,10 @@ run 1000
 // pair_style ... damage yes before read_data defines the property it is read into.
 TEST(Output, DamageRoundTripsThroughADataFile)
 {
-  const double kn = 1e10, T = 1e5;
   const std::string file = tmpdir() + "/damage.data";
   {
     LammpsSession s;
-    s.cmds(std::string(two_disc_box) + fmt::format(R"(
-create_atoms 1 single 0 0 0
-create_atoms 1 single {} 0.0 0
-set type 1 diameter 0.02
-set type 1 density/disc 2600
-pair_style gran/plane/history damage yes
-pair_coeff 1 1 {} 0 0 0 0 {}
-neighbor 0.001 bin
-fix 2 all enforce2d
-group mover id 2
-fix f2 mover move linear 0.01 0 0
-timestep 1e-6
-run 3000
-write_data {}
-)",
-                                                   0.02 - T / kn, kn, T, file));
+    s.cmds(damaged_pair(1e10, 1e5) + "run 3000\nwrite_data " + file + "\n");
   }
   LammpsSession s;
   s.cmds(fmt::format(R"(
