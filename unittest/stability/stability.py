@@ -46,6 +46,7 @@ CASES = {
     "deep_impact": (IMPACT, {"v": "300", "kn": "1e11"}, "elastic", "a head-on impact overlapping a third of a diameter"),
     "beyond_the_model": (IMPACT, {"v": "600", "kn": "1e11", "frac": "0.02"}, "error:more than the smaller radius", "an impact that would pass the discs through each other"),
     "static_hold_1e6": (IMPACT, {"v": "1e-9", "gapfrac": "-0.0001", "T": "5e6", "dt": "1e-6", "steps": "1000000"}, "bounded", "a bonded pair at rest for 10^6 steps"),
+    "compression_30": (PATCH, {"squeeze": "0.3", "T": "0", "zeta": "0.5", "frac": "0.1", "steps": "6000"}, "error:more than the smaller radius", "a dense packing compressed to 30% strain (a hexagonal packing cannot rearrange: its overlaps pass the smaller radius)"),
     "dt_0.5": (PATCH, {"frac": "0.5"}, "bounded", "dt 0.5 x the estimate"),
     "dt_0.9": (PATCH, {"frac": "0.9"}, "bounded", "dt 0.9 x the estimate"),
     "dt_1.1": (PATCH, {"frac": "1.1"}, "warned", "dt 1.1 x the estimate"),
@@ -153,8 +154,7 @@ discs vibrating at a fraction of the stable timestep estimate, `compute pair` en
 {chr(10).join(rows)}
 
 Energy drift: the energy at the end over the energy after setup, less 1 (negative: dissipated
-by dashpots, slip, the region rule or the rolling moment). Not covered yet: a dense packing
-compressed to 30% strain.
+by dashpots, slip, the region rule or the rolling moment).
 
 ## The timestep estimate, validated
 
