@@ -143,3 +143,11 @@ add_test(NAME example_python_strength
     --out ${CMAKE_CURRENT_BINARY_DIR}/python_strength)
 set_tests_properties(example_python_strength PROPERTIES LABELS "examples" TIMEOUT 150
   FAIL_REGULAR_EXPRESSION "FAILED|ERROR|Traceback")
+
+# ---------------------------------------------------------------- size-independent materials
+# (issue 11): the tension strip at 1x and 10x size, the modulus form: the same Young's modulus
+add_test(NAME example_tension_scaled
+  COMMAND timeout 300 /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scale_tension.py ${lmp}
+    ${ex}/tension/in.tension)
+set_tests_properties(example_tension_scaled PROPERTIES LABELS "examples" TIMEOUT 400
+  FAIL_REGULAR_EXPRESSION "FAILED|ERROR|Traceback")
