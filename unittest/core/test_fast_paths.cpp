@@ -92,6 +92,16 @@ Trajectory random_trajectory(std::mt19937_64 &rng, bool bonded)
   return t;
 }
 
+PairGeometry geometry_of(const Trajectory &t)
+{
+  PairGeometry g;
+  g.ri = t.ri;
+  g.rj = t.rj;
+  g.dt = t.dt;
+  g.mean_mass = t.mass;
+  return g;
+}
+
 // Steps the trajectory with the general kernel G (coefficients `pg`, state kept whole) and the
 // fast kernel Fa (coefficients `pf`, state packed and unpacked in its own layout every step,
 // as the adaptor stores it); returns the largest difference of the resultants and torques
@@ -99,11 +109,7 @@ Trajectory random_trajectory(std::mt19937_64 &rng, bool bonded)
 template <class G, class Fa>
 double largest_difference(const Trajectory &t, const ContactParams &pg, const ContactParams &pf)
 {
-  PairGeometry g;
-  g.ri = t.ri;
-  g.rj = t.rj;
-  g.dt = t.dt;
-  g.mean_mass = t.mass;
+  PairGeometry g = geometry_of(t);
   ContactState a = first_touch(1.0, 0.0, t.delta[0] * 0.9), b = a;
   double worst = 0.0, scale = 0.0;
   for (size_t k = 0; k < t.delta.size(); ++k) {
@@ -244,11 +250,7 @@ TEST(Objectivity, ARigidlyTurningContactGivesTheSameForcesInItsFrame)
   for (int n = 0; n < 50; ++n) {
     const Trajectory t = random_trajectory(rng, n % 2 == 0);
     const double spin = (U(rng) - 0.5) * 1e-2;    // rigid turn per step
-    PairGeometry g;
-    g.ri = t.ri;
-    g.rj = t.rj;
-    g.dt = t.dt;
-    g.mean_mass = t.mass;
+    PairGeometry g = geometry_of(t);
     ContactState a = first_touch(1.0, 0.0, t.delta[0] * 0.9), b = a;
     double scale = 0.0, dev = 0.0, phi = 0.0;
     for (size_t k = 0; k < t.delta.size(); ++k) {

@@ -252,6 +252,21 @@ TEST(Reproducibility, SplitRunAgreesWithOneRun)
   EXPECT_LT(max_diff(one, two, 0, 2, 0.2), 1e-12);
 }
 
+// Reads a restart file of the test cluster, defines what restart files do not hold, runs `steps`.
+void continue_cluster(LammpsSession &s, const std::string &file, int steps)
+{
+  s.cmds("read_restart " + file + R"(
+comm_modify vel yes
+neighbor 0.002 bin
+neigh_modify delay 0 every 1 check yes
+fix integrate all nve/sphere disc
+fix plane all enforce2d
+compute cp all pair gran/plane/history
+thermo_style custom step c_cp[1] c_cp[3]
+)");
+  s.cmd("run " + std::to_string(steps));
+}
+
 TEST(Restart, ContinuesLikeTheUninterruptedRun)
 {
   std::vector<std::vector<double>> one, two;
@@ -271,16 +286,7 @@ TEST(Restart, ContinuesLikeTheUninterruptedRun)
   }
   {
     LammpsSession s;
-    s.cmds("read_restart " + file + R"(
-comm_modify vel yes
-neighbor 0.002 bin
-neigh_modify delay 0 every 1 check yes
-fix integrate all nve/sphere disc
-fix plane all enforce2d
-compute cp all pair gran/plane/history
-thermo_style custom step c_cp[1] c_cp[3]
-run 500
-)");
+    continue_cluster(s, file, 500);
     two = s.atoms();
     contacts_two = s.compute_vector("cp", 0);
     broken_two = s.compute_vector("cp", 2);
@@ -1118,14 +1124,7 @@ TEST(Restart, AnUnbondedLayoutContinuesLikeTheUninterruptedRun)
   }
   {
     LammpsSession s;
-    s.cmds("read_restart " + file + R"(
-comm_modify vel yes
-neighbor 0.002 bin
-neigh_modify delay 0 every 1 check yes
-fix integrate all nve/sphere disc
-fix plane all enforce2d
-run 300
-)");
+    continue_cluster(s, file, 300);
     two = s.atoms();
   }
   EXPECT_LT(max_diff(one, two, 0, 2, 0.2), 1e-12);
