@@ -619,15 +619,14 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
                      "contacts form",
                      STYLE, tag[i], tag[j]);
         // the history is the last step's: its approach can differ from the pair's only by one
-        // step's motion, far less than the skin; otherwise it belongs to another pair
+        // step's motion, far less than the skin (renumbering is caught by the key above)
         if (std::fabs(state.delta - (radsum - r)) > neighbor->skin)
           error->one(FLERR,
                      "Pair {}: the contact history of atoms {} and {} does not fit them (approach "
-                     "{:.6g} stored, {:.6g} now): atoms were renumbered while in contact "
-                     "(delete_atoms with compress yes, reset_atoms id: use compress no, or "
-                     "renumber before contacts form), moved by hand (displace_atoms, set ... x: "
-                     "move them with fix move or velocities), or moved more than the skin in one "
-                     "step (a diverging run, or speeds too high for the timestep)",
+                     "{:.6g} stored, {:.6g} now): atoms were moved by hand while in contact "
+                     "(displace_atoms, set ... x: move them with fix move or velocities), or "
+                     "moved more than the skin in one step (a diverging run, or speeds too high "
+                     "for the timestep)",
                      STYLE, tag[i], tag[j], state.delta, radsum - r);
         if (advancing)
           pd::advance<F>(kparams[itype * ntp1 + type[j]], radi, radius[j], state, omega[i][2] * dt,
