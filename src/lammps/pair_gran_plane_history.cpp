@@ -476,6 +476,10 @@ void PairGranPlaneHistory::setup()
       if (!run_damping) q.zeta_n = q.zeta_s = 0.0;
       kernel_params[i * (n + 1) + j] = q;
     }
+  type_bonds_all.assign(n + 1, 1);
+  for (int i = 1; i <= n; ++i)
+    for (int j = 1; j <= n; ++j)
+      if (!(kernel_params[i * (n + 1) + j].tension > 0.0)) type_bonds_all[i] = 0;
   if (changed && comm->me == 0) {
     auto state = [](bool on, bool keyword) { return on ? "yes" : (keyword ? "unused" : "no"); };
     utils::logmesg(lmp,
@@ -561,6 +565,8 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
     for (int i = 0; i < nclear; ++i) stab_lambda[i] = stab_zeta[i] = contact_count[i] = 0.0;
 
   double stat[NSTAT] = {};
+  if (F::cohesion && advancing && neighbor->ago == 0) settle_dropped_bonds<F>(stat);
+  natoms_last = atom->natoms;
   int **firsttouch = fix_history->firstflag;
   double **firsthist = fix_history->firstvalue;
   const int inum = list->inum;
@@ -766,6 +772,74 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
     fewest_steps = HUGE_VAL;
     dt_ratio_max = 0.0;
     pvector[BALANCE] = 0.0;
+  }
+}
+
+// A rebuild keeps the pairs closer than their radius sum plus the skin, so a bond pulled further
+// apart within the last step left the list with its history. Each such bond is evaluated here as
+// the list would have: torn off, it counts as broken; still holding (bent open like a hinge, with
+// one side in compression), it would be lost, and the run stops. FixNeighHistory keeps every
+// contact on both its atoms until the next rebuild, so each side counts half.
+template <class F> void PairGranPlaneHistory::settle_dropped_bonds(double *stat)
+{
+  double **x = atom->x, **omega = atom->omega;
+  double *radius = atom->radius;
+  int *type = atom->type;
+  tagint *tag = atom->tag;
+  const double skin = neighbor->skin, dt = update->dt;
+  const int dnum = size_history, ntp1 = atom->ntypes + 1;
+  // A partner that is not even a ghost moved out of reach within the step (and broke, as no
+  // rotation holds a bond open that far), unless atoms were deleted: then the bookkeeping
+  // counts its bond as lost. Its type is unknown here: the bond broke if every type pair of
+  // this atom's type has a tensile strength; if some have none, it may not have been a bond.
+  const bool none_deleted = atom->natoms == natoms_last;
+  partner_buf.resize(1 + static_cast<size_t>(fix_history->get_maxpartner()) * (dnum + 1));
+  for (int i = 0; i < atom->nlocal; ++i) {
+    fix_history->pack_exchange(i, partner_buf.data());
+    const int npartner = static_cast<int>(partner_buf[0]);
+    for (int k = 0; k < npartner; ++k) {
+      const double *entry = &partner_buf[1 + k * (dnum + 1)];
+      int j = atom->map(static_cast<tagint>(ubuf(entry[0]).i));
+      if (j < 0) {
+        if (none_deleted && type_bonds_all[type[i]] &&
+            !pd::unpack<F::tangential, F::cohesion>(entry + 1).region.empty())
+          stat[BROKEN] += 0.5;
+        continue;
+      }
+      j = domain->closest_image(i, j);
+      // the list's own test (npair_bin.cpp), in its arithmetic
+      const double delx = x[i][0] - x[j][0], dely = x[i][1] - x[j][1], delz = x[i][2] - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const double radsum = radius[i] + radius[j], cut = radsum + skin;
+      if (rsq < cut * cut) continue;    // still listed: compute() evaluates it
+      pd::ContactState state = pd::unpack<F::tangential, F::cohesion>(entry + 1);
+      if (state.region.empty()) continue;
+      const double r = std::sqrt(rsq), nx = -delx / r, ny = -dely / r;
+      const pd::ContactParams &ptype = kernel_params[type[i] * ntp1 + type[j]];
+      pd::advance<F>(ptype, radius[i], radius[j], state, omega[i][2] * dt, omega[j][2] * dt, nx,
+                     ny);
+      pd::PairGeometry g;
+      g.ri = radius[i];
+      g.rj = radius[j];
+      g.delta = radsum - r;
+      g.mean_mass = 0.5 * (atom->rmass[i] + atom->rmass[j]);
+      g.dt = dt;
+      const pd::ContactParams p =
+          ptype.modulus > 0.0 ? pd::at_radii(ptype, radius[i], radius[j]) : ptype;
+      const pd::ContactResult res = pd::evaluate<F>(p, g, state);
+      if (res.alive)
+        error->one(FLERR,
+                   "Pair {}: bonded atoms {} and {} are {:.10g} apart beyond touching (the "
+                   "neighbor skin is {:.10g}) and their bond still holds (bent open like a "
+                   "hinge): the neighbor list just dropped the pair and the bond would be lost; "
+                   "use a skin above {:.3g} (neighbor command)",
+                   STYLE, tag[i], tag[j], r - radsum, skin, 2.0 * (r - radsum));
+      stat[BROKEN] += 0.5 * res.broken;
+      stat[DISS_DAMPING] += 0.5 * res.dissipated_damping;
+      stat[DISS_SLIP] += 0.5 * res.dissipated_slip;
+      stat[RELEASED] += 0.5 * res.released;
+      stat[WORK] += 0.5 * res.work;
+    }
   }
 }
 

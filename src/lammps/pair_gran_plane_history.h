@@ -117,6 +117,10 @@ class PairGranPlaneHistory : public Pair {
   double *contact_count = nullptr;    // contacts with a non-empty region, per atom (damage)
 
   template <class F> void eval(int eflag, int vflag);
+  template <class F> void settle_dropped_bonds(double *stat);
+  std::vector<double> partner_buf;     // one atom's partners (FixNeighHistory::pack_exchange)
+  std::vector<char> type_bonds_all;    // per type: every type pair with it has a tensile strength
+  bigint natoms_last = 0;              // atoms at the last force computation
   template <bool D, bool C, bool T> void dispatch_slip(int eflag, int vflag);
   template <bool D, bool C> void dispatch_tangential(int eflag, int vflag);
   template <bool D> void dispatch_cohesion(int eflag, int vflag);

@@ -34,3 +34,27 @@ set_tests_properties(mpi_cluster_dir PROPERTIES FIXTURES_SETUP mpi_cluster_dir)
 add_test(NAME mpi_cluster_compare
   COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_cluster.py ${cluster_out} np1 np2 np4 np2off)
 set_tests_properties(mpi_cluster_compare PROPERTIES LABELS "mpi" FIXTURES_REQUIRED mpi_cluster)
+
+# The bonded patch torn in two at 200 m/s (tear.lmp) on 1, 2 and 4 ranks, newton on and off:
+# every bond across the cut counts as broken, none as lost.
+set(tear_out ${CMAKE_CURRENT_BINARY_DIR}/mpi_tear)
+foreach(run np1 np2 np4 np4off)
+  string(REGEX MATCH "[0-9]+" np ${run})
+  set(newton on)
+  if(run MATCHES "off$")
+    set(newton off)
+  endif()
+  add_test(NAME mpi_tear_${run}
+    COMMAND ${CMAKE_COMMAND} -E env ${root_env}
+      timeout 240 ${MPIEXEC_EXECUTABLE} --oversubscribe -np ${np}
+      ${PROJECT_SOURCE_DIR}/tools/lmp -in ${CMAKE_CURRENT_SOURCE_DIR}/tear.lmp
+      -log ${tear_out}/${run}.log -screen none -var out ${tear_out} -var tag ${run}
+      -var newton ${newton})
+  set_tests_properties(mpi_tear_${run} PROPERTIES LABELS "mpi" TIMEOUT 300
+    FIXTURES_SETUP mpi_tear FIXTURES_REQUIRED mpi_tear_dir)
+endforeach()
+add_test(NAME mpi_tear_dir COMMAND ${CMAKE_COMMAND} -E make_directory ${tear_out})
+set_tests_properties(mpi_tear_dir PROPERTIES FIXTURES_SETUP mpi_tear_dir)
+add_test(NAME mpi_tear_compare
+  COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_tear.py ${tear_out} np1 np2 np4 np4off)
+set_tests_properties(mpi_tear_compare PROPERTIES LABELS "mpi" FIXTURES_REQUIRED mpi_tear)

@@ -561,6 +561,58 @@ TEST(Bookkeeping, ABondPulledOutOfTheListIsCountedAsLost)
   EXPECT_EQ(s.compute_vector("cp", 9), 1.0);    // but lost, and said so
 }
 
+// A bond torn apart by more than the skin within one step (discs separating at 200 m/s) leaves
+// the neighbour list at the rebuild that step triggers. It is torn off, so it counts as broken,
+// not as lost (it used to count as lost, and before that as nothing).
+TEST(Bookkeeping, ABondTornApartWithinOneStepCountsAsBroken)
+{
+  LammpsSession s;
+  s.cmds(two_discs_at_rest(3e-6, "pair_coeff 1 1 1e10 0 0 0 0 1e5"));
+  s.cmds("fix 1 all nve/sphere disc\ntimestep 1e-5\nrun 10");
+  ASSERT_EQ(s.compute_vector("cp", 1), 1.0);    // a bond, in tension or not
+  ASSERT_EQ(s.compute_vector("cp", 0), 1.0);
+  // 1e-3 m each per step: 2e-3 apart after one step, twice the skin
+  s.cmds("group left id 1\ngroup right id 2\nvelocity left set -100 0 0 units box\n"
+         "velocity right set 100 0 0 units box\nrun 3");
+  EXPECT_EQ(s.compute_vector("cp", 0), 0.0);
+  EXPECT_EQ(s.compute_vector("cp", 2), 1.0);    // broken
+  EXPECT_EQ(s.compute_vector("cp", 9), 0.0);    // not lost
+}
+
+// A bond that still holds while its discs are further apart than the skin (spun open like a
+// hinge: one disc spinning at 1000 rad/s while it moves off) leaves the list at a rebuild.
+// With a rebuild every step, no step sees it in the list beyond the skin; the run stops instead
+// of losing the bond (it used to count it as lost with a warning and run on).
+TEST(Bookkeeping, ABondDroppedByARebuildWhileItHoldsStopsTheRun)
+{
+  LammpsSession s;
+  s.cmds(std::string(two_disc_box) + R"(
+create_atoms 1 single 0 0 0
+create_atoms 1 single 0.0198 0 0
+set type 1 diameter 0.02
+set type 1 density/disc 2600
+group left id 1
+group right id 2
+pair_style gran/plane/history
+pair_coeff 1 1 1e10 0 0 0 0 0 tension 1e5
+neighbor 2e-5 bin
+neigh_modify delay 0 every 1 check no
+timestep 1e-6
+fix 2 all enforce2d
+compute cp all pair gran/plane/history
+run 10
+fix m right move linear 0.01 0 0
+set atom 2 omega 0 0 1000
+)");
+  std::string msg;
+  try {
+    s.cmd("run 30000");
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    msg = e.what();
+  }
+  EXPECT_NE(msg.find("their bond still holds (bent open like a hinge)"), std::string::npos) << msg;
+}
+
 // A disc in contact moved by hand by more than the skin, but still in the neighbour list: its
 // contact history no longer fits it, and the run stops saying why (it went on as if the
 // material points had moved with it).
