@@ -19,6 +19,7 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "output.h"
+#include "platform.h"
 #include "timer.h"
 #include "update.h"
 #include "utils.h"
@@ -212,6 +213,11 @@ void PairGranPlaneHistory::coeff(int narg, char **arg)
                "end in .plane (pair_coeff * * file.plane names), coefficients are kn ks zeta_n "
                "zeta_s mu c [tension T] or modulus E kratio zeta_n zeta_s mu c [tension T]",
                STYLE, arg[2]);
+  // a data file's coefficients name the per-contact history written beside it
+  if (narg >= 5 && strcmp(arg[narg - 2], "contacts") == 0) {
+    request_contacts(arg[narg - 1]);
+    narg -= 2;
+  }
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
@@ -388,6 +394,8 @@ void PairGranPlaneHistory::init_style()
       error->all(FLERR, "Pair style {} damage yes needs per-atom doubles d_damage and d_bonds_max",
                  STYLE);
   }
+  if (!contacts_to_load.empty()) load_contacts();
+  write_contacts_for_data_file();
 }
 
 double PairGranPlaneHistory::init_one(int i, int j)
@@ -1199,45 +1207,58 @@ void PairGranPlaneHistory::read_restart(FILE *fp)
     }
 }
 
-static void write_coeff_line(FILE *fp, const pd::ContactParams &p)
+static void write_contacts_keyword(FILE *fp, const std::string &written);
+
+static void write_coeff_line(FILE *fp, const pd::ContactParams &p, const std::string &contacts)
 {
   if (p.modulus > 0.0)
     fmt::print(fp, " modulus {:.16g} {:.16g}", p.modulus, p.kratio);
   else
     fmt::print(fp, " {:.16g} {:.16g}", p.kn, p.ks);
-  fmt::print(fp, " {:.16g} {:.16g} {:.16g} {:.16g} tension {:.16g}\n", p.zeta_n, p.zeta_s, p.mu,
+  fmt::print(fp, " {:.16g} {:.16g} {:.16g} {:.16g} tension {:.16g}", p.zeta_n, p.zeta_s, p.mu,
              p.cohesion, p.tension);
+  write_contacts_keyword(fp, contacts);
+  fputc('\n', fp);
 }
 
-// Data files hold coefficients, not the per-contact history: say what a read_data of this file
-// will lose (write_data calls this on rank 0, which holds the global counts).
-void PairGranPlaneHistory::warn_history_not_in_data()
+// The first coefficient line names the per-contact history that init() wrote beside the data
+// file (pair_gran_plane_history_contacts.cpp); read_data gives the name back to coeff().
+static void write_contacts_keyword(FILE *fp, const std::string &written)
 {
-  if (bonds_last > 0.0 || pvector[CONTACTS] > 0.0)
-    error->warning(FLERR,
-                   "Pair {}: data files do not store the per-contact history: the {} bonds and "
-                   "the slip, turns and regions of all {} contacts are lost when this file is "
-                   "read (read_data starts fresh contacts); use write_restart to continue the run",
-                   STYLE, bonds_last, pvector[CONTACTS]);
+  if (!written.empty()) fmt::print(fp, " contacts {}", platform::path_basename(written));
 }
 
 void PairGranPlaneHistory::write_data(FILE *fp)
 {
-  warn_history_not_in_data();
+  warn_if_contacts_not_written();
   for (int i = 1; i <= atom->ntypes; ++i) {
     fmt::print(fp, "{}", i);
-    write_coeff_line(fp, params[i][i]);
+    write_coeff_line(fp, params[i][i], i == 1 ? contacts_written : std::string());
   }
 }
 
 void PairGranPlaneHistory::write_data_all(FILE *fp)
 {
-  warn_history_not_in_data();
+  warn_if_contacts_not_written();
   for (int i = 1; i <= atom->ntypes; ++i)
     for (int j = i; j <= atom->ntypes; ++j) {
       fmt::print(fp, "{} {}", i, j);
-      write_coeff_line(fp, params[i][j]);
+      write_coeff_line(fp, params[i][j], i == 1 && j == 1 ? contacts_written : std::string());
     }
+}
+
+// write_data noinit skips init(), which writes the contacts: say what the file lacks
+void PairGranPlaneHistory::warn_if_contacts_not_written()
+{
+  bool noinit = false;
+  for (int k = 1; k < input->narg; ++k) noinit = noinit || strcmp(input->arg[k], "noinit") == 0;
+  if (noinit) contacts_written.clear();    // that of an earlier write_data
+  if (contacts_written.empty() && (bonds_last > 0.0 || pvector[CONTACTS] > 0.0))
+    error->warning(FLERR,
+                   "Pair {}: write_data noinit does not write the per-contact history: the {} "
+                   "bonds and the slip, turns and regions of all {} contacts are lost when this "
+                   "file is read (read_data starts fresh contacts)",
+                   STYLE, bonds_last, pvector[CONTACTS]);
 }
 
 double PairGranPlaneHistory::memory_usage()

@@ -134,7 +134,13 @@ class PairGranPlaneHistory : public Pair {
   double ke_run_start = 0.0, work_run_start = 0.0, fewest_steps = HUGE_VAL, dt_ratio_max = 0.0;
   bool reporting_step(int eflag) const;
   static bool is_cumulative(int k);
-  void warn_history_not_in_data();
+  // the per-contact history beside data files (pair_gran_plane_history_contacts.cpp)
+  std::string contacts_to_load;    // pair_coeff ... contacts FILE, read at the next init
+  std::string contacts_written;    // FILE.contacts of the write_data now running
+  void write_contacts_for_data_file();
+  void request_contacts(const std::string &file);
+  void load_contacts();
+  void warn_if_contacts_not_written();
   void update_damage();
   void ensure_damage_properties();
   void state_of_pair(int i, int j, planedem::ContactState &state, bool &found);

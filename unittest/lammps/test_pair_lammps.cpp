@@ -630,19 +630,71 @@ TEST(Bookkeeping, AContactMovedByHandStopsTheRun)
   EXPECT_NE(msg.find("does not fit them"), std::string::npos) << msg;
 }
 
-// A data file cannot hold the per-contact history: write_data of a bonded run says so (it used
-// to drop every bond without a word when the file was read back).
-TEST(Bookkeeping, WriteDataWarnsThatBondsAreNotStored)
+// Reads the test cluster back from a data file that write_data wrote (its bonds come from the
+// contacts file the data file's coefficients name), as cluster_from_data.lmp does.
+void continue_cluster_from_data(LammpsSession &s, const std::string &file, int steps)
 {
-  const std::string log = tmpdir() + "/write_data.log";
+  s.var("data", file);
+  s.var("steps", std::to_string(steps));
+  s.var("out", tmpdir());
+  s.var("tag", "from_data");
+  s.file(test_dir + "/cluster_from_data.lmp");
+}
+
+// write_data / read_data keep every bond, slip and turn: the cluster continued from a data file
+// follows the uninterrupted run to round-off, with the same contact and broken-bond counts and
+// no bond lost. Before, read_data started fresh contacts: every bond was gone.
+TEST(DataFile, ContinuesLikeTheUninterruptedRun)
+{
+  std::vector<std::vector<double>> one, two;
+  double counts_one[3], counts_two[3];
+  const std::string file = tmpdir() + "/cluster.data";
+  {
+    LammpsSession s;
+    load_cluster(s, 1000);
+    one = s.atoms();
+    for (int k = 0; k < 3; ++k) counts_one[k] = s.compute_vector("cp", k);
+  }
+  {
+    LammpsSession s;
+    load_cluster(s, 500);
+    ASSERT_GT(s.compute_vector("cp", 1), 0.0);    // bonds in tension are written
+    s.cmd("write_data " + file);
+  }
+  {
+    LammpsSession s;
+    continue_cluster_from_data(s, file, 500);
+    two = s.atoms();
+    for (int k = 0; k < 3; ++k) counts_two[k] = s.compute_vector("cp", k);
+    EXPECT_EQ(s.compute_vector("cp", 9), 0.0);
+  }
+  EXPECT_LT(max_diff(one, two, 0, 2, 0.2), 1e-12);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(counts_one[k], counts_two[k]) << "entry " << k + 1;
+}
+
+// The contacts file is named in the data file; read without it, the run stops naming the file
+// (instead of starting fresh contacts); write_data noinit, which cannot write it, warns.
+TEST(DataFile, AMissingContactsFileStopsAndNoinitWarns)
+{
+  const std::string file = tmpdir() + "/moved.data", log = tmpdir() + "/noinit.log";
   {
     LammpsSession s(log);
-    s.cmds(two_discs_at_rest(3e-6, "pair_coeff 1 1 1e10 0 0 0 0 1e5"));
-    s.cmds("run 10\nwrite_data " + tmpdir() + "/bonded.data");
+    load_cluster(s, 10);
+    s.cmd("write_data " + file);
+    s.cmd("write_data " + tmpdir() + "/noinit.data noinit");
   }
-  const std::string text = read_text(log);
-  EXPECT_NE(text.find("data files do not store the per-contact history: the 1 bonds"),
+  EXPECT_NE(read_text(log).find("write_data noinit does not write the per-contact history"),
             std::string::npos);
+  std::remove((file + ".contacts").c_str());
+  LammpsSession s;
+  std::string msg;
+  try {
+    continue_cluster_from_data(s, file, 10);
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    msg = e.what();
+  }
+  EXPECT_NE(msg.find("cannot open " + file + ".contacts"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("keep the two together"), std::string::npos) << msg;
 }
 
 TEST(Bookkeeping, ABondedClusterLosesNoBondWithNewtonOnOrOff)
