@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <regex>
 #include <string>
 #include <sys/stat.h>
@@ -294,6 +296,46 @@ TEST(Restart, ContinuesLikeTheUninterruptedRun)
   EXPECT_LT(max_diff(one, two, 0, 2, 0.2), 1e-12);
   EXPECT_EQ(contacts_one, contacts_two);
   EXPECT_EQ(broken_one, broken_two);
+}
+
+// A restart file from a version with another history layout cannot be read as this one's: its
+// stamp (the last settings flag: damage, rolling, and the history size from bit 2) stops
+// read_restart. Files from before the stamp carry 0 there; a layout of 38 values is one an
+// earlier version had. Both are made here by rewriting the stamp of a file this version wrote.
+TEST(Restart, AnotherHistoryLayoutStops)
+{
+  const std::string file = tmpdir() + "/stamp.restart";
+  {
+    LammpsSession s;
+    load_cluster(s, 10);
+    s.cmd("write_restart " + file);
+  }
+  std::string bytes = read_text(file);
+  const int stamp[5] = {1, 1, 1, 1, 34 << 2};    // all features, 34 values, damage no, rolling
+  const std::string needle(reinterpret_cast<const char *>(stamp), sizeof(stamp));
+  const size_t at = bytes.find(needle);
+  ASSERT_NE(at, std::string::npos);
+  ASSERT_EQ(bytes.find(needle, at + 1), std::string::npos);
+  for (int old_stamp : {0, 38 << 2}) {
+    std::string patched = bytes;
+    std::memcpy(&patched[at + 4 * sizeof(int)], &old_stamp, sizeof(int));
+    const std::string old_file = tmpdir() + "/old.restart";
+    {
+      std::ofstream out(old_file, std::ios::binary);
+      out << patched;
+    }
+    LammpsSession s;
+    std::string msg;
+    try {
+      s.cmd("read_restart " + old_file);
+    } catch (LAMMPS_NS::LAMMPSException &e) {
+      msg = e.what();
+    }
+    const std::string stored = old_stamp ? "stores 38 per-contact history values"
+                                         : "stores 38 or fewer (an earlier version)";
+    EXPECT_NE(msg.find(stored), std::string::npos) << msg;
+    EXPECT_NE(msg.find("cannot be read"), std::string::npos) << msg;
+  }
 }
 
 TEST(Newton, PairOnAndOffAgree)
@@ -670,6 +712,44 @@ TEST(DataFile, ContinuesLikeTheUninterruptedRun)
   }
   EXPECT_LT(max_diff(one, two, 0, 2, 0.2), 1e-12);
   for (int k = 0; k < 3; ++k) EXPECT_EQ(counts_one[k], counts_two[k]) << "entry " << k + 1;
+}
+
+// A data file read into a run whose history stores less (tangential no: no slip fields) has
+// its contacts converted: the run equals the same continuation from a restart file, which
+// keeps the full layout and runs the tangential part at zero.
+TEST(DataFile, ARunThatStoresLessConvertsTheContacts)
+{
+  std::vector<std::vector<double>> from_restart, from_data;
+  const std::string data = tmpdir() + "/layout.data", restart = tmpdir() + "/layout.restart";
+  {
+    LammpsSession s;
+    load_cluster(s, 500);
+    s.cmd("write_data " + data);
+    s.cmd("write_restart " + restart);
+  }
+  {
+    LammpsSession s;
+    s.cmds("read_restart " + restart + "\npair_style gran/plane/history tangential no");
+    s.cmds(R"(
+comm_modify vel yes
+neighbor 0.002 bin
+neigh_modify delay 0 every 1 check yes
+fix integrate all nve/sphere disc
+fix plane all enforce2d
+run 500
+)");
+    from_restart = s.atoms();
+  }
+  const std::string log = tmpdir() + "/layout.log";
+  {
+    LammpsSession s(log);
+    s.var("pair_options", "\"tangential no\"");
+    continue_cluster_from_data(s, data, 500);
+    from_data = s.atoms();
+  }
+  EXPECT_NE(read_text(log).find("tangential no"), std::string::npos);
+  EXPECT_NE(read_text(log).find("25 history values per contact"), std::string::npos);
+  EXPECT_LT(max_diff(from_restart, from_data, 0, 2, 0.2), 1e-12);
 }
 
 // The contacts file is named in the data file; read without it, the run stops naming the file
