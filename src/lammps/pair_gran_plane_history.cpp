@@ -35,7 +35,7 @@ static const char *const STYLE = "gran/plane/history";
 
 // The pair's key in its history: a hash of the two atom IDs, the same from both sides, that a
 // double holds exactly (53 bits of a 64-bit mix of the IDs; 0 is left for "no key").
-static double pair_key(tagint a, tagint b)
+double PairGranPlaneHistory::pair_key(tagint a, tagint b)
 {
   const uint64_t lo = static_cast<uint64_t>(std::min(a, b));
   const uint64_t hi = static_cast<uint64_t>(std::max(a, b));

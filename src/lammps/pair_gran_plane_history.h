@@ -43,6 +43,8 @@ class PairGranPlaneHistory : public Pair {
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
+  // the key each contact history carries: a hash of the pair's atom IDs, the same from both sides
+  static double pair_key(tagint a, tagint b);
 
   // compute pair gran/plane/history entries (pvector)
   enum Stat {
@@ -136,6 +138,7 @@ class PairGranPlaneHistory : public Pair {
   static bool is_cumulative(int k);
   // the per-contact history beside data files (pair_gran_plane_history_contacts.cpp)
   std::string contacts_to_load;    // pair_coeff ... contacts FILE, read at the next init
+  tagint contacts_offset = 0;      // added to its atom IDs (read_data ... add append / N)
   std::string contacts_written;    // FILE.contacts of the write_data now running
   void write_contacts_for_data_file();
   void request_contacts(const std::string &file);

@@ -111,14 +111,28 @@ void PairGranPlaneHistory::write_contacts_for_data_file()
 }
 
 // pair_coeff ... contacts FILE: read FILE at the next init. Inside read_data, a relative name
-// is taken beside the data file (write_data names it so).
+// is taken beside the data file (write_data names it so), and the atom IDs are offset as
+// read_data offsets those of the file: `add N` by N, `add append` by the largest ID before it
+// (write_data puts the coefficients before the atoms, so that is the largest ID now).
 void PairGranPlaneHistory::request_contacts(const std::string &file)
 {
   std::string path = file;
-  if (input->command && strcmp(input->command, "read_data") == 0 && input->narg >= 1 &&
-      !file.empty() && file[0] != '/') {
-    const std::string dir = platform::path_dirname(input->arg[0]);
-    if (dir != ".") path = platform::path_join(dir, file);
+  contacts_offset = 0;
+  if (input->command && strcmp(input->command, "read_data") == 0 && input->narg >= 1) {
+    if (!file.empty() && file[0] != '/') {
+      const std::string dir = platform::path_dirname(input->arg[0]);
+      if (dir != ".") path = platform::path_join(dir, file);
+    }
+    for (int k = 1; k + 1 < input->narg; ++k) {
+      if (strcmp(input->arg[k], "add") != 0) continue;
+      if (strcmp(input->arg[k + 1], "append") == 0) {
+        tagint mine = 0;
+        for (int i = 0; i < atom->nlocal; ++i) mine = std::max(mine, atom->tag[i]);
+        MPI_Allreduce(&mine, &contacts_offset, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+      } else if (strcmp(input->arg[k + 1], "merge") != 0) {
+        contacts_offset = utils::tnumeric(FLERR, input->arg[k + 1], false, lmp);
+      }
+    }
   }
   contacts_to_load = path;
 }
@@ -130,6 +144,7 @@ void PairGranPlaneHistory::request_contacts(const std::string &file)
 void PairGranPlaneHistory::load_contacts()
 {
   const std::string path = contacts_to_load;
+  const tagint offset = contacts_offset;
   contacts_to_load.clear();
   FILE *fp = nullptr;
   int head[4] = {0, 0, 0, 0};            // layout, tangential, cohesion, number of contacts
@@ -217,13 +232,14 @@ void PairGranPlaneHistory::load_contacts()
     MPI_Bcast(chunk.data(), rows * row, MPI_DOUBLE, 0, world);
     for (int r = 0; r < rows; ++r) {
       const double *e = &chunk[static_cast<size_t>(r) * row];
-      const tagint ti = static_cast<tagint>(e[0]), tj = static_cast<tagint>(e[1]);
+      const tagint ti = static_cast<tagint>(e[0]) + offset, tj = static_cast<tagint>(e[1]) + offset;
       const int i = atom->map(ti), j = atom->map(tj);
       const bool i_here = i >= 0 && i < atom->nlocal, j_here = j >= 0 && j < atom->nlocal;
       with_i += i_here;
       with_j += j_here;
       if (!i_here && !j_here) continue;
       pd::ContactState st = pd::unpack(tang_file, coh_file, e + 2);
+      if (offset != 0) st.pair_key = pair_key(ti, tj);    // the key of the IDs they have now
       if (i_here) {
         pd::pack(hist_tangential, hist_cohesion, st, out.data());
         add[i].emplace_back(tj, out);

@@ -68,8 +68,9 @@ struct LammpsSession {
     return p ? p[k] : NAN;
   }
 
-  // per-atom values by atom ID (serial runs): columns x, y, vx, vy, omegaz, fx, fy, tqz
-  std::vector<std::vector<double>> atoms() const
+  // per-atom values by atom ID (minus id_offset; serial runs): columns x, y, vx, vy, omegaz, fx,
+  // fy, tqz
+  std::vector<std::vector<double>> atoms(int id_offset = 0) const
   {
     auto *atom = lmp->atom;
     std::vector<std::vector<double>> out(atom->natoms + 1);
@@ -78,14 +79,14 @@ struct LammpsSession {
       const int xbox = (atom->image[i] & IMGMASK) - IMGMAX;
       const int ybox = (atom->image[i] >> IMGBITS & IMGMASK) - IMGMAX;
       const double *L = lmp->domain->prd;
-      out[atom->tag[i]] = {atom->x[i][0] + xbox * L[0],
-                           atom->x[i][1] + ybox * L[1],
-                           atom->v[i][0],
-                           atom->v[i][1],
-                           atom->omega[i][2],
-                           atom->f[i][0],
-                           atom->f[i][1],
-                           atom->torque[i][2]};
+      out[atom->tag[i] - id_offset] = {atom->x[i][0] + xbox * L[0],
+                                       atom->x[i][1] + ybox * L[1],
+                                       atom->v[i][0],
+                                       atom->v[i][1],
+                                       atom->omega[i][2],
+                                       atom->f[i][0],
+                                       atom->f[i][1],
+                                       atom->torque[i][2]};
     }
     return out;
   }

@@ -714,6 +714,50 @@ TEST(DataFile, ContinuesLikeTheUninterruptedRun)
   for (int k = 0; k < 3; ++k) EXPECT_EQ(counts_one[k], counts_two[k]) << "entry " << k + 1;
 }
 
+// read_data ... add N offsets the atom IDs of the file, and its contacts with them: the cluster
+// read with its IDs offset by 1000 continues like the uninterrupted run (without the offset its
+// contacts would name atoms that do not exist, and start afresh).
+TEST(DataFile, ReadDataAddOffsetsTheContacts)
+{
+  std::vector<std::vector<double>> one, two;
+  const std::string file = tmpdir() + "/offset.data";
+  {
+    LammpsSession s;
+    load_cluster(s, 1000);
+    one = s.atoms();
+  }
+  {
+    LammpsSession s;
+    load_cluster(s, 500);
+    s.cmd("write_data " + file);
+  }
+  LammpsSession s;
+  s.cmds(R"(
+units si
+dimension 2
+atom_style sphere
+atom_modify map array
+boundary p p p
+comm_modify vel yes
+region box block 0 0.2 0 0.2 -0.001 0.001 units box
+create_box 1 box
+pair_style gran/plane/history
+)");
+  s.cmds("read_data " + file + " add 1000" + R"(
+neighbor 0.002 bin
+neigh_modify delay 0 every 1 check yes
+fix integrate all nve/sphere disc
+fix plane all enforce2d
+timestep 4e-5
+compute cp all pair gran/plane/history
+thermo_style custom step c_cp[1] c_cp[10]
+run 500
+)");
+  two = s.atoms(1000);
+  EXPECT_LT(max_diff(one, two, 0, 2, 0.2), 1e-12);
+  EXPECT_EQ(s.compute_vector("cp", 9), 0.0);
+}
+
 // A data file read into a run whose history stores less (tangential no: no slip fields) has
 // its contacts converted: the run equals the same continuation from a restart file, which
 // keeps the full layout and runs the tangential part at zero.
