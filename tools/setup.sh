@@ -5,6 +5,8 @@
 #   tools/setup.sh            # everything; prints the paths it made
 #   PLANEDEM_CACHE=dir        # where LAMMPS is cached (default ~/.cache/planedem)
 #   PLANEDEM_WITH_KSPACE=1    # also build KSPACE with FFTW3 (a separate cache entry)
+#   PLANEDEM_WITH_INTREE=1    # also build the in-tree LAMMPS (planedem compiled in, no plugin;
+#                             # tools/intree.sh, cached; tools/test.sh sets it)
 #   PLANEDEM_JOBS=N           # parallel build jobs (default: nproc)
 set -euo pipefail
 
@@ -148,3 +150,8 @@ ENV
 log "LAMMPS source : $srcdir"
 log "LAMMPS build  : $lmpbuild"
 log "plugin        : $build/planedemplugin.so"
+
+# ---------------------------------------------------------------- in-tree build (optional)
+if [ "${PLANEDEM_WITH_INTREE:-0}" = 1 ]; then
+  PLANEDEM_CACHE="$cache" PLANEDEM_JOBS="$jobs" PLANEDEM_BUILD="$build" bash "$repo/tools/intree.sh"
+fi

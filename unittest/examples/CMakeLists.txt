@@ -151,3 +151,27 @@ add_test(NAME example_tension_scaled
     ${ex}/tension/in.tension)
 set_tests_properties(example_tension_scaled PROPERTIES LABELS "examples" TIMEOUT 400
   FAIL_REGULAR_EXPRESSION "FAILED|ERROR|Traceback")
+
+# ---------------------------------------------------------------- in-tree build (issue 11)
+# planedem compiled into a static LAMMPS without the PLUGIN package (tools/install-into-lammps.sh,
+# tools/intree.sh): intree_build brings that build up to date with these sources (tools/test.sh
+# has built it; without it the three tests are skipped) and checks that it lists the style and
+# has no PLUGIN package; the collision deck then bonds through it, on 1 and 2 ranks.
+add_test(NAME intree_build COMMAND ${PROJECT_SOURCE_DIR}/tools/intree.sh --if-built)
+set_tests_properties(intree_build PROPERTIES FIXTURES_SETUP intree TIMEOUT 1200
+  SKIP_RETURN_CODE 77 ENVIRONMENT "PLANEDEM_BUILD=${CMAKE_BINARY_DIR};PLANEDEM_JOBS=1")
+add_test(NAME example_collision_intree_dir COMMAND ${CMAKE_COMMAND} -E make_directory ${work}/intree)
+set_tests_properties(example_collision_intree_dir PROPERTIES FIXTURES_SETUP intree_dir)
+foreach(np 1 2)
+  add_test(NAME example_collision_intree_np${np}
+    COMMAND ${CMAKE_COMMAND} -E env ${root_env} PLANEDEM_BUILD=${CMAKE_BINARY_DIR}
+      timeout 300 ${MPIEXEC_EXECUTABLE} --oversubscribe -np ${np} ${lmp} --intree
+      -in ${ex}/collision/in.collision -log none -var out ${work}/intree -var images no)
+  set_tests_properties(example_collision_intree_np${np} PROPERTIES
+    FIXTURES_REQUIRED "intree;intree_dir" RESOURCE_LOCK intree_dumps
+    PASS_REGULAR_EXPRESSION "RESULT bonded contacts 1, broken bonds 0"
+    FAIL_REGULAR_EXPRESSION "ERROR|Loaded [0-9]+ plugins"
+    SKIP_REGULAR_EXPRESSION "run PLANEDEM_WITH_INTREE=1 tools/setup.sh first")
+endforeach()
+set_tests_properties(intree_build example_collision_intree_np1 example_collision_intree_np2
+  PROPERTIES LABELS "examples;intree")
