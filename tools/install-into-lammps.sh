@@ -53,6 +53,8 @@ for s in "${styles[@]}"; do
   [ -n "${files[$header]:-}" ] || die "$header (class $class) is not in src/lammps"
   macro="$(tr '[:lower:]' '[:upper:]' <<<"$kind")_CLASS"
   style="$(tr '[:lower:]' '[:upper:]' <<<"${kind:0:1}")${kind:1}Style"
+  # a header that registers itself (a PairStyle block at its top) needs no generated line
+  grep -q "^ *$style($name," "${files[$header]}" && continue
   generated[$kind]+="$macro $style $name $class $header"$'\n'
 done
 
