@@ -151,3 +151,19 @@ add_test(NAME example_tension_scaled
     ${ex}/tension/in.tension)
 set_tests_properties(example_tension_scaled PROPERTIES LABELS "examples" TIMEOUT 400
   FAIL_REGULAR_EXPRESSION "FAILED|ERROR|Traceback")
+
+# ---------------------------------------------------------------- calibration (issue 11)
+# tools/calibrate.py to E = 5e8 Pa, nu = 0.2, tensile strength 1e5 Pa on a short strip (20 x 6
+# discs), then an independent check: the deck run on the .plane file alone (its defaults for
+# the modulus, a pull of its own rate for the strength) is within 5% of every target
+add_test(NAME example_calibrate_run
+  COMMAND timeout 300 /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/calibrate.py --E 5e8
+    --nu 0.2 --strength 1e5 --nx 20 --lmp ${lmp} --out ${work}/calibrated.plane
+    --report ${work}/calibrated.md)
+set_tests_properties(example_calibrate_run PROPERTIES LABELS "examples" TIMEOUT 400
+  FIXTURES_SETUP example_calibrated FAIL_REGULAR_EXPRESSION "ERROR|Traceback")
+add_test(NAME example_calibrate_check
+  COMMAND timeout 300 /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_calibration.py ${lmp}
+    ${ex}/tension/in.tension ${work}/calibrated.plane --E 5e8 --nu 0.2 --strength 1e5 --nx 20)
+set_tests_properties(example_calibrate_check PROPERTIES LABELS "examples" TIMEOUT 400
+  FIXTURES_REQUIRED example_calibrated FAIL_REGULAR_EXPRESSION "FAILED|ERROR|Traceback")
