@@ -156,6 +156,8 @@ def run_deck(args, tmp, plane_file, variables, tag, deck=DECK):
         cmd += ["-var", k, str(v)]
     env = dict(os.environ)
     env.update({"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1"})
+    with open(os.path.join(tmp, "commands.txt"), "a") as fh:    # to rerun any of them
+        fh.write(f"{tag}: (cd {tmp} && {' '.join(cmd)})\n")
     t0 = time.time()
     p = subprocess.run(cmd, cwd=tmp, env=env, capture_output=True, text=True)
     wall = time.time() - t0
