@@ -396,7 +396,8 @@ def main():
     reached = (f"E {final['E']:.6g} Pa ({rel(final['E'], a.E):+.2%}), "
                + (f"nu {final['nu']:.5f} ({final['nu'] - a.nu:+.4f}), " if a.nu is not None
                   else f"nu {final['nu']:.5f}, ")
-               + f"strength {strength_run['peak']:.6g} Pa ({rel(strength_run['peak'], a.strength):+.2%})")
+               + f"strength {strength_run['peak']:.6g} Pa "
+               f"({rel(strength_run['peak'], a.strength):+.2%})")
     targets = (f"E {a.E:g} Pa, " + (f"nu {a.nu:g}, " if a.nu is not None else "")
                + f"tensile strength {a.strength:g} Pa")
     setup = (f"examples/tension strip {a.nx} x {a.ny}, discs d = {a.d:g} m, formation overlap "

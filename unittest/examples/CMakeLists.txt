@@ -42,6 +42,15 @@ set_tests_properties(example_tension_lattice PROPERTIES LABELS "examples" TIMEOU
   PASS_REGULAR_EXPRESSION "RESULT lattice formula for normal springs only: [^\n]* ratio (0\\.9[7-9]|1\\.0[0-2])"
   FAIL_REGULAR_EXPRESSION "ERROR")
 
+# tension, the gauge: with normal springs only, the Poisson ratio of a triangular lattice of
+# central springs, 1/3 (closed form), within 3% (0.3234 to 0.3433; tools/calibrate.py fits it)
+add_test(NAME example_tension_poisson
+  COMMAND timeout 600 ${lmp} -in ${ex}/tension/in.tension -log none -var tangential no
+    -var images no)
+set_tests_properties(example_tension_poisson PROPERTIES LABELS "examples" TIMEOUT 700
+  PASS_REGULAR_EXPRESSION "RESULT tension gauge: [^\n]* Poisson ratio 0\\.3(2[4-9]|3|4[0-3])"
+  FAIL_REGULAR_EXPRESSION "ERROR")
+
 # collision: the sticking threshold speed against its closed form (docs/model.md), within 0.5%
 add_test(NAME example_collision_threshold
   COMMAND timeout 300 ${lmp} -in ${ex}/collision/in.threshold -log none)
