@@ -379,7 +379,7 @@ def main():
         ap.error("--E, --strength, --d must be positive, 0 < --overlap-ratio < 0.05")
 
     t0 = time.time()
-    tmp = a.keep or tempfile.mkdtemp(prefix="calibrate.")
+    tmp = os.path.abspath(a.keep) if a.keep else tempfile.mkdtemp(prefix="calibrate.")
     os.makedirs(tmp, exist_ok=True)
     cal = Calibration(a, tmp)
     braz = None
