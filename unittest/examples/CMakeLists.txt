@@ -42,6 +42,15 @@ set_tests_properties(example_tension_lattice PROPERTIES LABELS "examples" TIMEOU
   PASS_REGULAR_EXPRESSION "RESULT lattice formula for normal springs only: [^\n]* ratio (0\\.9[7-9]|1\\.0[0-2])"
   FAIL_REGULAR_EXPRESSION "ERROR")
 
+# tension, the gauge: with normal springs only, the Poisson ratio of a triangular lattice of
+# central springs, 1/3 (closed form), within 3% (0.3234 to 0.3433; tools/calibrate.py fits it)
+add_test(NAME example_tension_poisson
+  COMMAND timeout 600 ${lmp} -in ${ex}/tension/in.tension -log none -var tangential no
+    -var images no)
+set_tests_properties(example_tension_poisson PROPERTIES LABELS "examples" TIMEOUT 700
+  PASS_REGULAR_EXPRESSION "RESULT tension gauge: [^\n]* Poisson ratio 0\\.3(2[4-9]|3|4[0-3])"
+  FAIL_REGULAR_EXPRESSION "ERROR")
+
 # collision: the sticking threshold speed against its closed form (docs/model.md), within 0.5%
 add_test(NAME example_collision_threshold
   COMMAND timeout 300 ${lmp} -in ${ex}/collision/in.threshold -log none)
@@ -175,3 +184,19 @@ foreach(np 1 2)
 endforeach()
 set_tests_properties(intree_build example_collision_intree_np1 example_collision_intree_np2
   PROPERTIES LABELS "examples;intree")
+
+# ---------------------------------------------------------------- calibration (issue 11)
+# tools/calibrate.py to E = 5e8 Pa, nu = 0.2, tensile strength 1e5 Pa on a short strip (20 x 6
+# discs), then an independent check: the deck run on the .plane file alone (its defaults for
+# the modulus, a pull of its own rate for the strength) is within 5% of every target
+add_test(NAME example_calibrate_run
+  COMMAND timeout 300 /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/calibrate.py --E 5e8
+    --nu 0.2 --strength 1e5 --nx 20 --lmp ${lmp} --out ${work}/calibrated.plane
+    --report ${work}/calibrated.md)
+set_tests_properties(example_calibrate_run PROPERTIES LABELS "examples" TIMEOUT 400
+  FIXTURES_SETUP example_calibrated FAIL_REGULAR_EXPRESSION "ERROR|Traceback")
+add_test(NAME example_calibrate_check
+  COMMAND timeout 300 /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_calibration.py ${lmp}
+    ${ex}/tension/in.tension ${work}/calibrated.plane --E 5e8 --nu 0.2 --strength 1e5 --nx 20)
+set_tests_properties(example_calibrate_check PROPERTIES LABELS "examples" TIMEOUT 400
+  FIXTURES_REQUIRED example_calibrated FAIL_REGULAR_EXPRESSION "FAILED|ERROR|Traceback")
