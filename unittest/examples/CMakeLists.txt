@@ -36,9 +36,14 @@ set_tests_properties(example_collision_bonds example_collision_bounces example_b
 
 # tension: with normal springs only, the modulus of a triangular lattice of central springs,
 # E = 2 K / sqrt(3) (closed form), within 3%
+add_test(NAME example_tension_dir
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${work}/tension_lattice)
+set_tests_properties(example_tension_dir PROPERTIES FIXTURES_SETUP tension_dir)
 add_test(NAME example_tension_lattice
-  COMMAND timeout 600 ${lmp} -in ${ex}/tension/in.tension -log none -var tangential no)
+  COMMAND timeout 600 ${lmp} -in ${ex}/tension/in.tension -log none -var tangential no
+    -var images no -var out ${work}/tension_lattice)
 set_tests_properties(example_tension_lattice PROPERTIES LABELS "examples" TIMEOUT 700
+  FIXTURES_REQUIRED tension_dir FIXTURES_SETUP example_tension_lattice
   PASS_REGULAR_EXPRESSION "RESULT lattice formula for normal springs only: [^\n]* ratio (0\\.9[7-9]|1\\.0[0-2])"
   FAIL_REGULAR_EXPRESSION "ERROR")
 
@@ -151,3 +156,27 @@ add_test(NAME example_tension_scaled
     ${ex}/tension/in.tension)
 set_tests_properties(example_tension_scaled PROPERTIES LABELS "examples" TIMEOUT 400
   FAIL_REGULAR_EXPRESSION "FAILED|ERROR|Traceback")
+
+# ---------------------------------------------------------------- curves and plots (issue 11)
+# The curve files that the runs above write (NAME.curve.dat, no deck is run again), checked by
+# check_curves.py, then plotted by tools/plot_curves.py into a PNG: tension, the loading ramp's
+# slope is the printed modulus (1%) and the lattice closed form (3%); beam, no bond breaks
+# before the RESULT's first crack and the broken beam carries no load; brazilian, the load
+# rises while no bond breaks and its peak is the printed one; collapse, the sand's runout
+# grows (never 3 diameters below its running maximum) and the clay stays behind it.
+set(curves /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_curves.py)
+add_test(NAME example_tension_curve COMMAND ${curves} tension ${work}/tension_curve.png
+  ${work}/tension_lattice/tension.curve.dat)
+set_tests_properties(example_tension_curve PROPERTIES FIXTURES_REQUIRED example_tension_lattice)
+add_test(NAME example_beam_curve COMMAND ${curves} beam ${work}/beam_curve.png
+  ${work}/beam.curve.dat ${work}/beam.log)
+set_tests_properties(example_beam_curve PROPERTIES FIXTURES_REQUIRED example_beam)
+add_test(NAME example_brazilian_curve COMMAND ${curves} brazilian ${work}/brazilian_curve.png
+  ${work}/brazilian.curve.dat)
+set_tests_properties(example_brazilian_curve PROPERTIES FIXTURES_REQUIRED example_brazilian)
+add_test(NAME example_collapse_curve COMMAND ${curves} collapse ${work}/collapse_curve.png
+  ${work}/collapse_clay/collapse.curve.dat ${work}/collapse_sand/collapse.curve.dat)
+set_tests_properties(example_collapse_curve PROPERTIES FIXTURES_REQUIRED example_collapse)
+set_tests_properties(example_tension_curve example_beam_curve example_brazilian_curve
+  example_collapse_curve PROPERTIES LABELS "examples" TIMEOUT 120
+  FAIL_REGULAR_EXPRESSION "FAILED|Traceback")
