@@ -97,7 +97,8 @@ def brazilian(args, ax):
     D = value(text, rf"diameter {NUM} m", args.curves[0])
     Pmax = value(text, rf"peak load {NUM} N/m", args.curves[0])
     travel, P, Pa, broken = data[:, 1], data[:, 2], data[:, 3], data[:, 4]
-    ax.plot(travel * 1e6, P * 1e-3, ".", color="0.7", ms=4, label="load, one step")
+    ax.plot(travel * 1e6, P * 1e-3, ".", color="0.7", ms=4,
+            label="load, one step (the jaw contacts ring; clipped)")
     ax.plot(travel * 1e6, Pa * 1e-3, "-o", color="C0", ms=3, lw=1.5,
             label="load, mean over 200 steps (the deck's peak)")
     ax.axhline(Pmax * 1e-3, color="k", ls="--", lw=1,
