@@ -25,6 +25,12 @@ set(LAMMPS_BINARY_DIR "" CACHE PATH "LAMMPS build folder with liblammps.so and l
 add_library(planedem_core INTERFACE)
 target_include_directories(planedem_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src/core)
 
+# --- core-only benchmark: exact integration against N-point quadrature (bench/quadrature.py,
+# docs/quadrature.md); not a test
+add_executable(quadrature_bench bench/quadrature_bench.cpp)
+target_include_directories(quadrature_bench PRIVATE bench unittest/core)
+target_link_libraries(quadrature_bench PRIVATE planedem_core)
+
 # --- the LAMMPS plugin
 set(PLANEDEM_HAVE_LAMMPS OFF)
 if(LAMMPS_SOURCE_DIR AND LAMMPS_BINARY_DIR)

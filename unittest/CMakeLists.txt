@@ -17,6 +17,13 @@ target_include_directories(test_fast_paths PRIVATE core)
 target_link_libraries(test_fast_paths PRIVATE planedem_core GTest::gtest_main)
 gtest_discover_tests(test_fast_paths PROPERTIES LABELS "unit")
 
+# the N-element (flat-joint) law of bench/quadrature_law.h, which bench/quadrature_bench.cpp
+# compares with the kernel
+add_executable(test_quadrature_law core/test_quadrature_law.cpp)
+target_include_directories(test_quadrature_law PRIVATE core ${PROJECT_SOURCE_DIR}/bench)
+target_link_libraries(test_quadrature_law PRIVATE planedem_core GTest::gtest_main)
+gtest_discover_tests(test_quadrature_law PROPERTIES LABELS "unit")
+
 if(PLANEDEM_HAVE_LAMMPS)
   add_subdirectory(lammps)
   add_subdirectory(examples)

@@ -1,0 +1,367 @@
+// Exact integration against N-point quadrature at equal cost (issue 10): the core's kernel
+// (src/core, piecewise polynomials over the contact region between its root-found break
+// points) against the same law on N midpoint elements with their own state, as PFC's flat joint
+// does (bench/quadrature_law.h), both driven along the same deterministic trajectory:
+//   compressed  an unbonded contact pressed in while it rolls and shears below the cap
+//   broken      a bond pulled and bent until its tension side has broken part of the way
+//   sliding     an unbonded contact sheared past the friction cap into gross sliding
+// For each N the errors in F_n, F_s and M against the kernel, at the end of the path and the
+// largest over it, relative to the force scale (the largest |F_n| + |F_s| of the path; for M
+// that times the interface half-length L); the kernel's own error against the long-double
+// point-wise reference (unittest/core/pointwise_reference.h, 65536 midpoints per piece of the
+// region, Richardson-extrapolated with 32768, on every 10th step and the last), relative to
+// that reference's own scale (the integral of |f_n| + |f_s|); and the cost of one step
+// (advance + evaluate) in ns: the whole path repeated, best, median and worst of several runs.
+//
+//   quadrature_bench [--repeats R] [--quick]
+// prints a table and `row ...` lines for bench/quadrature.py.
+#include "plane_contact.h"
+#include "pointwise_reference.h"
+#include "quadrature_law.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+using namespace planedem;
+
+namespace {
+
+volatile double sink = 0.0;
+
+struct Step {
+  double delta, rot_i, rot_j;
+};
+
+struct Scenario {
+  const char *name;
+  ContactParams p;
+  double r = 0.01;
+  std::vector<Step> path;
+};
+
+// the three loading paths; discs of radius 1 cm, kn = 1e10 Pa/m, ks = kn / 2, mu = 0.5
+std::vector<Scenario> scenarios()
+{
+  std::vector<Scenario> out;
+  ContactParams base;
+  base.kn = 1e10;
+  base.ks = 5e9;
+  base.mu = 0.5;
+  {    // pressed from 2e-6 to 1e-5 m, rolled by 0.02 rad (relative), sheared by 1.5e-4 rad
+    Scenario s{"compressed", base, 0.01, {}};
+    const int n = 100;
+    for (int k = 0; k < n; ++k) {
+      const double d = 2e-6 + 8e-6 * k / (n - 1);
+      const double rel = k ? 0.02 / (n - 1) : 0.0, com = k ? 1.5e-4 / (n - 1) : 0.0;
+      s.path.push_back({d, com + 0.5 * rel, com - 0.5 * rel});
+    }
+    out.push_back(s);
+  }
+  {    // bonded at 1e-5 m, pulled back by 2e-6 m and bent by 0.01 rad: T = kn x 3e-6 m
+    Scenario s{"broken", base, 0.01, {}};
+    s.p.tension = s.p.cohesion = 3e4;
+    const int n = 150;
+    for (int k = 0; k < n; ++k) {
+      const double d = 1e-5 - 2e-6 * k / (n - 1);
+      const double rel = k ? 0.01 / (n - 1) : 0.0, com = k ? 1e-4 / (n - 1) : 0.0;
+      s.path.push_back({d, com + 0.5 * rel, com - 0.5 * rel});
+    }
+    out.push_back(s);
+  }
+  {    // held at 1e-5 m, both discs turned the same way by 1e-3 rad (and 0.005 relative)
+    Scenario s{"sliding", base, 0.01, {}};
+    const int n = 100;
+    for (int k = 0; k < n; ++k) {
+      const double rel = k ? 0.005 / (n - 1) : 0.0, com = k ? 1e-3 / (n - 1) : 0.0;
+      s.path.push_back({1e-5, com + 0.5 * rel, com - 0.5 * rel});
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+struct Trace {
+  std::vector<double> Fn, Fs, M;
+  double L = 0.0;                              // largest |x| of the region over the path
+  double ref_fn = 0, ref_fs = 0, ref_m = 0;    // the kernel against the point-wise reference
+  int sliding_steps = 0;                       // steps in gross sliding
+};
+
+using Unbonded = Features<false, false, true, true>;
+using Bonded = Features<false, true, true, true>;
+
+// The kernel along the path; every `reference_every`-th step (and the last) also against the
+// long-double point-wise reference with `per_piece` midpoints per piece of the region.
+template <class F>
+Trace run_exact(const Scenario &sc, int reference_every, int per_piece, bool energy = false)
+{
+  Trace tr;
+  PairGeometry g;
+  g.ri = g.rj = sc.r;
+  g.mean_mass = 1.0;
+  g.dt = 1e-6;
+  g.energy = energy;
+  ContactState s;
+  const int n = static_cast<int>(sc.path.size());
+  for (int k = 0; k < n; ++k) {
+    const Step &st = sc.path[k];
+    if (k == 0)
+      s = first_touch(1.0, 0.0, st.delta);
+    else
+      advance<F>(sc.p, g.ri, g.rj, s, st.rot_i, st.rot_j, 1.0, 0.0);
+    const ContactState before = s;
+    g.delta = st.delta;
+    const ContactResult r = evaluate<F>(sc.p, g, s);
+    if (s.normal[0] != 0.0 || s.normal[1] != 0.0 || s.normal[2] != 0.0) {
+      std::fprintf(stderr, "%s: the contact rolled off its width (outside the comparison)\n",
+                   sc.name);
+      std::exit(1);
+    }
+    tr.Fn.push_back(r.Fn);
+    tr.Fs.push_back(r.Fs);
+    tr.M.push_back(r.M);
+    tr.sliding_steps += s.sliding != 0.0;
+    const IntervalSet R = region_in_plane(s);
+    tr.L = std::max({tr.L, std::fabs(R.lo()), std::fabs(R.hi())});
+    if (reference_every > 0 && (k % reference_every == 0 || k == n - 1)) {
+      pointwise::Input in = [&] {
+        pointwise::Input q;
+        q.ri = g.ri;
+        q.rj = g.rj;
+        q.kn = sc.p.kn;
+        q.ks = sc.p.ks;
+        q.zeta_n = q.zeta_s = 0;
+        q.mu = sc.p.mu;
+        q.cohesion = sc.p.cohesion;
+        q.tension = sc.p.tension;
+        q.mass = g.mean_mass;
+        q.dt = g.dt;
+        q.damping = F::damping;
+        q.cohesive = F::cohesion;
+        q.tangential = F::tangential;
+        q.plastic = F::plastic;
+        q.delta = g.delta;
+        q.ti = before.theta_i;
+        q.tj = before.theta_j;
+        q.delta0 = before.delta_prev;
+        q.ti0 = before.theta_i_prev;
+        q.tj0 = before.theta_j_prev;
+        q.origin = before.origin;
+        q.common = before.common;
+        for (int m = 0; m < 3; ++m) {
+          q.slip[m] = before.slip_prev[m];
+          q.normal[m] = before.normal[m];
+        }
+        q.bstar = 0;
+        for (int m = 0; m < R.n; ++m) q.pieces.push_back({R.piece[m].lo, R.piece[m].hi});
+        return q;
+      }();
+      // the midpoint rule's h^2 term taken out by Richardson extrapolation from h and h / 2
+      const pointwise::Output o1 = pointwise::integrate(in, per_piece / 2);
+      const pointwise::Output o = pointwise::integrate(in, per_piece);
+      auto rich = [](long double fine, long double coarse) {
+        return static_cast<double>((4 * fine - coarse) / 3);
+      };
+      const double sc_f = static_cast<double>(o.scale), sc_m = static_cast<double>(o.scale_m);
+      tr.ref_fn = std::max(tr.ref_fn, std::fabs(r.Fn - rich(o.Fn, o1.Fn)) / sc_f);
+      tr.ref_fs = std::max(tr.ref_fs, std::fabs(r.Fs - rich(o.Fs, o1.Fs)) / sc_f);
+      tr.ref_m = std::max(tr.ref_m, std::fabs(r.M - rich(o.M, o1.M)) / sc_m);
+    }
+  }
+  return tr;
+}
+
+quadrature::Params element_params(const ContactParams &p)
+{
+  quadrature::Params q;
+  q.kn = p.kn;
+  q.ks = p.ks;
+  q.mu = p.mu;
+  q.cohesion = p.cohesion;
+  q.tension = p.tension;
+  q.rolling = p.rolling;
+  return q;
+}
+
+Trace run_elements(const Scenario &sc, int N, double L, bool project = false)
+{
+  Trace tr;
+  quadrature::Law law(element_params(sc.p), sc.r, sc.r, L, N);
+  law.project_slip = project;
+  const int n = static_cast<int>(sc.path.size());
+  for (int k = 0; k < n; ++k) {
+    const Step &st = sc.path[k];
+    if (k > 0 && !law.advance(st.rot_i, st.rot_j)) {
+      std::fprintf(stderr, "%s, N = %d: the elements rolled off their width\n", sc.name, N);
+      std::exit(1);
+    }
+    const quadrature::Result r = law.evaluate(st.delta);
+    tr.Fn.push_back(r.Fn);
+    tr.Fs.push_back(r.Fs);
+    tr.M.push_back(r.M);
+    tr.sliding_steps += r.gross_sliding;
+  }
+  return tr;
+}
+
+// ns per step of the whole path, `reps` times per timing, best / median / worst of `runs`
+struct Timing {
+  double best, median, worst;
+};
+
+template <class Body> Timing time_path(int steps, int reps, int runs, Body &&body)
+{
+  std::vector<double> t;
+  for (int r = 0; r < runs; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int q = 0; q < reps; ++q) body();
+    const auto t1 = std::chrono::steady_clock::now();
+    t.push_back(std::chrono::duration<double>(t1 - t0).count() / (double(steps) * reps) * 1e9);
+  }
+  std::sort(t.begin(), t.end());
+  return {t.front(), t[t.size() / 2], t.back()};
+}
+
+template <class F> Timing time_exact(const Scenario &sc, int reps, int runs)
+{
+  PairGeometry g;
+  g.ri = g.rj = sc.r;
+  g.mean_mass = 1.0;
+  g.dt = 1e-6;
+  g.energy = false;
+  const int n = static_cast<int>(sc.path.size());
+  return time_path(n, reps, runs, [&] {
+    ContactState s;
+    double acc = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const Step &st = sc.path[k];
+      if (k == 0)
+        s = first_touch(1.0, 0.0, st.delta);
+      else
+        advance<F>(sc.p, g.ri, g.rj, s, st.rot_i, st.rot_j, 1.0, 0.0);
+      g.delta = st.delta;
+      const ContactResult r = evaluate<F>(sc.p, g, s);
+      acc += r.Fn + r.Fs + r.M;
+    }
+    sink = sink + acc;
+  });
+}
+
+Timing time_elements(const Scenario &sc, int N, double L, int reps, int runs, bool project = false)
+{
+  quadrature::Law law(element_params(sc.p), sc.r, sc.r, L, N);
+  law.project_slip = project;
+  const int n = static_cast<int>(sc.path.size());
+  return time_path(n, reps, runs, [&] {
+    law.reset();
+    double acc = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const Step &st = sc.path[k];
+      if (k > 0) law.advance(st.rot_i, st.rot_j);
+      const quadrature::Result r = law.evaluate(st.delta);
+      acc += r.Fn + r.Fs + r.M;
+    }
+    sink = sink + acc;
+  });
+}
+
+struct Errors {
+  double end[3], max[3];
+};
+
+Errors errors(const Trace &ex, const Trace &q)
+{
+  double scale = 0.0;
+  for (size_t k = 0; k < ex.Fn.size(); ++k)
+    scale = std::max(scale, std::fabs(ex.Fn[k]) + std::fabs(ex.Fs[k]));
+  const double scale_m = scale * ex.L;
+  Errors e{{0, 0, 0}, {0, 0, 0}};
+  const size_t last = ex.Fn.size() - 1;
+  for (size_t k = 0; k < ex.Fn.size(); ++k) {
+    const double d[3] = {std::fabs(q.Fn[k] - ex.Fn[k]) / scale,
+                         std::fabs(q.Fs[k] - ex.Fs[k]) / scale,
+                         std::fabs(q.M[k] - ex.M[k]) / scale_m};
+    for (int m = 0; m < 3; ++m) {
+      e.max[m] = std::max(e.max[m], d[m]);
+      if (k == last) e.end[m] = d[m];
+    }
+  }
+  return e;
+}
+
+}    // namespace
+
+int main(int argc, char **argv)
+{
+  int runs = 7;
+  bool quick = false;
+  for (int a = 1; a < argc; ++a) {
+    if (!std::strcmp(argv[a], "--repeats") && a + 1 < argc)
+      runs = std::max(1, std::atoi(argv[++a]));
+    else if (!std::strcmp(argv[a], "--quick"))
+      quick = true;
+    else {
+      std::fprintf(stderr, "usage: %s [--repeats R] [--quick]\n", argv[0]);
+      return 2;
+    }
+  }
+  const int Ns[] = {2, 4, 8, 16, 32, 64, 256, 1024, 4096};
+  const int timed_max = 64;    // the N that are timed (the larger ones give the error floor)
+  const double target_s = quick ? 0.002 : 0.05;    // seconds per timing run
+  std::printf("# quadrature_bench: midpoint elements against the exact kernel; ns per step "
+              "(advance + evaluate) best/median/worst of %d runs\n",
+              runs);
+  std::printf("# row scenario N ns_best ns_median ns_worst eFn_end eFs_end eM_end eFn_max "
+              "eFs_max eM_max sliding_steps steps (ns 0: not timed; `projected`: the elements "
+              "with the kernel's quadratic slip)\n");
+  for (const Scenario &sc : scenarios()) {
+    const bool bond = sc.p.tension > 0.0;
+    const Trace ex = bond ? run_exact<Bonded>(sc, quick ? 50 : 10, quick ? 4096 : 65536)
+                          : run_exact<Unbonded>(sc, quick ? 50 : 10, quick ? 4096 : 65536);
+    const int steps = static_cast<int>(sc.path.size());
+    std::printf("%s: %d steps, L = %.6g m, F_n at the end %.6g N/m, F_s %.6g, M %.6g; %d steps "
+                "in gross sliding\n",
+                sc.name, steps, ex.L, ex.Fn.back(), ex.Fs.back(), ex.M.back(), ex.sliding_steps);
+    // the path once, to size the repetitions of a timing run
+    const Timing t1 = bond ? time_exact<Bonded>(sc, 1, 1) : time_exact<Unbonded>(sc, 1, 1);
+    const int reps_exact = std::max(1, static_cast<int>(target_s / (t1.best * 1e-9 * steps)));
+    const Timing te = bond ? time_exact<Bonded>(sc, reps_exact, runs)
+                           : time_exact<Unbonded>(sc, reps_exact, runs);
+    std::printf("row %s exact %.2f %.2f %.2f %.3g %.3g %.3g %.3g %.3g %.3g %d %d\n", sc.name,
+                te.best, te.median, te.worst, ex.ref_fn, ex.ref_fs, ex.ref_m, ex.ref_fn, ex.ref_fs,
+                ex.ref_m, ex.sliding_steps, steps);
+    for (int N : Ns) {
+      const Trace q = run_elements(sc, N, ex.L);
+      const Errors e = errors(ex, q);
+      Timing tq{0, 0, 0};
+      if (N <= timed_max) {
+        const Timing q1 = time_elements(sc, N, ex.L, 1, 1);
+        const int reps = std::max(1, static_cast<int>(target_s / (q1.best * 1e-9 * steps)));
+        tq = time_elements(sc, N, ex.L, reps, runs);
+      }
+      std::printf("row %s %d %.2f %.2f %.2f %.3g %.3g %.3g %.3g %.3g %.3g %d %d\n", sc.name, N,
+                  tq.best, tq.median, tq.worst, e.end[0], e.end[1], e.end[2], e.max[0], e.max[1],
+                  e.max[2], q.sliding_steps, steps);
+    }
+    // the same elements with the slip stored as the core stores it (a quadratic): the limit
+    for (int N : Ns) {
+      const Trace q = run_elements(sc, N, ex.L, true);
+      const Errors e = errors(ex, q);
+      Timing tq{0, 0, 0};
+      if (N <= timed_max) {
+        const Timing q1 = time_elements(sc, N, ex.L, 1, 1, true);
+        const int reps = std::max(1, static_cast<int>(target_s / (q1.best * 1e-9 * steps)));
+        tq = time_elements(sc, N, ex.L, reps, runs, true);
+      }
+      std::printf("projected %s %d %.2f %.2f %.2f %.3g %.3g %.3g %.3g %.3g %.3g %d %d\n", sc.name,
+                  N, tq.best, tq.median, tq.worst, e.end[0], e.end[1], e.end[2], e.max[0], e.max[1],
+                  e.max[2], q.sliding_steps, steps);
+    }
+  }
+  return 0;
+}
