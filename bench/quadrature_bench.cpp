@@ -11,9 +11,10 @@
 // point-wise reference (unittest/core/pointwise_reference.h, 65536 midpoints per piece of the
 // region, Richardson-extrapolated with 32768, on every 10th step and the last), relative to
 // that reference's own scale (the integral of |f_n| + |f_s|); and the cost of one step
-// (advance + evaluate) in ns: the whole path repeated, best, median and worst of several runs.
+// (advance + evaluate) in ns: the whole path repeated for about 10 ms, in R rounds that time
+// every variant in turn (all see the same load of a shared machine); best, median and worst.
 //
-//   quadrature_bench [--repeats R] [--quick]
+//   quadrature_bench [--repeats R (rounds, default 21)] [--quick]
 // prints a table and `row ...` lines for bench/quadrature.py.
 #include "plane_contact.h"
 #include "pointwise_reference.h"
@@ -25,6 +26,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
+#include <memory>
 #include <vector>
 
 using namespace planedem;
@@ -62,12 +65,12 @@ std::vector<Scenario> scenarios()
     }
     out.push_back(s);
   }
-  {    // bonded at 1e-5 m, pulled back by 2e-6 m and bent by 0.01 rad: T = kn x 3e-6 m
+  {    // bonded at 1e-5 m, pulled back to 2e-6 m and bent by 0.01 rad: T = kn x 3e-6 m
     Scenario s{"broken", base, 0.01, {}};
     s.p.tension = s.p.cohesion = 3e4;
     const int n = 150;
     for (int k = 0; k < n; ++k) {
-      const double d = 1e-5 - 2e-6 * k / (n - 1);
+      const double d = 1e-5 - 8e-6 * k / (n - 1);
       const double rel = k ? 0.01 / (n - 1) : 0.0, com = k ? 1e-4 / (n - 1) : 0.0;
       s.path.push_back({d, com + 0.5 * rel, com - 0.5 * rel});
     }
@@ -90,6 +93,7 @@ struct Trace {
   double L = 0.0;                              // largest |x| of the region over the path
   double ref_fn = 0, ref_fs = 0, ref_m = 0;    // the kernel against the point-wise reference
   int sliding_steps = 0;                       // steps in gross sliding
+  double width_first = 0, width_last = 0;      // region width at the first and the last step
 };
 
 using Unbonded = Features<false, false, true, true>;
@@ -127,6 +131,8 @@ Trace run_exact(const Scenario &sc, int reference_every, int per_piece, bool ene
     tr.M.push_back(r.M);
     tr.sliding_steps += s.sliding != 0.0;
     const IntervalSet R = region_in_plane(s);
+    if (k == 0) tr.width_first = R.width();
+    tr.width_last = R.width();
     tr.L = std::max({tr.L, std::fabs(R.lo()), std::fabs(R.hi())});
     if (reference_every > 0 && (k % reference_every == 0 || k == n - 1)) {
       pointwise::Input in = [&] {
@@ -209,35 +215,20 @@ Trace run_elements(const Scenario &sc, int N, double L, bool project = false)
   return tr;
 }
 
-// ns per step of the whole path, `reps` times per timing, best / median / worst of `runs`
-struct Timing {
-  double best, median, worst;
-};
+// One pass along the whole path (returns nothing; the resultants go to `sink`).
+using Pass = std::function<void()>;
 
-template <class Body> Timing time_path(int steps, int reps, int runs, Body &&body)
+template <class F> Pass exact_pass(const Scenario &sc)
 {
-  std::vector<double> t;
-  for (int r = 0; r < runs; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int q = 0; q < reps; ++q) body();
-    const auto t1 = std::chrono::steady_clock::now();
-    t.push_back(std::chrono::duration<double>(t1 - t0).count() / (double(steps) * reps) * 1e9);
-  }
-  std::sort(t.begin(), t.end());
-  return {t.front(), t[t.size() / 2], t.back()};
-}
-
-template <class F> Timing time_exact(const Scenario &sc, int reps, int runs)
-{
-  PairGeometry g;
-  g.ri = g.rj = sc.r;
-  g.mean_mass = 1.0;
-  g.dt = 1e-6;
-  g.energy = false;
-  const int n = static_cast<int>(sc.path.size());
-  return time_path(n, reps, runs, [&] {
+  return [&sc] {
+    PairGeometry g;
+    g.ri = g.rj = sc.r;
+    g.mean_mass = 1.0;
+    g.dt = 1e-6;
+    g.energy = false;
     ContactState s;
     double acc = 0.0;
+    const int n = static_cast<int>(sc.path.size());
     for (int k = 0; k < n; ++k) {
       const Step &st = sc.path[k];
       if (k == 0)
@@ -249,25 +240,57 @@ template <class F> Timing time_exact(const Scenario &sc, int reps, int runs)
       acc += r.Fn + r.Fs + r.M;
     }
     sink = sink + acc;
-  });
+  };
 }
 
-Timing time_elements(const Scenario &sc, int N, double L, int reps, int runs, bool project = false)
+Pass element_pass(const Scenario &sc, std::shared_ptr<quadrature::Law> law)
 {
-  quadrature::Law law(element_params(sc.p), sc.r, sc.r, L, N);
-  law.project_slip = project;
-  const int n = static_cast<int>(sc.path.size());
-  return time_path(n, reps, runs, [&] {
-    law.reset();
+  return [&sc, law] {
+    law->reset();
     double acc = 0.0;
+    const int n = static_cast<int>(sc.path.size());
     for (int k = 0; k < n; ++k) {
       const Step &st = sc.path[k];
-      if (k > 0) law.advance(st.rot_i, st.rot_j);
-      const quadrature::Result r = law.evaluate(st.delta);
+      if (k > 0) law->advance(st.rot_i, st.rot_j);
+      const quadrature::Result r = law->evaluate(st.delta);
       acc += r.Fn + r.Fs + r.M;
     }
     sink = sink + acc;
-  });
+  };
+}
+
+// ns per step of each pass: `rounds` rounds, each timing every pass in turn (repeated to about
+// `target_s` seconds), so that all of them see the same load of a shared machine; the best,
+// median and worst round of each
+struct Timing {
+  double best = 0, median = 0, worst = 0;
+};
+
+std::vector<Timing> time_interleaved(const std::vector<Pass> &passes, int steps, int rounds,
+                                     double target_s)
+{
+  using clock = std::chrono::steady_clock;
+  std::vector<int> reps;
+  for (const Pass &p : passes) {
+    const auto t0 = clock::now();
+    p();
+    const double t = std::chrono::duration<double>(clock::now() - t0).count();
+    reps.push_back(std::max(1, static_cast<int>(target_s / std::max(t, 1e-9))));
+  }
+  std::vector<std::vector<double>> ns(passes.size());
+  for (int r = 0; r < rounds; ++r)
+    for (size_t i = 0; i < passes.size(); ++i) {
+      const auto t0 = clock::now();
+      for (int q = 0; q < reps[i]; ++q) passes[i]();
+      const double t = std::chrono::duration<double>(clock::now() - t0).count();
+      ns[i].push_back(t / (double(steps) * reps[i]) * 1e9);
+    }
+  std::vector<Timing> out;
+  for (auto &v : ns) {
+    std::sort(v.begin(), v.end());
+    out.push_back({v.front(), v[v.size() / 2], v.back()});
+  }
+  return out;
 }
 
 struct Errors {
@@ -298,7 +321,7 @@ Errors errors(const Trace &ex, const Trace &q)
 
 int main(int argc, char **argv)
 {
-  int runs = 7;
+  int runs = 21;
   bool quick = false;
   for (int a = 1; a < argc; ++a) {
     if (!std::strcmp(argv[a], "--repeats") && a + 1 < argc)
@@ -312,9 +335,9 @@ int main(int argc, char **argv)
   }
   const int Ns[] = {2, 4, 8, 16, 32, 64, 256, 1024, 4096};
   const int timed_max = 64;    // the N that are timed (the larger ones give the error floor)
-  const double target_s = quick ? 0.002 : 0.05;    // seconds per timing run
+  const double target_s = quick ? 0.001 : 0.01;    // seconds per timing of one round
   std::printf("# quadrature_bench: midpoint elements against the exact kernel; ns per step "
-              "(advance + evaluate) best/median/worst of %d runs\n",
+              "(advance + evaluate) best/median/worst of %d interleaved rounds\n",
               runs);
   std::printf("# row scenario N ns_best ns_median ns_worst eFn_end eFs_end eM_end eFn_max "
               "eFs_max eM_max sliding_steps steps (ns 0: not timed; `projected`: the elements "
@@ -324,44 +347,36 @@ int main(int argc, char **argv)
     const Trace ex = bond ? run_exact<Bonded>(sc, quick ? 50 : 10, quick ? 4096 : 65536)
                           : run_exact<Unbonded>(sc, quick ? 50 : 10, quick ? 4096 : 65536);
     const int steps = static_cast<int>(sc.path.size());
-    std::printf("%s: %d steps, L = %.6g m, F_n at the end %.6g N/m, F_s %.6g, M %.6g; %d steps "
-                "in gross sliding\n",
-                sc.name, steps, ex.L, ex.Fn.back(), ex.Fs.back(), ex.M.back(), ex.sliding_steps);
-    // the path once, to size the repetitions of a timing run
-    const Timing t1 = bond ? time_exact<Bonded>(sc, 1, 1) : time_exact<Unbonded>(sc, 1, 1);
-    const int reps_exact = std::max(1, static_cast<int>(target_s / (t1.best * 1e-9 * steps)));
-    const Timing te = bond ? time_exact<Bonded>(sc, reps_exact, runs)
-                           : time_exact<Unbonded>(sc, reps_exact, runs);
+    std::printf("%s: %d steps, L = %.6g m, region width %.6g m at the first step and %.6g m at "
+                "the last; at the end F_n %.6g N/m, F_s %.6g N/m, M %.6g N; %d steps in gross "
+                "sliding\n",
+                sc.name, steps, ex.L, ex.width_first, ex.width_last, ex.Fn.back(), ex.Fs.back(),
+                ex.M.back(), ex.sliding_steps);
+    std::vector<Pass> passes = {bond ? exact_pass<Bonded>(sc) : exact_pass<Unbonded>(sc)};
+    for (int project = 0; project < 2; ++project)
+      for (int N : Ns)
+        if (N <= timed_max) {
+          auto law = std::make_shared<quadrature::Law>(element_params(sc.p), sc.r, sc.r, ex.L, N);
+          law->project_slip = project;
+          passes.push_back(element_pass(sc, law));
+        }
+    const std::vector<Timing> t = time_interleaved(passes, steps, runs, target_s);
     std::printf("row %s exact %.2f %.2f %.2f %.3g %.3g %.3g %.3g %.3g %.3g %d %d\n", sc.name,
-                te.best, te.median, te.worst, ex.ref_fn, ex.ref_fs, ex.ref_m, ex.ref_fn, ex.ref_fs,
-                ex.ref_m, ex.sliding_steps, steps);
-    for (int N : Ns) {
-      const Trace q = run_elements(sc, N, ex.L);
-      const Errors e = errors(ex, q);
-      Timing tq{0, 0, 0};
-      if (N <= timed_max) {
-        const Timing q1 = time_elements(sc, N, ex.L, 1, 1);
-        const int reps = std::max(1, static_cast<int>(target_s / (q1.best * 1e-9 * steps)));
-        tq = time_elements(sc, N, ex.L, reps, runs);
+                t[0].best, t[0].median, t[0].worst, ex.ref_fn, ex.ref_fs, ex.ref_m, ex.ref_fn,
+                ex.ref_fs, ex.ref_m, ex.sliding_steps, steps);
+    size_t next = 1;
+    // the flat joint's elements, then the same with the slip stored as the core stores it (a
+    // quadratic over the region)
+    for (int project = 0; project < 2; ++project)
+      for (int N : Ns) {
+        const Trace q = run_elements(sc, N, ex.L, project);
+        const Errors e = errors(ex, q);
+        const Timing tq = N <= timed_max ? t[next++] : Timing{};
+        std::printf("%s %s %d %.2f %.2f %.2f %.3g %.3g %.3g %.3g %.3g %.3g %d %d\n",
+                    project ? "projected" : "row", sc.name, N, tq.best, tq.median, tq.worst,
+                    e.end[0], e.end[1], e.end[2], e.max[0], e.max[1], e.max[2], q.sliding_steps,
+                    steps);
       }
-      std::printf("row %s %d %.2f %.2f %.2f %.3g %.3g %.3g %.3g %.3g %.3g %d %d\n", sc.name, N,
-                  tq.best, tq.median, tq.worst, e.end[0], e.end[1], e.end[2], e.max[0], e.max[1],
-                  e.max[2], q.sliding_steps, steps);
-    }
-    // the same elements with the slip stored as the core stores it (a quadratic): the limit
-    for (int N : Ns) {
-      const Trace q = run_elements(sc, N, ex.L, true);
-      const Errors e = errors(ex, q);
-      Timing tq{0, 0, 0};
-      if (N <= timed_max) {
-        const Timing q1 = time_elements(sc, N, ex.L, 1, 1, true);
-        const int reps = std::max(1, static_cast<int>(target_s / (q1.best * 1e-9 * steps)));
-        tq = time_elements(sc, N, ex.L, reps, runs, true);
-      }
-      std::printf("projected %s %d %.2f %.2f %.2f %.3g %.3g %.3g %.3g %.3g %.3g %d %d\n", sc.name,
-                  N, tq.best, tq.median, tq.worst, e.end[0], e.end[1], e.end[2], e.max[0], e.max[1],
-                  e.max[2], q.sliding_steps, steps);
-    }
   }
   return 0;
 }

@@ -148,8 +148,8 @@ std::vector<double> largest_differences(const planedem::ContactParams &p,
   return d;
 }
 
-// A bond (T = c = 3e4 Pa) formed at 1e-5 m, pulled back by 2e-6 m, bent by 0.01 rad and sheared
-// below its cohesion: its tension side breaks element by element, so the error falls as 1/N
+// A bond (T = c = 3e4 Pa) formed at 1e-5 m, pulled back to 2e-6 m, bent by 0.01 rad and sheared
+// below its cohesion: its edges, in tension, break element by element, so the error falls as 1/N
 // (the staircase), and the elements converge to the kernel in all three resultants.
 TEST(QuadratureLaw, APartlyBrokenBondConvergesToTheKernelAtFirstOrder)
 {
@@ -162,13 +162,13 @@ TEST(QuadratureLaw, APartlyBrokenBondConvergesToTheKernelAtFirstOrder)
   const int n = 150;
   for (int k = 0; k < n; ++k) {
     const double rel = k ? 0.01 / (n - 1) : 0.0, com = k ? 1e-4 / (n - 1) : 0.0;
-    path.push_back({1e-5 - 2e-6 * k / (n - 1), com + 0.5 * rel, com - 0.5 * rel});
+    path.push_back({1e-5 - 8e-6 * k / (n - 1), com + 0.5 * rel, com - 0.5 * rel});
   }
   using Bonded = planedem::Features<false, true, true, true>;
   const std::vector<double> d256 = largest_differences<Bonded>(p, path, 256, false);
   const std::vector<double> d4096 = largest_differences<Bonded>(p, path, 4096, false);
   for (int m = 0; m < 3; ++m) {
-    EXPECT_LT(d4096[m], 1e-4) << m;
+    EXPECT_LT(d4096[m], 2e-4) << m;
     // first order: 16 times finer gives 16 times less, within a factor 4 (the staircase)
     EXPECT_LT(d4096[m], d256[m] / 4.0) << m;
     EXPECT_GT(d4096[m], d256[m] / 64.0) << m;
