@@ -627,6 +627,16 @@ def full(opts):
       "would measure the discretisation of the continuum, not the timestep. The test suite "
       "checks one resolution (`example_beam_elastic`, ratio 1.145 within 15%).\n")
 
+    # ---- the law's integration (core only: docs/quadrature.md, bench/quadrature.py)
+    w("## 5. The law's integration: exact against N-point quadrature\n")
+    w("Core only, without LAMMPS: [quadrature.md](quadrature.md) (`bench/quadrature.py`, "
+      "`build/quadrature_bench`) drives the kernel and the same law on N midpoint elements with "
+      "their own state (as PFC's flat joint does; N = 2 to 4096) along a compressed, a partly "
+      "broken and a sliding contact, and plots the error in F_n, F_s and M against ns per step. "
+      "The kernel is exact to round-off in F_n and M at the cost of a few tens of elements; "
+      "the elements converge at second order on a compressed contact and at first order on a "
+      "breaking bond (a staircase).\n")
+
     # ---- summary
     rc, ro, rp = rec["col"], rec["osc"], rec["po"]
     w("## Summary and recommended timestep\n")
