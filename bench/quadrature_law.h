@@ -82,15 +82,17 @@ struct Law {
       double width = 0;
       for (int k = 0; k < n; ++k) width += in[k] ? 2.0 * L / n : 0.0;
       if (turns && std::fabs(a * keep_i) > width) covered = false;
-      if (!sliding && turns) {
-        common += c;
-      } else {
-        // the tangential displacement of the dropped turns moves into the offsets
+      // the common turn goes on as an angle while some element sticks; under gross sliding it
+      // moves into the offsets, as does every turn dropped (rolling off, which the kernel and
+      // the elements then treat differently: covered = false)
+      const double keep_common = !sliding ? common + c : 0.0;
+      if (!(turns && keep_common != 0.0)) {
         const double TI = theta_i + common, TJ = theta_j + common;
         for (int k = 0; k < n; ++k)
-          slip[k] -= u_s(x(k), delta, TI, TJ) - u_s(x(k), delta, keep_i, keep_j);
-        common = 0;
+          slip[k] -= u_s(x(k), delta, TI, TJ) -
+                     u_s(x(k), delta, keep_i + keep_common, keep_j + keep_common);
       }
+      common = keep_common;
       theta_i = keep_i;
       theta_j = keep_j;
     }
