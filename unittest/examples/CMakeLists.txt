@@ -160,6 +160,7 @@ set_tests_properties(example_python_strength PROPERTIES LABELS "examples" TIMEOU
 
 # ---------------------------------------------------------------- size-independent materials
 # (issue 11): the tension strip at 1x and 10x size, the modulus form: the same Young's modulus
+# and the same tensile strength (a pull past failure), within 2%
 add_test(NAME example_tension_scaled
   COMMAND timeout 300 /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scale_tension.py ${lmp}
     ${ex}/tension/in.tension)
