@@ -132,14 +132,18 @@ def report(path):
         rows.append(f"| `{name}` | {what} | {expect} | {'PASS' if ok else 'FAIL'}: {outcome} | "
                     f"{d} | {wall:.1f} |")
         print(rows[-1], flush=True)
-    th = ["| packing | diverges at (x the estimate) |", "| --- | --- |"]
-    # small vibrations (speed 0.005): the contacts stay near those the estimate was taken from
-    for label, v in [("bonded monodisperse hexagonal patch", {"speed": "0.005"}),
-                     ("bonded, one disc 10 times larger", {"ratio": "10", "speed": "0.005"}),
+    th = ["| packing | diverges at (x the estimate), vibrations 0.005 m/s | 5e-5 m/s |",
+          "| --- | --- | --- |"]
+    for label, v in [("bonded monodisperse hexagonal patch", {}),
+                     ("bonded, one disc 10 times larger", {"ratio": "10"}),
                      ("unbonded (T = 0), one disc 4 times larger, undamped",
-                      {"T": "0", "ratio": "4", "zeta": "0", "speed": "0.005"})]:
-        t = threshold(v)
-        th.append(f"| {label} | {'below 0.5' if t is None else ('above 8' if t == math.inf else f'{t:.2f}')} |")
+                      {"T": "0", "ratio": "4", "zeta": "0"}),
+                     ("bonded monodisperse, undamped", {"zeta": "0"})]:
+        cells = []
+        for speed in ("0.005", "0.00005"):
+            t = threshold(dict(v, speed=speed))
+            cells.append("below 0.5" if t is None else ("above 8" if t == math.inf else f"{t:.2f}"))
+        th.append(f"| {label} | {cells[0]} | {cells[1]} |")
         print(th[-1], flush=True)
     text = f"""# Stability on stiff and extreme cases
 
@@ -159,13 +163,33 @@ by dashpots, slip, the region rule or the rolling moment).
 ## The timestep estimate, validated
 
 The fraction of `compute pair` entry 6 (taken after setup) at which the patch's energy first
-grows tenfold within 3000 steps (bisection in log dt), with small vibrations (0.005 m/s) so that
-the contacts stay near those the estimate was taken from: the estimate describes the current
-contacts, and a packing that compresses further needs a smaller timestep (LAMMPS warns when the
-timestep exceeds the current estimate; several cases above show it). The estimate is safe where
-the threshold is at least 1, and useful where it is at most about 1.5.
+grows tenfold within 3000 steps (bisection in log dt), with small vibrations (random velocities
+up to 0.005 m/s, an amplitude about that of the formation overlap, and 5e-5 m/s, a hundredth of
+it) so that the contacts stay near those the estimate was taken from: the estimate describes the
+current contacts, and a packing that compresses further needs a smaller timestep (LAMMPS warns
+when the timestep exceeds the current estimate; several cases above show it). The estimate is
+safe where the threshold is at least 1, and useful where it is at most about 1.5.
 
 {chr(10).join(th)}
+
+Reading it: the estimate is safe on every packing. It is within 20% of the threshold on damped
+bonded packings, and up to 1.9 times too cautious without dashpots or without bonds, above the
+1.5 that would make it "useful" there.
+
+Where the caution comes from: the estimate sums, per disc, each contact's two-body eigenvalue
+(docs/model.md). On a hexagonal lattice with ks = kn / 2.5 that sum is 2.75 times the largest
+eigenvalue of the mass-scaled stiffness matrix (26.4 against 9.6 kn / m, from a dense eigenvalue
+computation), so an undamped run diverges only at sqrt(2.75) = 1.66 times the estimate, as
+measured (1.65 at 5e-5 m/s). Gershgorin's bound on the rows of the same matrix is 13.8 kn / m
+(1.20 times). We built it, with a bound of the dashpots' rows (branch `tight-timestep`), and
+measured, at 5e-5 m/s: 1.19 bonded undamped, 1.38 unbonded with one disc 4 times larger (both
+within 1.5), but 1.31 bonded with dashpots and with one disc 10 times larger, and 1.86
+overdamped (zeta 1), looser than the present estimate with dashpots. We did not adopt
+it: contacts stiffen when pressed further (their regions widen), and under the suite's own
+vibrations (0.05 m/s, about ten formation overlaps) the bonded packing without dashpots diverges
+at 0.82 of the tighter bound, where the present estimate holds it up to 1.07 (its case
+`damping_0`, run at 0.8, would have failed). The looseness on small vibrations is the margin that
+large ones need.
 """
     open(path, "w").write(text)
     print(f"wrote {path}; {failed} case(s) failed")
