@@ -1117,21 +1117,21 @@ void PairGranPlaneHistory::write_restart_settings(FILE *fp)
   int flags[5] = {damping, cohesion, tangential, plastic,
                   damage | (rolling ? 0 : 2) | (size_history << 2)};
   fwrite(flags, sizeof(int), 5, fp);
-  double totals[5] = {broken_total, diss_damping_total, diss_slip_total, released_total,
-                      work_total};
-  fwrite(totals, sizeof(double), 5, fp);
+  double totals[NTOTALS];
+  totals_to_array(totals);
+  fwrite(totals, sizeof(double), NTOTALS, fp);
 }
 
 void PairGranPlaneHistory::read_restart_settings(FILE *fp)
 {
   int flags[5] = {1, 1, 1, 1, 0};
-  double totals[5] = {0, 0, 0, 0, 0};
+  double totals[NTOTALS] = {};
   if (comm->me == 0) {
     utils::sfread(FLERR, flags, sizeof(int), 5, fp, nullptr, error);
-    utils::sfread(FLERR, totals, sizeof(double), 5, fp, nullptr, error);
+    utils::sfread(FLERR, totals, sizeof(double), NTOTALS, fp, nullptr, error);
   }
   MPI_Bcast(flags, 5, MPI_INT, 0, world);
-  MPI_Bcast(totals, 5, MPI_DOUBLE, 0, world);
+  MPI_Bcast(totals, NTOTALS, MPI_DOUBLE, 0, world);
   damping = flags[0];
   cohesion = flags[1];
   tangential = flags[2];
@@ -1156,11 +1156,24 @@ void PairGranPlaneHistory::read_restart_settings(FILE *fp)
                pd::state_size(false, true), pd::state_size(true, true));
   damage = flags[4] & 1;
   rolling = !(flags[4] & 2);
-  broken_total = totals[0];
-  diss_damping_total = totals[1];
-  diss_slip_total = totals[2];
-  released_total = totals[3];
-  work_total = totals[4];
+  totals_from_array(totals);
+}
+
+// The cumulative counters that restart files and contacts files carry, in this order.
+void PairGranPlaneHistory::totals_to_array(double *t) const
+{
+  const double v[NTOTALS] = {broken_total, diss_damping_total, diss_slip_total, released_total,
+                             work_total};
+  std::copy(v, v + NTOTALS, t);
+}
+
+void PairGranPlaneHistory::totals_from_array(const double *t)
+{
+  broken_total = t[0];
+  diss_damping_total = t[1];
+  diss_slip_total = t[2];
+  released_total = t[3];
+  work_total = t[4];
 }
 
 // Coefficients in restart files: one double each, in the order of pd::to_array (not the

@@ -144,6 +144,9 @@ class PairGranPlaneHistory : public Pair {
   void request_contacts(const std::string &file);
   void load_contacts();
   void warn_if_contacts_not_written();
+  static constexpr int NTOTALS = 5;    // broken, damping, slip, released, work
+  void totals_to_array(double *t) const;
+  void totals_from_array(const double *t);
   void update_damage();
   void ensure_damage_properties();
   void state_of_pair(int i, int j, planedem::ContactState &state, bool &found);

@@ -147,8 +147,8 @@ void PairGranPlaneHistory::load_contacts()
   const tagint offset = contacts_offset;
   contacts_to_load.clear();
   FILE *fp = nullptr;
-  int head[4] = {0, 0, 0, 0};            // layout, tangential, cohesion, number of contacts
-  double totals[5] = {0, 0, 0, 0, 0};    // the cumulative counters (restart files hold them too)
+  int head[4] = {0, 0, 0, 0};     // layout, tangential, cohesion, number of contacts
+  double totals[NTOTALS] = {};    // the cumulative counters (restart files hold them too)
   std::string why;
   int line = 0;
   char buf[16384];
@@ -192,12 +192,8 @@ void PairGranPlaneHistory::load_contacts()
   };
   check(why);
   MPI_Bcast(head, 4, MPI_INT, 0, world);
-  MPI_Bcast(totals, 5, MPI_DOUBLE, 0, world);
-  broken_total = totals[0];
-  diss_damping_total = totals[1];
-  diss_slip_total = totals[2];
-  released_total = totals[3];
-  work_total = totals[4];
+  MPI_Bcast(totals, NTOTALS, MPI_DOUBLE, 0, world);
+  totals_from_array(totals);
   const int dnum_file = head[0], row = dnum_file + 2, ncontacts = head[3];
   const bool tang_file = head[1], coh_file = head[2];
 

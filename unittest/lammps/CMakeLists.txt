@@ -11,76 +11,49 @@ gtest_discover_tests(test_pair_lammps
   PROPERTIES LABELS "lammps" TIMEOUT 300 ENVIRONMENT "${root_env}"
   DISCOVERY_TIMEOUT 60)
 
-# The same bonded cluster on 1, 2 and 4 MPI ranks (oversubscribed); then the comparison.
+# mpi_<prefix>_<run> for each run (np<N>[off][data]): a deck on N MPI ranks (oversubscribed),
+# newton off where the name says so, its log and outputs in <out>/<run>.*; extra arguments
+# follow the deck's own.
+function(add_mpi_runs prefix deck out fixture)
+  cmake_parse_arguments(ARG "" "REQUIRES" "RUNS;ARGS" ${ARGN})
+  foreach(run ${ARG_RUNS})
+    string(REGEX MATCH "[0-9]+" np ${run})
+    set(newton on)
+    if(run MATCHES "off")
+      set(newton off)
+    endif()
+    add_test(NAME mpi_${prefix}_${run}
+      COMMAND ${CMAKE_COMMAND} -E env ${root_env}
+        timeout 240 ${MPIEXEC_EXECUTABLE} --oversubscribe -np ${np}
+        ${PROJECT_SOURCE_DIR}/tools/lmp -in ${CMAKE_CURRENT_SOURCE_DIR}/${deck}
+        -log ${out}/${run}.log -screen none -var out ${out} -var tag ${run}
+        -var newton ${newton} ${ARG_ARGS})
+    set_tests_properties(mpi_${prefix}_${run} PROPERTIES LABELS "mpi" TIMEOUT 300
+      FIXTURES_SETUP ${fixture} FIXTURES_REQUIRED "${fixture}_dir;${ARG_REQUIRES}")
+  endforeach()
+  add_test(NAME mpi_${prefix}_dir_${fixture} COMMAND ${CMAKE_COMMAND} -E make_directory ${out})
+  set_tests_properties(mpi_${prefix}_dir_${fixture} PROPERTIES FIXTURES_SETUP ${fixture}_dir)
+endfunction()
+
+# The same bonded cluster on 1, 2 and 4 MPI ranks, newton off on 2; the same run written to a
+# data file half-way on 4 ranks (np4data), and continued from that data file (its contacts
+# file) on 1 rank and on 2 ranks with newton off; then the comparison.
 find_program(PYTHON3 python3 REQUIRED)
 set(cluster_out ${CMAKE_CURRENT_BINARY_DIR}/mpi_cluster)
-foreach(run np1 np2 np4 np2off)
-  string(REGEX MATCH "[0-9]+" np ${run})
-  set(newton on)
-  if(run MATCHES "off$")
-    set(newton off)
-  endif()
-  add_test(NAME mpi_cluster_${run}
-    COMMAND ${CMAKE_COMMAND} -E env ${root_env}
-      timeout 240 ${MPIEXEC_EXECUTABLE} --oversubscribe -np ${np}
-      ${PROJECT_SOURCE_DIR}/tools/lmp -in ${CMAKE_CURRENT_SOURCE_DIR}/cluster.lmp
-      -log ${cluster_out}/${run}.log -screen none -var out ${cluster_out} -var tag ${run}
-      -var newton ${newton})
-  set_tests_properties(mpi_cluster_${run} PROPERTIES LABELS "mpi" TIMEOUT 300
-    FIXTURES_SETUP mpi_cluster FIXTURES_REQUIRED mpi_cluster_dir)
-endforeach()
-# The same run written to a data file half-way on 4 ranks (np4data), and continued from that
-# data file (its contacts file) on 1 rank and on 2 ranks with newton off.
-add_test(NAME mpi_cluster_np4data
-  COMMAND ${CMAKE_COMMAND} -E env ${root_env}
-    timeout 240 ${MPIEXEC_EXECUTABLE} --oversubscribe -np 4
-    ${PROJECT_SOURCE_DIR}/tools/lmp -in ${CMAKE_CURRENT_SOURCE_DIR}/cluster.lmp
-    -log ${cluster_out}/np4data.log -screen none -var out ${cluster_out} -var tag np4data
-    -var half 500)
-set_tests_properties(mpi_cluster_np4data PROPERTIES LABELS "mpi" TIMEOUT 300
-  FIXTURES_SETUP "mpi_cluster;mpi_cluster_data" FIXTURES_REQUIRED mpi_cluster_dir)
-foreach(run np1data np2offdata)
-  string(REGEX MATCH "[0-9]+" np ${run})
-  set(newton on)
-  if(run MATCHES "off")
-    set(newton off)
-  endif()
-  add_test(NAME mpi_cluster_${run}
-    COMMAND ${CMAKE_COMMAND} -E env ${root_env}
-      timeout 240 ${MPIEXEC_EXECUTABLE} --oversubscribe -np ${np}
-      ${PROJECT_SOURCE_DIR}/tools/lmp -in ${CMAKE_CURRENT_SOURCE_DIR}/cluster_from_data.lmp
-      -log ${cluster_out}/${run}.log -screen none -var out ${cluster_out} -var tag ${run}
-      -var newton ${newton} -var data ${cluster_out}/np4data.data)
-  set_tests_properties(mpi_cluster_${run} PROPERTIES LABELS "mpi" TIMEOUT 300
-    FIXTURES_SETUP mpi_cluster FIXTURES_REQUIRED "mpi_cluster_dir;mpi_cluster_data")
-endforeach()
-add_test(NAME mpi_cluster_dir COMMAND ${CMAKE_COMMAND} -E make_directory ${cluster_out})
-set_tests_properties(mpi_cluster_dir PROPERTIES FIXTURES_SETUP mpi_cluster_dir)
+add_mpi_runs(cluster cluster.lmp ${cluster_out} mpi_cluster RUNS np1 np2 np4 np2off)
+add_mpi_runs(cluster cluster.lmp ${cluster_out} mpi_cluster_data RUNS np4data ARGS -var half 500)
+add_mpi_runs(cluster cluster_from_data.lmp ${cluster_out} mpi_cluster_continued
+  RUNS np1data np2offdata ARGS -var data ${cluster_out}/np4data.data REQUIRES mpi_cluster_data)
 add_test(NAME mpi_cluster_compare
   COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_cluster.py ${cluster_out} np1 np2 np4 np2off
     np4data np1data np2offdata)
-set_tests_properties(mpi_cluster_compare PROPERTIES LABELS "mpi" FIXTURES_REQUIRED mpi_cluster)
+set_tests_properties(mpi_cluster_compare PROPERTIES LABELS "mpi"
+  FIXTURES_REQUIRED "mpi_cluster;mpi_cluster_data;mpi_cluster_continued")
 
 # The bonded patch torn in two at 200 m/s (tear.lmp) on 1, 2 and 4 ranks, newton on and off:
 # every bond across the cut counts as broken, none as lost.
 set(tear_out ${CMAKE_CURRENT_BINARY_DIR}/mpi_tear)
-foreach(run np1 np2 np4 np4off)
-  string(REGEX MATCH "[0-9]+" np ${run})
-  set(newton on)
-  if(run MATCHES "off$")
-    set(newton off)
-  endif()
-  add_test(NAME mpi_tear_${run}
-    COMMAND ${CMAKE_COMMAND} -E env ${root_env}
-      timeout 240 ${MPIEXEC_EXECUTABLE} --oversubscribe -np ${np}
-      ${PROJECT_SOURCE_DIR}/tools/lmp -in ${CMAKE_CURRENT_SOURCE_DIR}/tear.lmp
-      -log ${tear_out}/${run}.log -screen none -var out ${tear_out} -var tag ${run}
-      -var newton ${newton})
-  set_tests_properties(mpi_tear_${run} PROPERTIES LABELS "mpi" TIMEOUT 300
-    FIXTURES_SETUP mpi_tear FIXTURES_REQUIRED mpi_tear_dir)
-endforeach()
-add_test(NAME mpi_tear_dir COMMAND ${CMAKE_COMMAND} -E make_directory ${tear_out})
-set_tests_properties(mpi_tear_dir PROPERTIES FIXTURES_SETUP mpi_tear_dir)
+add_mpi_runs(tear tear.lmp ${tear_out} mpi_tear RUNS np1 np2 np4 np4off)
 add_test(NAME mpi_tear_compare
   COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_tear.py ${tear_out} np1 np2 np4 np4off)
 set_tests_properties(mpi_tear_compare PROPERTIES LABELS "mpi" FIXTURES_REQUIRED mpi_tear)

@@ -28,6 +28,16 @@ std::string tmpdir()
   return dir;
 }
 
+// A 2d granular deck in SI units with periodic boundaries, before its box.
+const char *periodic_deck = R"(
+units si
+dimension 2
+atom_style sphere
+atom_modify map array
+boundary p p p
+comm_modify vel yes
+)";
+
 // Two discs on the x axis; everything else as the deck says.
 const char *two_disc_box = R"(
 units si
@@ -732,13 +742,8 @@ TEST(DataFile, ReadDataAddOffsetsTheContacts)
     s.cmd("write_data " + file);
   }
   LammpsSession s;
+  s.cmds(periodic_deck);
   s.cmds(R"(
-units si
-dimension 2
-atom_style sphere
-atom_modify map array
-boundary p p p
-comm_modify vel yes
 region box block 0 0.2 0 0.2 -0.001 0.001 units box
 create_box 1 box
 pair_style gran/plane/history
@@ -966,13 +971,8 @@ TEST(Output, WriteDataRoundTripsTheCoefficients)
   }
   {
     LammpsSession s;
+    s.cmds(periodic_deck);
     s.cmds(R"(
-units si
-dimension 2
-atom_style sphere
-atom_modify map array
-boundary p p p
-comm_modify vel yes
 pair_style gran/plane/history
 )");
     s.cmd("read_data " + data);
