@@ -38,7 +38,11 @@ void PairGranPlaneHistory::write_contacts_for_data_file()
     noinit = noinit || strcmp(input->arg[k], "noinit") == 0;
   }
   if (noinit) return;    // no init(): write_data() warns
-  const std::string path = std::string(input->arg[0]) + ".contacts";
+  // the data file's name as write_data makes it ('*' is the timestep)
+  std::string path = input->arg[0];
+  const size_t star = path.find('*');
+  if (star != std::string::npos) path.replace(star, 1, std::to_string(update->ntimestep));
+  path += ".contacts";
 
   // each contact once, from the atom with the smaller ID: i j values (in i's view)
   const int dnum = size_history;
