@@ -17,6 +17,12 @@ target_include_directories(test_fast_paths PRIVATE core)
 target_link_libraries(test_fast_paths PRIVATE planedem_core GTest::gtest_main)
 gtest_discover_tests(test_fast_paths PROPERTIES LABELS "unit")
 
+# interval sets, quadratic roots, the timestep bound and the contact geometry on their own
+add_executable(test_primitives core/test_primitives.cpp)
+target_include_directories(test_primitives PRIVATE core)
+target_link_libraries(test_primitives PRIVATE planedem_core GTest::gtest_main)
+gtest_discover_tests(test_primitives PROPERTIES LABELS "unit")
+
 # the N-element (flat-joint) law of bench/quadrature_law.h, which bench/quadrature_bench.cpp
 # compares with the kernel
 add_executable(test_quadrature_law core/test_quadrature_law.cpp)

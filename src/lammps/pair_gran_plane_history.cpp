@@ -5,6 +5,7 @@
 #include "pair_gran_plane_history.h"
 
 #include "material_table.h"
+#include "stable_timestep.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -369,12 +370,10 @@ void PairGranPlaneHistory::init_style()
   if (cohesion)
     for (int i = 1; i <= n; ++i)
       for (int j = i; j <= n; ++j)
-        if (setflag[i][j] || (setflag[i][i] && setflag[j][j])) {
-          const pd::ContactParams &p = params[i][j];
+        if (setflag[i][j] || (setflag[i][i] && setflag[j][j]))
           // the modulus form: the softest contact is that of the largest discs
-          const double kn = p.modulus > 0.0 ? p.modulus / (maxrad[i] + maxrad[j]) : p.kn;
-          if (kn > 0) max_stretch = std::max(max_stretch, p.tension / kn);
-        }
+          max_stretch =
+              std::max(max_stretch, pd::pull_off_stretch(params[i][j], maxrad[i], maxrad[j]));
   if (max_stretch >= neighbor->skin)
     error->all(FLERR,
                "Pair style {}: the pull-off stretch of a bond ({:.8g}) reaches the neighbor skin "
@@ -750,18 +749,19 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
                      -dx, -dy, 0.0);
 
       if (!report) continue;
-      // stable timestep: largest eigenvalue of this contact's two-body problem (mass-scaled),
-      // summed per atom (a Gershgorin-type bound for the assembly, docs)
-      const double mi = rmass[i], mj = rmass[j];
-      const double Ii = 0.5 * mi * radi * radi, Ij = 0.5 * mj * radius[j] * radius[j];
-      const double rpi = radi - g.delta * radius[j] / radsum,
-                   rpj = radius[j] - g.delta * radi / radsum;
-      const double lam = res.stiff_n * (1 / mi + 1 / mj) +
-                         res.stiff_s * (1 / mi + 1 / mj + rpi * rpi / Ii + rpj * rpj / Ij) +
-                         res.stiff_r * (1 / Ii + 1 / Ij);
-      const double mred = mi * mj / (mi + mj);
-      const double zeta =
-          F::damping ? std::max(p.zeta_n, p.zeta_s) * std::sqrt(g.mean_mass / mred) : 0.0;
+      // stable timestep: this contact's two-body bound, summed per atom (stable_timestep.h)
+      pd::ContactModes modes;
+      modes.mi = rmass[i];
+      modes.mj = rmass[j];
+      modes.Ii = 0.5 * rmass[i] * radi * radi;
+      modes.Ij = 0.5 * rmass[j] * radius[j] * radius[j];
+      modes.arm = pd::lever_arms(radi, radius[j], g.delta);
+      modes.Kn = res.stiff_n;
+      modes.Ks = res.stiff_s;
+      modes.Kr = res.stiff_r;
+      modes.zeta = F::damping ? std::max(p.zeta_n, p.zeta_s) : 0.0;
+      modes.mean_mass = g.mean_mass;
+      const double lam = pd::contact_eigenvalue(modes), zeta = pd::contact_damping_ratio(modes);
       stab_lambda[i] += lam;
       stab_zeta[i] = std::max(stab_zeta[i], zeta);
       if (owns_j) {
@@ -935,18 +935,17 @@ void PairGranPlaneHistory::reduce_statistics()
   for (int k = 0; k < NSTAT; ++k)
     if (is_cumulative(k)) pending[k] = 0.0;
   if (stab_step == update->ntimestep) {
-    // the estimate, and the shortest contact period (2 pi / sqrt(lambda), undamped)
+    // the estimate, and the shortest undamped contact period
     double local_min[2] = {HUGE_VAL, HUGE_VAL}, global_min[2];
     for (int i = 0; i < atom->nlocal; ++i)
       if (stab_lambda[i] > 0.0) {
-        const double z = stab_zeta[i], t = 2.0 / std::sqrt(stab_lambda[i]);
-        local_min[0] = std::min(local_min[0], t * (std::sqrt(1 + z * z) - z));
-        local_min[1] = std::min(local_min[1], t);
+        local_min[0] = std::min(local_min[0], pd::stable_timestep(stab_lambda[i], stab_zeta[i]));
+        local_min[1] = std::min(local_min[1], pd::shortest_period(stab_lambda[i]));
       }
     MPI_Allreduce(local_min, global_min, 2, MPI_DOUBLE, MPI_MIN, world);
     dt_stable = global_min[0];
     if (std::isfinite(global_min[1]) && update->dt > 0.0) {
-      fewest_steps = std::min(fewest_steps, M_PI * global_min[1] / update->dt);
+      fewest_steps = std::min(fewest_steps, global_min[1] / update->dt);
       dt_ratio_max = std::max(dt_ratio_max, update->dt / dt_stable);
     }
   }

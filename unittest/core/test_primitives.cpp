@@ -1,0 +1,369 @@
+// The core's building blocks on their own: the contact region's interval set against a brute-force
+// point set, the quadratic's roots against their construction, the timestep bound against
+// brute-force eigenvalues and a simulated damped oscillator, the lever arms against the chord of
+// two circles.
+#include "interval_set.h"
+#include "polynomial.h"
+#include "stable_timestep.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+using namespace planedem;
+
+namespace {
+
+// membership of x in the set, by its pieces
+bool contains(const IntervalSet &s, double x)
+{
+  for (int k = 0; k < s.n; ++k)
+    if (s.piece[k].lo <= x && x <= s.piece[k].hi) return true;
+  return false;
+}
+
+// The union of a set and one interval as a plain list (no capacity), and which piece holds b.
+std::vector<Interval> reference_union(const IntervalSet &s, Interval b, int &held)
+{
+  std::vector<Interval> out;
+  for (int k = 0; k < s.n; ++k) {
+    const Interval &c = s.piece[k];
+    if (c.hi < b.lo || b.hi < c.lo)
+      out.push_back(c);
+    else
+      b = {std::min(b.lo, c.lo), std::max(b.hi, c.hi)};
+  }
+  out.push_back(b);
+  std::sort(out.begin(), out.end(),
+            [](const Interval &x, const Interval &y) { return x.lo < y.lo; });
+  for (size_t k = 0; k < out.size(); ++k)
+    if (out[k].lo == b.lo && out[k].hi == b.hi) held = static_cast<int>(k);
+  return out;
+}
+
+bool well_formed(const IntervalSet &s)
+{
+  for (int k = 0; k < s.n; ++k) {
+    if (s.piece[k].empty()) return false;
+    if (k > 0 && !(s.piece[k - 1].hi < s.piece[k].lo)) return false;
+  }
+  return true;
+}
+
+// Largest eigenvalue of a symmetric matrix (cyclic Jacobi), for small brute-force checks.
+double largest_eigenvalue(std::vector<std::vector<double>> a)
+{
+  const int n = static_cast<int>(a.size());
+  for (int sweep = 0; sweep < 100; ++sweep) {
+    double off = 0.0;
+    for (int p = 0; p < n; ++p)
+      for (int q = p + 1; q < n; ++q) off += a[p][q] * a[p][q];
+    if (off < 1e-30) break;
+    for (int p = 0; p < n; ++p)
+      for (int q = p + 1; q < n; ++q) {
+        if (std::fabs(a[p][q]) < 1e-300) continue;
+        const double theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
+        const double t =
+            std::copysign(1.0, theta) / (std::fabs(theta) + std::sqrt(theta * theta + 1));
+        const double c = 1.0 / std::sqrt(t * t + 1), s = t * c;
+        for (int k = 0; k < n; ++k) {
+          const double akp = a[k][p], akq = a[k][q];
+          a[k][p] = c * akp - s * akq;
+          a[k][q] = s * akp + c * akq;
+        }
+        for (int k = 0; k < n; ++k) {
+          const double apk = a[p][k], aqk = a[q][k];
+          a[p][k] = c * apk - s * aqk;
+          a[q][k] = s * apk + c * aqk;
+        }
+      }
+  }
+  double top = a[0][0];
+  for (int k = 1; k < n; ++k) top = std::max(top, a[k][k]);
+  return top;
+}
+
+// Adds one contact's springs to the mass-scaled stiffness of discs (x, y, theta each).
+struct Disc {
+  double x, y, r, m;
+};
+void add_contact_matrix(std::vector<std::vector<double>> &K, const std::vector<Disc> &d, int i,
+                        int j, double Kn, double Ks, double Kr)
+{
+  const double dx = d[j].x - d[i].x, dy = d[j].y - d[i].y, dist = std::hypot(dx, dy);
+  const double nx = dx / dist, ny = dy / dist, tx = -ny, ty = nx;
+  const LeverArms arm = lever_arms(d[i].r, d[j].r, d[i].r + d[j].r - dist);
+  const double si = 1 / std::sqrt(d[i].m), sj = 1 / std::sqrt(d[j].m);
+  const double ti = 1 / std::sqrt(0.5 * d[i].m * d[i].r * d[i].r),
+               tj = 1 / std::sqrt(0.5 * d[j].m * d[j].r * d[j].r);
+  const int n = static_cast<int>(K.size());
+  auto add = [&](double k, const std::vector<double> &g) {
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b) K[a][b] += k * g[a] * g[b];
+  };
+  std::vector<double> gn(n, 0.0), gt(n, 0.0), gr(n, 0.0);
+  gn[3 * i] = -nx * si, gn[3 * i + 1] = -ny * si, gn[3 * j] = nx * sj, gn[3 * j + 1] = ny * sj;
+  gt[3 * i] = -tx * si, gt[3 * i + 1] = -ty * si, gt[3 * i + 2] = -arm.i * ti;
+  gt[3 * j] = tx * sj, gt[3 * j + 1] = ty * sj, gt[3 * j + 2] = -arm.j * tj;
+  gr[3 * i + 2] = -ti, gr[3 * j + 2] = tj;
+  add(Kn, gn);
+  add(Ks, gt);
+  add(Kr, gr);
+}
+
+ContactModes modes_of(const std::vector<Disc> &d, int i, int j, double Kn, double Ks, double Kr)
+{
+  ContactModes c;
+  c.mi = d[i].m;
+  c.mj = d[j].m;
+  c.Ii = 0.5 * d[i].m * d[i].r * d[i].r;
+  c.Ij = 0.5 * d[j].m * d[j].r * d[j].r;
+  const double dist = std::hypot(d[j].x - d[i].x, d[j].y - d[i].y);
+  c.arm = lever_arms(d[i].r, d[j].r, d[i].r + d[j].r - dist);
+  c.Kn = Kn;
+  c.Ks = Ks;
+  c.Kr = Kr;
+  return c;
+}
+
+}    // namespace
+
+// Random unions and intersections, checked point by point on a fine grid: the set stays sorted
+// and disjoint, holds exactly the union's points while it has room, and on overflow drops a
+// piece other than the one just added, the narrowest.
+TEST(IntervalSet, UnionsAndIntersectionsMatchTheirPoints)
+{
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> pos(-1.0, 1.0), len(0.0, 0.3);
+  for (int trial = 0; trial < 2000; ++trial) {
+    IntervalSet s;
+    std::vector<Interval> added;
+    for (int step = 0; step < 6; ++step) {
+      const double lo = pos(rng);
+      const Interval b{lo, lo + len(rng)};
+      const IntervalSet before = s;
+      const bool overflowed = s.unite_with(b);
+      ASSERT_TRUE(well_formed(s));
+      for (double x = -1.0; x <= 1.3; x += 1e-3) {
+        const bool want = contains(before, x) || (b.lo <= x && x <= b.hi);
+        if (!overflowed) {
+          ASSERT_EQ(contains(s, x), want) << "x " << x;
+        }
+        if (contains(s, x)) {
+          ASSERT_TRUE(want);    // never a point that was not there
+        }
+        if (!b.empty() && b.lo <= x && x <= b.hi) {
+          ASSERT_TRUE(contains(s, x));    // b is kept
+        }
+      }
+      if (overflowed) {
+        // the union less its narrowest piece other than the one that holds b
+        int held = -1;
+        std::vector<Interval> want = reference_union(before, b, held);
+        ASSERT_EQ(static_cast<int>(want.size()), IntervalSet::capacity + 1);
+        int drop = held == 0 ? 1 : 0;
+        for (int k = 0; k < static_cast<int>(want.size()); ++k)
+          if (k != held && want[k].width() < want[drop].width()) drop = k;
+        want.erase(want.begin() + drop);
+        ASSERT_EQ(s.n, IntervalSet::capacity);
+        for (int k = 0; k < s.n; ++k) {
+          EXPECT_EQ(s.piece[k].lo, want[k].lo);
+          EXPECT_EQ(s.piece[k].hi, want[k].hi);
+        }
+      }
+      if (step % 2 == 1) {
+        const double a = pos(rng);
+        const Interval cut{a, a + 0.8};
+        const IntervalSet whole = s;
+        s.intersect_with(cut);
+        ASSERT_TRUE(well_formed(s));
+        for (double x = -1.0; x <= 1.3; x += 1e-3)
+          ASSERT_EQ(contains(s, x), contains(whole, x) && cut.lo <= x && x <= cut.hi);
+      }
+    }
+  }
+}
+
+// The complement within an interval, the mirror and the shift, against the same point sets.
+TEST(IntervalSet, ComplementMirrorAndShift)
+{
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> pos(-1.0, 1.0), len(0.0, 0.2);
+  for (int trial = 0; trial < 500; ++trial) {
+    IntervalSet s;
+    for (int k = 0; k < 3; ++k) {
+      const double lo = pos(rng);
+      s.unite_with({lo, lo + len(rng)});
+    }
+    const Interval a{pos(rng), 1.2};
+    std::vector<Interval> outside;
+    s.for_each_outside(a, [&](double lo, double hi) { outside.push_back({lo, hi}); });
+    double width = 0.0;
+    for (const Interval &o : outside) width += o.width();
+    IntervalSet inside = s;
+    inside.intersect_with(a);
+    EXPECT_NEAR(width + inside.width(), a.width(), 1e-12);
+    for (double x = a.lo + 5e-4; x < a.hi; x += 1e-3) {
+      bool in_outside = false;
+      for (const Interval &o : outside) in_outside = in_outside || (o.lo < x && x < o.hi);
+      if (!contains(s, x)) {
+        EXPECT_TRUE(in_outside) << x;
+      }
+    }
+    IntervalSet m = s;
+    m.mirror();
+    ASSERT_TRUE(well_formed(m));
+    for (double x = -1.2; x <= 1.2; x += 1e-3) ASSERT_EQ(contains(m, -x), contains(s, x));
+    m.mirror();
+    for (int k = 0; k < s.n; ++k) {
+      EXPECT_EQ(m.piece[k].lo, s.piece[k].lo);
+      EXPECT_EQ(m.piece[k].hi, s.piece[k].hi);
+    }
+    IntervalSet t = s;
+    t.shift(0.25);
+    EXPECT_NEAR(t.width(), s.width(), 1e-12);
+    for (int k = 0; k < s.n; ++k) EXPECT_DOUBLE_EQ(t.piece[k].lo, s.piece[k].lo + 0.25);
+  }
+}
+
+// Roots of a (x - r1)(x - r2), built from chosen roots: well separated, of very different size
+// (where the textbook formula cancels), nearly double, and the linear and rootless cases.
+TEST(Quadratic, RootsAreThoseItWasBuiltFrom)
+{
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  double r[2];
+  for (int trial = 0; trial < 10000; ++trial) {
+    const double a = std::pow(10.0, 3 * u(rng)), r1 = u(rng), r2 = r1 + 0.5 + std::fabs(u(rng));
+    ASSERT_EQ(real_roots(a, -a * (r1 + r2), a * r1 * r2, r), 2);
+    EXPECT_NEAR(r[0], r1, 1e-14 * (std::fabs(r1) + std::fabs(r2)));
+    EXPECT_NEAR(r[1], r2, 1e-14 * (std::fabs(r1) + std::fabs(r2)));
+    // a small root next to a large one: 1e-8 and 1e8 (relative accuracy of the small one)
+    const double small = 1e-8 * (1.5 + u(rng)), big = 1e8 * (1.5 + u(rng));
+    ASSERT_EQ(real_roots(1.0, -(small + big), small * big, r), 2);
+    EXPECT_NEAR(r[0], small, 1e-14 * small);
+    EXPECT_NEAR(r[1], big, 1e-14 * big);
+    // nearly double (roots 1 and 1 + eps): the roots move by sqrt of the rounding, the
+    // polynomial's value at them stays at rounding level
+    const double eps = std::pow(10.0, -4 - 4 * std::fabs(u(rng)));
+    const double c1 = -(2.0 + eps), c0 = 1.0 + eps;
+    const int n = real_roots(1.0, c1, c0, r);
+    if (n == 2) {
+      for (int k = 0; k < 2; ++k) EXPECT_LT(std::fabs((r[k] + c1) * r[k] + c0), 1e-15);
+      EXPECT_NEAR(r[0], 1.0, 1e-7);
+      EXPECT_NEAR(r[1], 1.0 + eps, 1e-7);
+      EXPECT_LE(r[0], r[1]);
+    }
+  }
+  ASSERT_EQ(real_roots(0.0, 2.0, -1.0, r), 1);
+  EXPECT_EQ(r[0], 0.5);
+  EXPECT_EQ(real_roots(1.0, 0.0, 1.0, r), 0);
+  EXPECT_EQ(real_roots(0.0, 0.0, 0.0, r), 0);
+}
+
+// The lever arms approximate the chord of the two circles to second order in the overlap.
+TEST(StableTimestep, LeverArmsAreTheChordToSecondOrder)
+{
+  const double ri = 0.01, rj = 0.025;
+  double last = 0.0;
+  for (double delta = 1e-3; delta > 1e-5; delta /= 2) {
+    const double d = ri + rj - delta;
+    const double chord_i = (d * d + ri * ri - rj * rj) / (2 * d);    // from i's centre
+    const LeverArms arm = lever_arms(ri, rj, delta);
+    EXPECT_NEAR(arm.i + arm.j, d, 1e-15);
+    const double err = std::fabs(arm.i - chord_i);
+    if (last > 0.0) {
+      EXPECT_NEAR(last / err, 4.0, 0.1) << delta;
+    }
+    last = err;
+  }
+}
+
+// A pull-off stretch is T / kn, with kn from the radii in the modulus form.
+TEST(StableTimestep, PullOffStretchOfBothForms)
+{
+  ContactParams p;
+  p.kn = 2e10;
+  p.tension = 3e5;
+  EXPECT_DOUBLE_EQ(pull_off_stretch(p, 0.01, 0.02), 1.5e-5);
+  p.modulus = 6e8;
+  p.kratio = 2.5;
+  EXPECT_DOUBLE_EQ(pull_off_stretch(p, 0.01, 0.02), 3e5 * 0.03 / 6e8);
+  p.tension = 0.0;
+  EXPECT_EQ(pull_off_stretch(p, 0.01, 0.02), 0.0);
+}
+
+// One channel of one contact is a rank-one two-body problem: the bound is its eigenvalue; with
+// all three channels it bounds the brute-force one.
+TEST(StableTimestep, TheContactBoundIsTheTwoBodyEigenvalue)
+{
+  const std::vector<Disc> d = {{0, 0, 0.01, 0.8}, {0.0299, 0.004, 0.02, 3.1}};
+  const double K[3][3] = {{1e7, 0, 0}, {0, 4e6, 0}, {0, 0, 30.0}};
+  for (const auto &k : K) {
+    std::vector<std::vector<double>> M(6, std::vector<double>(6, 0.0));
+    add_contact_matrix(M, d, 0, 1, k[0], k[1], k[2]);
+    EXPECT_NEAR(largest_eigenvalue(M), contact_eigenvalue(modes_of(d, 0, 1, k[0], k[1], k[2])),
+                1e-9 * contact_eigenvalue(modes_of(d, 0, 1, k[0], k[1], k[2])));
+  }
+  std::vector<std::vector<double>> M(6, std::vector<double>(6, 0.0));
+  add_contact_matrix(M, d, 0, 1, 1e7, 4e6, 30.0);
+  EXPECT_LE(largest_eigenvalue(M), contact_eigenvalue(modes_of(d, 0, 1, 1e7, 4e6, 30.0)));
+}
+
+// Random clusters of discs: the largest eigenvalue of the assembly (brute force) never exceeds
+// the largest per-disc sum of contact bounds, so the timestep taken from it is stable.
+TEST(StableTimestep, TheSumOverContactsBoundsTheAssembly)
+{
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 3 + trial % 4;
+    std::vector<Disc> d;
+    for (int k = 0; k < n; ++k)
+      d.push_back(
+          {0.03 * k + 0.004 * u(rng), 0.01 * u(rng), 0.01 + 0.01 * u(rng), 0.5 + 2.0 * u(rng)});
+    std::vector<std::vector<double>> M(3 * n, std::vector<double>(3 * n, 0.0));
+    std::vector<double> sum(n, 0.0);
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j) {
+        if (u(rng) < 0.3) continue;
+        const double Kn = 1e7 * u(rng), Ks = 1e7 * u(rng), Kr = 10.0 * u(rng);
+        add_contact_matrix(M, d, i, j, Kn, Ks, Kr);
+        const double lam = contact_eigenvalue(modes_of(d, i, j, Kn, Ks, Kr));
+        sum[i] += lam;
+        sum[j] += lam;
+      }
+    const double bound = *std::max_element(sum.begin(), sum.end());
+    EXPECT_LE(largest_eigenvalue(M), bound * (1 + 1e-12)) << trial;
+  }
+}
+
+// Velocity Verlet on a damped oscillator (damping force from the half-step velocity, as the
+// pair style sees it) stays bounded just below the stable timestep and grows just above it.
+TEST(StableTimestep, ADampedOscillatorDivergesAtTheStableTimestep)
+{
+  for (double zeta : {0.0, 0.1, 0.5, 2.0}) {
+    const double omega = 3.0, dt_crit = stable_timestep(omega * omega, zeta);
+    EXPECT_NEAR(dt_crit * omega, 2 * (std::sqrt(1 + zeta * zeta) - zeta), 1e-14);
+    for (double f : {0.99, 1.01}) {
+      const double dt = f * dt_crit;
+      double x = 1.0, v = 0.0, a = -omega * omega * x, peak = 0.0;
+      for (int step = 0; step < 20000; ++step) {
+        v += 0.5 * dt * a;
+        x += dt * v;
+        a = -omega * omega * x - 2 * zeta * omega * v;
+        v += 0.5 * dt * a;
+        peak = std::max(peak, std::fabs(x));
+      }
+      if (f < 1) {
+        EXPECT_LT(peak, 10.0) << "zeta " << zeta;
+      } else {
+        EXPECT_GT(peak, 10.0) << "zeta " << zeta;
+      }
+    }
+  }
+  EXPECT_NEAR(shortest_period(4.0), M_PI, 1e-15);
+}
