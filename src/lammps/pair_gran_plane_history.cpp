@@ -780,7 +780,19 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
     fewest_steps = HUGE_VAL;
     dt_ratio_max = 0.0;
     pvector[BALANCE] = 0.0;
+    fix_energy_recorded = false;
+  } else if (!fix_energy_recorded) {
+    // the fixes computed their energies after the setup's forces: those of the run's start
+    fix_energy_run_start = fix_energy();
+    fix_energy_recorded = true;
   }
+}
+
+// The energy the fixes report (fix_modify energy yes: gravity, walls, ...) and the energy they
+// exchanged with the system (thermostats, their ecouple), summed over all ranks by the fixes.
+double PairGranPlaneHistory::fix_energy() const
+{
+  return modify->energy_global() + modify->energy_couple();
 }
 
 // A rebuild keeps the pairs closer than their radius sum plus the skin, so a bond pulled further
@@ -868,8 +880,10 @@ void PairGranPlaneHistory::finish()
 {
   reduce_statistics();
   const double ke = kinetic_energy();
-  const double change = ke - ke_run_start + (work_total - work_run_start);
-  const double scale = std::max(std::max(ke, ke_run_start), std::fabs(work_total - work_run_start));
+  const double fixes = fix_energy_recorded ? fix_energy() - fix_energy_run_start : 0.0;
+  const double change = ke - ke_run_start + (work_total - work_run_start) + fixes;
+  const double scale = std::max(std::max(ke, ke_run_start),
+                                std::max(std::fabs(work_total - work_run_start), std::fabs(fixes)));
   if (comm->me == 0) {
     pvector[BALANCE] = change;
     const double loop = timer->get_wall(Timer::TOTAL), pair = timer->get_wall(Timer::PAIR);
@@ -879,11 +893,13 @@ void PairGranPlaneHistory::finish()
                                "the stable estimate at most)",
                                fewest_steps, dt_ratio_max);
     utils::logmesg(lmp,
-                   "Pair {}: energy balance of the run: kinetic energy {:+.6g} and work on the "
-                   "contacts {:+.6g}, together {:+.4g} ({:.3g} of the energy; the work of fixes, "
-                   "walls and other forces and the integration error, compute pair entry 12); "
-                   "{} (entry 13); pair {:.1f}% of the loop time\n",
-                   STYLE, ke - ke_run_start, work_total - work_run_start, change,
+                   "Pair {}: energy balance of the run: kinetic energy {:+.6g}, work on the "
+                   "contacts {:+.6g} and energy of the fixes {:+.6g} (those with fix_modify "
+                   "energy yes, thermostats' ecouple), together {:+.4g} ({:.3g} of the energy; "
+                   "the work of fixes that report no energy (fix viscous, move, setforce, "
+                   "wall/gran), of other forces and the integration error, compute pair entry "
+                   "12); {} (entry 13); pair {:.1f}% of the loop time\n",
+                   STYLE, ke - ke_run_start, work_total - work_run_start, fixes, change,
                    scale > 0.0 ? std::fabs(change) / scale : 0.0, resolution,
                    loop > 0.0 ? 100.0 * pair / loop : 0.0);
   }

@@ -134,6 +134,9 @@ class PairGranPlaneHistory : public Pair {
   double kinetic_energy() const;    // translational + rotational (discs), all ranks
   // the run's ledger (entries 12, 13, and the line finish() prints)
   double ke_run_start = 0.0, work_run_start = 0.0, fewest_steps = HUGE_VAL, dt_ratio_max = 0.0;
+  double fix_energy_run_start = 0.0;    // fix_energy() at the run's first step
+  bool fix_energy_recorded = false;
+  double fix_energy() const;
   bool reporting_step(int eflag) const;
   static bool is_cumulative(int k);
   // the per-contact history beside data files (pair_gran_plane_history_contacts.cpp)

@@ -1716,6 +1716,40 @@ TEST(Stability, ExtremeCasesStayBoundedAtFourFifthsOfTheEstimate)
 // (entry 13: fewest steps per contact period): the balance of a head-on collision stopped near
 // its largest overlap falls as dt^2, and a run at twice the stable estimate shows fewer than pi
 // steps per period.
+// A disc dropped under gravity onto a disc held in place, bouncing: the energy of fix gravity
+// (fix_modify energy yes) closes the run's balance (entry 12) to the integration error; without
+// it, the balance is off by the work of gravity, which the log then says it does not count.
+TEST(RunReport, TheBalanceCountsTheEnergyOfFixesThatReportIt)
+{
+  auto drop = [](bool energy, double &balance, double &ke_scale) {
+    LammpsSession s;
+    s.cmds(std::string(two_disc_box) + R"(
+create_atoms 1 single 0 0 0
+create_atoms 1 single 0 0.0202 0
+set type 1 diameter 0.02
+set type 1 density/disc 2600
+group top id 2
+pair_style gran/plane/history damping no cohesion no tangential no
+pair_coeff 1 1 1e10 0 0 0 0 0
+neighbor 0.001 bin
+fix 1 top nve/sphere disc
+fix 2 all enforce2d
+fix g top gravity 9.81 vector 0 -1 0
+compute cp all pair gran/plane/history
+timestep 1e-6
+)");
+    if (energy) s.cmd("fix_modify g energy yes");
+    s.cmd("run 200000");    // falls 0.2 mm in 6.4 ms, bounces, and falls back
+    balance = s.compute_vector("cp", 11);
+    ke_scale = 0.5 * 2600 * kPi * 1e-4 * 9.81 * 2e-4;    // m g h
+  };
+  double with, without, scale;
+  drop(true, with, scale);
+  drop(false, without, scale);
+  EXPECT_LT(std::fabs(with), 1e-4 * scale) << with;
+  EXPECT_GT(std::fabs(without), 0.1 * scale) << without;
+}
+
 TEST(RunReport, TheEnergyBalanceFallsAsDtSquaredAndTheResolutionFlagsLargeSteps)
 {
   auto collide = [](double dt, double &balance, double &steps) {
