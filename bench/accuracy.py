@@ -14,6 +14,10 @@ never from the code's own output:
               linear spring k = kn b, period 2 pi sqrt(m_red / (kn b))
   pulloff     quasi-static pull-off (positions prescribed): the peak tensile force
               4/3 T sqrt(T / (kn kappa))
+  lattice     examples/tension's bonded strip with normal springs only, pulled quasi-statically:
+              the modulus of a triangular lattice of central springs K = kn b, E = 2 K / sqrt(3),
+              against dt and against the resolution (rows across the height, at a fixed aspect
+              ratio); in dt also the dynamic stress during the pull (Richardson reference)
 For each: the error against the timestep (steps per contact / per period / per pull-off
 stretch) and against LAMMPS's Loop time, the observed order in dt, the cost of 1% and 0.1%.
 
@@ -21,8 +25,10 @@ The runs are one LAMMPS process at a time. Each point is run once with per-step 
 error) and then `--repeat` times without output (the Loop time: the best of them); the
 per-step output of fix print costs several times the simulation itself for two discs.
 --check runs the oscillator at four timesteps (`order`: observed order within 1.8-2.2, region
-fixed) and each problem at the recommended timestep (`recommended`: error below 1%), without
-timing runs: a few seconds.
+fixed) and each problem at the recommended timestep (`recommended`: error below 1%; for the
+lattice at 6 rows also the gauge modulus within 0.1% of E times the closed-form height factor
+and the Poisson ratio within 1% of 1/3), without timing runs: a few seconds. The lattice runs
+take their Loop time from the run itself (it has no per-step output).
 """
 import argparse
 import datetime
@@ -46,6 +52,9 @@ FIGS = os.path.join(REPO, "docs", "accuracy")
 # and a prescribed displacement per step of at most T/kn / REC_PULLOFF
 REC_FRACTION = 0.1
 REC_PULLOFF = 20
+# the lattice's resolution sweep runs at this fraction of entry 6 (its quasi-static modulus
+# does not depend on dt: docs/accuracy.md, section 4)
+LAT_FRAC = 0.3
 
 # ---------------------------------------------------------------- running LAMMPS
 
@@ -292,6 +301,59 @@ def pulloff(per, opts, tmp, u=None):
     return dict(per=per, dt=dt, u=u, steps=per + int(2.3 * per) + 2, loop=loop,
                 e_F=fmax / cf["F"] - 1, sampled=fgrid / cf["F"] - 1)
 
+# The lattice: examples/tension's strip (10 mm discs in hexagonal rows, bonded at a 2 um
+# overlap, sandstone.plane, normal springs only), at ny rows and nx = 40 ny / 6 discs (the
+# example's aspect ratio), times and damping scaled with the size (the strip's slowest mode,
+# its bending, goes as 1 / ny at a fixed aspect ratio; gamma 300 damps it near critically at
+# ny = 6, and every mode decays by e^-15 or more over the hold)
+LAT = dict(d=0.01, overlap=2e-6, kn=1e12, strain=2e-5, tload=0.01, thold=0.02, gamma=300.0)
+M_LAT = RHO * math.pi * (LAT["d"] / 2) ** 2     # the strip's disc mass per unit thickness
+
+
+def lattice_closed_form(ny=6):
+    """E = 2 K / sqrt(3) of a triangular lattice of central springs K = kn b, and the share of
+    it that the deck's stress convention sees under uniform strain: the deck divides the grip
+    force by H + d, while ny rows of spacing a carry ny a sqrt(3)/2 of height."""
+    d, d0 = LAT["d"], LAT["overlap"]
+    kappa = 4 / d                              # discs of radius d/2
+    b = 2 * math.sqrt(2 * d0 / kappa)
+    K = LAT["kn"] * b
+    a0, a1 = d - d0, d - d0 / 3               # spacing at creation, at rest (overlap d0/3)
+    h = a0 * math.sqrt(3) / 2 * (ny - 1) + d
+    return dict(b=b, K=K, E=2 * K / math.sqrt(3), h=h, hf=ny * a1 * math.sqrt(3) / 2 / h)
+
+
+def lattice(ny, frac, opts, tmp, gamma=None, tload=None, thold=None):
+    """One run of bench/accuracy/lattice.lmp (no per-step output: its Loop time is the cost)."""
+    scale = ny / 6
+    nx = int(round(40 * scale))
+    tload = LAT["tload"] * scale if tload is None else tload
+    thold = LAT["thold"] * scale if thold is None else thold
+    gamma = LAT["gamma"] / scale if gamma is None else gamma
+    loop, text = lammps("lattice.lmp", {
+        "nx": nx, "ny": ny, "frac": repr(frac), "tload": repr(tload), "thold": repr(thold),
+        "gamma": repr(gamma), "strain": LAT["strain"], "overlap": LAT["overlap"]},
+        opts.lmp, tmp)
+    n, bonds, e6, dt, nload = result(
+        text, r"RESULT strip: (\S+) discs, bonds (\S+), entry 6 (\S+), dt (\S+), (\S+) steps")
+    s0, = result(text, r"RESULT at rest: stress (\S+) Pa")
+    s_half, = result(text, r"RESULT half pull: time \S+ stress (\S+)")
+    s_pull, = result(text, r"RESULT end of pull: time \S+ stress (\S+)")
+    s_end, eps, epsg, epsl, broken = result(
+        text, r"RESULT end: time \S+ stress (\S+) strain (\S+) gauge (\S+) lateral (\S+) "
+        r"broken (\S+)")
+    cf = lattice_closed_form(ny)
+    Eg, Eh = (s_end - s0) / eps, (s_end - s0) / epsg
+    steps = int(nload) + int(round(thold / dt))
+    return dict(ny=ny, nx=nx, n=int(n), bonds=int(bonds), e6=e6, dt=dt, frac=dt / e6,
+                per=e6 / dt, steps=steps, loop=loop, tload=tload, thold=thold, gamma=gamma,
+                s0=s0, s_half=s_half, s_pull=s_pull, s_end=s_end, broken=int(broken),
+                nu=-epsl / epsg, hf=cf["hf"],
+                e_grip=Eg / cf["E"] - 1, e_gauge=Eh / cf["E"] - 1,
+                e_corr=Eh / (cf["E"] * cf["hf"]) - 1, e_end=Eg / (cf["E"] * cf["hf"]) - 1,
+                overshoot=(s_pull - s0) / (s_end - s0) - 1)
+
+
 # ---------------------------------------------------------------- report
 
 
@@ -362,7 +424,9 @@ def recommended(opts, tmp, probe_col=None, probe_osc=None):
     c = collision(ccf["tc"] / (REC_FRACTION * probe_col["dt_stable"]), opts, tmp)
     o = oscillator(ocf["P"] / (REC_FRACTION * probe_osc["dt_stable"]), opts, tmp)
     p = [pulloff(n, opts, tmp) for n in (REC_PULLOFF, REC_PULLOFF + 1)]
-    return dict(col=c, osc=o, po=p, e6_col=probe_col["dt_stable"], e6_osc=probe_osc["dt_stable"])
+    lat = lattice(6, REC_FRACTION, opts, tmp)
+    return dict(col=c, osc=o, po=p, lat=lat, e6_col=probe_col["dt_stable"],
+                e6_osc=probe_osc["dt_stable"])
 
 
 def plugin_stamp():
@@ -384,12 +448,22 @@ def full(opts):
     oper = (10, 14, 20, 28, 40, 57, 80, 113, 160, 226, 320, 400)
     # pull-off: odd numbers of steps per stretch put the peak halfway between samples
     pper = (3, 5, 7, 9, 13, 19, 27, 39, 55, 79, 111, 161, 401)
+    # the lattice: dt as a fraction of entry 6 at 6 rows; rows at LAT_FRAC x entry 6
+    LFRAC = (1.0, 0.7, 0.5, 0.35, 0.25, 0.18, 0.125, 0.09, 0.0625, 0.045, 0.03125)
+    LNY = (4, 6, 8, 12, 16, 24)
+    LHALF = (1.0, 0.5, 0.25, 0.125, 0.0625, 0.03125)     # the halvings among LFRAC
     with tempfile.TemporaryDirectory() as tmp:
         col = [collision(p, opts, tmp) for p in cper]
         osc = [oscillator(p, opts, tmp) for p in oper]
         pof = [pulloff(p, opts, tmp) for p in pper]
         pspeed = [pulloff(7, opts, tmp, u=u) for u in (0.0005, 0.05, 0.5)]
         rec = recommended(opts, tmp, col[cper.index(40)], osc[oper.index(40)])
+        lat_dt = [lattice(6, f, opts, tmp) for f in LFRAC]
+        lat_ny = [lattice(n, LAT_FRAC, opts, tmp) for n in LNY]
+        lat_dt0 = [lattice(6, f, opts, tmp, gamma=0, thold=1e-4) for f in LHALF]
+        lat_load = [lattice(6, LAT_FRAC, opts, tmp, gamma=g, tload=tl, thold=th)
+                    for g, tl, th in ((20, 0.01, 0.0194), (20, 0.01, 0.08), (300, 0.0025, 0.02),
+                                      (300, 0.04, 0.02))]
     elapsed = (datetime.datetime.now() - start).total_seconds()
     stamp1 = plugin_stamp()
 
@@ -414,6 +488,45 @@ def full(opts):
          "steps per pull-off stretch T/kn",
          [("closed-form force sampled on the grid", [p["per"] for p in pof],
            [p["sampled"] for p in pof])])
+
+    # the lattice: the modulus and the dynamic stresses against the finest run of each sweep;
+    # the local orders from successive halvings of dt (no reference needed)
+    def against_finest(rows):
+        fine = min(rows, key=lambda r: r["dt"])
+        for r in rows:
+            r["e_pull"] = r["s_pull"] / fine["s_pull"] - 1
+            r["e_half"] = r["s_half"] / fine["s_half"] - 1
+            r["e_mod"] = (r["s_end"] - r["s0"]) / (fine["s_end"] - fine["s0"]) - 1
+    against_finest(lat_dt)
+    against_finest(lat_dt0)
+
+    def local_orders(rows, key):
+        h = [r for r in rows if r["frac"] > 0.7 * LFRAC[-1] and
+             any(abs(r["frac"] - f) < 0.01 * f for f in LHALF)]
+        h.sort(key=lambda r: -r["dt"])
+        d = [h[i][key] - h[i + 1][key] for i in range(len(h) - 1)]
+        return [math.log(abs(d[i] / d[i + 1])) / math.log(h[i]["dt"] / h[i + 1]["dt"])
+                if d[i] and d[i + 1] else float("nan") for i in range(len(d) - 1)]
+    inv = [1.0 / r["ny"] for r in lat_ny]
+    o_grip, o_gauge = (fit_order(inv, [r[k] for r in lat_ny]) for k in ("e_grip", "e_gauge"))
+    plot(os.path.join(FIGS, "lattice.png"), "Lattice modulus (normal springs only): resolution",
+         [(name, [r["ny"] for r in lat_ny], [r["loop"] for r in lat_ny], [r[k] for r in lat_ny])
+          for name, k in (("grip strain (the example's modulus)", "e_grip"),
+                          ("gauge strain", "e_gauge"),
+                          ("gauge strain / height factor", "e_corr"))],
+         f"rows ny (nx = 40 ny / 6, dt = {LAT_FRAC:g} x entry 6)",
+         [("height factor - 1, closed form", [r["ny"] for r in lat_ny],
+           [r["hf"] - 1 for r in lat_ny])])
+    plot(os.path.join(FIGS, "lattice_dt.png"),
+         "Lattice, 6 rows: timestep (errors against the finest run)",
+         [(name, [r["per"] for r in rows], [r["loop"] for r in rows], [r[k] for r in rows])
+          for name, k, rows in (
+              ("modulus after the hold", "e_mod", lat_dt),
+              ("stress at the end of the pull", "e_pull", lat_dt),
+              ("stress half-way through the pull", "e_half", lat_dt),
+              ("end of the pull, gamma = 0", "e_pull", lat_dt0),
+              ("half-way, gamma = 0", "e_half", lat_dt0))],
+         "entry 6 / dt", [])
 
     def order(rows, key, lo):
         return fit_order([r["dt"] for r in rows if r["per"] >= lo],
@@ -614,18 +727,175 @@ def full(opts):
       f"{fmt_cost(c2, 'steps per D')} |")
     w("\n![pulloff](accuracy/pulloff.png)\n")
 
-    # ---- beam
-    w("## 4. Elastic beam against Euler-Bernoulli: not done\n")
-    w("Not run. One resolution of `examples/beam/in.elastic` takes about 40 s (603 discs, "
-      "60000 steps, examples/beam/README.md); at a fixed aspect ratio and disc size the discs "
-      "grow as the rows squared and the settling steps as the rows (the bending period), so "
-      "a sweep up to 12 rows would cost several minutes (an estimate: 12 rows alone about 8 x "
-      "40 s), beyond this report's budget of about 5. There is also no closed-form reference for that deck: its modulus is the one "
-      "examples/tension measures (with tangential springs; the lattice closed form holds for "
-      "normal springs only), and the comparison carries known model differences of a few "
-      "percent (shear deformation, the grips' gauge length; examples/beam/README.md). It "
-      "would measure the discretisation of the continuum, not the timestep. The test suite "
-      "checks one resolution (`example_beam_elastic`, ratio 1.145 within 15%).\n")
+    # ---- lattice modulus
+    lcf = lattice_closed_form(6)
+    l6 = lat_ny[LNY.index(6)]
+    w("## 4. Elastic strip: the lattice modulus against its closed form\n")
+    w("The strip of `examples/tension/in.tension -var tangential no` (10 mm discs in hexagonal "
+      "rows, bonded at an overlap of 2 um, sandstone.plane: kn = 1e12 Pa/m, T = 2e6 Pa; normal "
+      "springs only), in `bench/accuracy/lattice.lmp`, at ny rows of nx = 40 ny / 6 discs "
+      "(the example's aspect ratio; nx = 40, ny = 6 is the example). The two outermost columns "
+      "at each end are grips; the right one is pulled at a constant speed to a strain of "
+      f"{LAT['strain']:g} in tload, then held for thold while fix viscous gamma damps the "
+      "rest; the stress is the grip force over H + d (H between the bottom and top row "
+      "centres), the strain that of the grips' distance (the example's modulus) or that of "
+      "two slabs at x = -L/4 and L/4 (the gauge, away from the grips). Made for a sweep in dt "
+      "and size, the deck differs from the example in three ways: it starts from the relaxed "
+      "state exactly (the discs bond at the initial overlap, then every position is scaled so "
+      "that each bond sits at its force-free overlap overlap/3; the stress there is "
+      f"{l6['s0']:.1e} Pa), it has no dashpots (`damping no`: the damping is gamma alone), and "
+      "its times and damping are physical: dt = tload / ceil(tload / (f x entry 6)), so that "
+      f"every run samples the same times, and tload = {LAT['tload']:g} s x ny/6, thold = "
+      f"{LAT['thold']:g} s x ny/6, gamma = {LAT['gamma']:g} N s/m^2 x 6/ny (the strip's slowest "
+      "mode, its bending, goes as 1/ny at a fixed aspect ratio; gamma damps it near "
+      "critically).\n")
+    w("**The closed form.** With the bonded region fixed (its edges stay below T), a bond is a "
+      "linear spring K = kn b, b = 2 sqrt(2 overlap / kappa) (section 2), and a triangular "
+      "lattice of central springs K has the plane modulus and Poisson ratio\n")
+    w(f"    E = 2 K / sqrt(3) = {lcf['E']:.6e} Pa,   nu = 1/3   (K = {lcf['K']:.6e} N/m per "
+      f"unit thickness, b = {lcf['b']:.3e} m)\n")
+    w("Under uniaxial stress the strain eps along the rows and -eps/3 across them leaves the "
+      "bonds at +-60 degrees unstretched (eps cos^2 60 - eps/3 sin^2 60 = 0): the free top "
+      "and bottom rows carry no force across, uniform strain is exact for the finite strip "
+      "away from the grips, and each row carries K a eps. The ny rows of spacing a (at rest: "
+      "d - overlap/3) then carry ny a sqrt(3)/2 of height, not the H + d = (ny - 1) a0 "
+      "sqrt(3)/2 + d that the stress divides by: the measured modulus is E times the height "
+      "factor\n")
+    w("    f_h(ny) = ny a sqrt(3)/2 / ((ny - 1) a0 sqrt(3)/2 + d)   (a0 = d - overlap; 0.1340 a "
+      "of height too many, -0.155/ny to leading order)\n")
+    w(f"a closed-form property of the stress convention ({lattice_closed_form(4)['hf']:.5f} at "
+      f"4 rows, {lcf['hf']:.5f} at 6, {lattice_closed_form(24)['hf']:.5f} at 24), not an "
+      "error of the model. The grips add the rest: they hold the ends' width (no lateral "
+      "contraction there, so the ends are stiffer) and their rigid discs are part of the "
+      "length over which the strain is taken.\n")
+    w(f"**Resolution** (dt = {LAT_FRAC:g} x entry 6): errors against E; the last column "
+      "divides the gauge modulus by the closed-form height factor as well, which leaves what "
+      "the discretisation does not explain.\n")
+    w("| rows ny | discs nx | discs | steps | Loop time (s) | f_h - 1 | modulus (grip strain) | "
+      "modulus (gauge) | gauge / f_h | grip / f_h (grips' share) | Poisson ratio (gauge) |")
+    w("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    for r in lat_ny:
+        w(f"| {r['ny']} | {r['nx']} | {r['n']} | {r['steps']} | {r['loop']:.3f} | "
+          f"{pct(r['hf'] - 1, 4)} | {pct(r['e_grip'], 4)} | {pct(r['e_gauge'], 4)} | "
+          f"{pct(r['e_corr'], 3)} | {pct(r['e_end'], 4)} | {r['nu']:.5f} |")
+    w("")
+    g1, g2 = (cost_to_reach([r["ny"] for r in lat_ny], [r["loop"] for r in lat_ny],
+                            [r["e_grip"] for r in lat_ny], t) for t in (1e-2, 1e-3))
+    h1, h2 = (cost_to_reach([r["ny"] for r in lat_ny], [r["loop"] for r in lat_ny],
+                            [r["e_gauge"] for r in lat_ny], t) for t in (1e-2, 1e-3))
+    c1, c2 = (cost_to_reach([r["ny"] for r in lat_ny], [r["loop"] for r in lat_ny],
+                            [r["e_corr"] for r in lat_ny], t) for t in (1e-2, 1e-3))
+    w("| modulus | observed order in 1/ny | 1% reached at | 0.1% reached at |")
+    w("| --- | --- | --- | --- |")
+    flips = any(a["e_grip"] * b["e_grip"] < 0 for a, b in zip(lat_ny, lat_ny[1:]))
+    w(f"| grip strain (the example's) | {'none: changes sign' if flips else f'{o_grip:.2f}'} | "
+      f"{fmt_cost(g1, 'rows')} | {fmt_cost(g2, 'rows')} |")
+    w(f"| gauge strain | {o_gauge:.2f} | {fmt_cost(h1, 'rows')} | {fmt_cost(h2, 'rows')} |")
+    w(f"| gauge strain / f_h | - | {fmt_cost(c1, 'rows')} | {fmt_cost(c2, 'rows')} |")
+    w("")
+    ends = [r["e_end"] for r in lat_ny]
+    w("(cost: Loop time of the whole deck, one run without per-step output; interpolation in "
+      "ny as for the steps above). The gauge modulus is the closed form times f_h to "
+      f"{max(abs(r['e_corr']) for r in lat_ny) * 100:.2g}% or better at every resolution: the "
+      "discretisation error of the lattice modulus measured away from the grips is the stress "
+      "convention's height, first order in 1/ny, and the model adds nothing measurable. The "
+      f"grips' share (grip strain / f_h) falls from {pct(ends[0], 3)} at {LNY[0]} rows to "
+      f"{pct(ends[-1], 3)} at {LNY[-1]}, more slowly than 1/ny (the rigid grip discs are a "
+      "fraction 1/nx of the length, the held width of the ends a fixed fraction at a fixed "
+      "aspect ratio). The example's modulus (grip strain) has the two errors of opposite sign, "
+      "the height (-) and the grips (+): it lies within 1% of E from about 4 rows on because "
+      "they partly cancel, crosses zero between 12 and 16 rows and grows again, so that its "
+      "0.1% is no convergence. To measure the lattice's own modulus, divide the grip force "
+      "by ny a sqrt(3)/2 and take the gauge strain.\n")
+    w("![lattice: resolution](accuracy/lattice.png)\n")
+    rho = M_LAT / (LAT["d"] ** 2 * math.sqrt(3) / 2)
+    P_ax = 2 * (40 - 2) * LAT["d"] / math.sqrt(lcf["E"] / rho)
+    w(f"**Timestep** (6 rows, dt = f x entry 6; entry 6 = {l6['e6']:.6e} s for this strip, "
+      "normal springs only and no dashpots; the example's own dt, 0.3 x its entry 6 with "
+      f"tangential springs, is 3.2408e-06 s = {3.24082483077828e-06 / l6['e6']:.3f} x this "
+      "one). Errors against the finest run of the sweep: the modulus after the hold, and the "
+      "stresses at the end of the pull and half-way through it, a dynamic state (the grip "
+      "starts at a constant speed, which sends a stress wave along the strip, and stops "
+      "there). The observed order is taken from successive halvings of dt "
+      f"({', '.join(f'{f:g}' for f in LHALF)} x entry 6), without a reference: "
+      "log(|q(2h) - q(h)| / |q(h) - q(h/2)|) / log 2, one value per triple, coarse to fine. "
+      "The same pull without any damping (gamma = 0, hold left out) shows the dynamic "
+      "stress of an undamped strip.\n")
+    w("| f = dt / entry 6 | dt (s) | steps | Loop time (s) | modulus (grip) against E | "
+      "modulus against the finest dt | stress, end of pull | stress, half-way |")
+    w("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    for r in lat_dt:
+        w(f"| {r['frac']:.4f} | {r['dt']:.4e} | {r['steps']} | {r['loop']:.3f} | "
+          f"{pct(r['e_grip'], 6)} | {r['e_mod']:+.2e} | {r['e_pull']:+.3e} | "
+          f"{r['e_half']:+.3e} |")
+    w("")
+    w("gamma = 0:\n")
+    w("| f = dt / entry 6 | dt (s) | Loop time (s) | stress, end of pull | stress, half-way |")
+    w("| --- | --- | --- | --- | --- |")
+    for r in lat_dt0:
+        w(f"| {r['frac']:.4f} | {r['dt']:.4e} | {r['loop']:.3f} | {r['e_pull']:+.3e} | "
+          f"{r['e_half']:+.3e} |")
+    w("")
+
+    def c12(rows, key):
+        return [cost_to_reach([r["per"] for r in rows], [r["loop"] for r in rows],
+                              [r[key] for r in rows], t) for t in (1e-2, 1e-3)]
+    fr = lambda c: "not reached" if c is None else \
+        (("<= " if c[0] == "<=" else "") + f"{1 / c[1]:.3g} x entry 6, {c[2]:.3g} s")
+    lo = lambda rows, key: ", ".join(f"{x:.2f}" for x in local_orders(rows, key))
+    w("| quantity | local orders in dt, coarse to fine | largest error | 1% reached at | "
+      "0.1% reached at |")
+    w("| --- | --- | --- | --- | --- |")
+    for name, key, rows in (("modulus after the hold", "e_mod", lat_dt),
+                            ("stress at the end of the pull", "e_pull", lat_dt),
+                            ("stress half-way through the pull", "e_half", lat_dt),
+                            ("end of the pull, gamma = 0", "e_pull", lat_dt0),
+                            ("half-way, gamma = 0", "e_half", lat_dt0)):
+        a, b = c12(rows, key)
+        w(f"| {name} | {lo(rows, key)} | {max(abs(r[key]) for r in rows):.2e} | {fr(a)} | "
+          f"{fr(b)} |")
+    w("")
+    w("The quasi-static modulus does not depend on dt: it moves by "
+      f"{max(abs(r['e_mod']) for r in lat_dt):.1e} at most over the sweep (what is left of the "
+      "transient; its local orders are noise), since a static state is a fixed point of "
+      "velocity Verlet whatever the step. What the timestep changes is the "
+      "dynamics on the way, and there the error is small at any stable dt: the strip's "
+      "response is carried by its slow modes (the axial one: 2 L / c = "
+      f"{P_ax * 1e3:.2f} ms for the L = 38 d between the grips, c = sqrt(E / rho), rho = "
+      "m / (a^2 sqrt(3)/2), some "
+      f"{P_ax / l6['e6']:.0f} x entry 6), and gamma damps the disc-scale modes that the grip's "
+      "start excites. Damped, the end-of-pull stress converges at second order at the "
+      "coarse steps and more slowly at the fine ones, where the differences are of order "
+      "1e-7 of the stress (not isolated: LAMMPS computes velocity-dependent forces, here fix "
+      "viscous, from the half-step velocity, which is first order in dt). Undamped, the "
+      "disc-scale modes stay, their phase at a given time depends on dt, and the stresses "
+      "approach their limit irregularly (the local orders above), with errors up to "
+      f"{max(abs(r['e_pull']) for r in lat_dt0):.1e} (end of the pull) and "
+      f"{max(abs(r['e_half']) for r in lat_dt0):.1e} (half-way) of the stress, still below 1%. "
+      "The cost of an elastic strip is set by the stability limit and by the number "
+      "of rows, not by accuracy in dt.\n")
+    w("![lattice: timestep](accuracy/lattice_dt.png)\n")
+    w("**Loading and settling** (6 rows, dt = 0.3 x entry 6): what the rate of loading and "
+      "the damping do to the measured modulus, and the stress overshoot at the end of the "
+      "pull against the settled stress.\n")
+    w("| gamma (N s/m^2) | tload (s) | thold (s) | modulus (grip) against E | stress at the end "
+      "of the pull / stress at the end of the hold - 1 |")
+    w("| --- | --- | --- | --- | --- |")
+    for r in lat_load:
+        w(f"| {r['gamma']:g} | {r['tload']:g} | {r['thold']:g} | {pct(r['e_grip'], 4)} | "
+          f"{pct(r['overshoot'], 3)} |")
+    w("")
+    w("gamma = 20 with a hold of 0.0194 s is the example's damping and hold (6000 steps of "
+      f"its dt): there the strip has not settled ({1 + lat_load[0]['e_grip']:.5f} x E, "
+      f"{1 + lat_load[1]['e_grip']:.5f} after 0.08 s, against the settled "
+      f"{1 + l6['e_grip']:.5f} at gamma = {LAT['gamma']:g}). The example's own printed ratio "
+      "(0.9969 in examples/tension/README.md, with its own relaxation and dashpots) is such "
+      "an unsettled value. Settled, the modulus does not depend on the loading rate (tload "
+      "0.0025 and 0.04 s above); the overshoot at the end of the pull does.\n")
+    w("Not done: the beam's deflection against Euler-Bernoulli. One resolution of "
+      "`examples/beam/in.elastic` takes about 40 s (examples/beam/README.md) and a sweep to "
+      "12 rows several minutes; its reference carries model differences of a few percent "
+      "(shear deformation, the grips' gauge length) and its modulus is the one above.\n")
 
     # ---- the law's integration (core only: docs/quadrature.md, bench/quadrature.py)
     w("## 5. The law's integration: exact against N-point quadrature\n")
@@ -666,6 +936,13 @@ def full(opts):
       f"{fmt_cost(cp2, 'steps per D')} | T/kn / {REC_PULLOFF} per step | "
       f"{pct(rp[1]['e_F'])} at N = {rp[1]['per']} (odd, worst case), {rp[0]['e_F']:+.0e} at "
       f"N = {rp[0]['per']} |")
+    rl = rec["lat"]
+    w(f"| elastic strip: lattice modulus | in dt none (quasi-static; dynamic stress: local "
+      f"orders {lo(lat_dt, 'e_pull')}); in 1/ny {o_gauge:.2f} (gauge) | {fmt_cost(h1, 'rows')} (gauge), "
+      f"{fmt_cost(g1, 'rows')} (grips) | {fmt_cost(h2, 'rows')} (gauge) | "
+      f"{REC_FRACTION:g} x entry 6 ({LAT_FRAC:g} as good), 6 rows: {rl['loop']:.3g} s | grip "
+      f"modulus {pct(rl['e_grip'])}, gauge {pct(rl['e_gauge'])}, gauge / f_h "
+      f"{pct(rl['e_corr'])} |")
     w("")
     e03 = -math.pi ** 2 / (6 * (osc_e6 / 0.3) ** 2)
     w(f"The collision and the bonded oscillator are second order in dt, as velocity Verlet "
@@ -723,6 +1000,16 @@ def check(opts, which="all"):
             for p in rec["po"]:
                 say(abs(p["e_F"]) < 0.01, f"pull-off at {p['per']} steps per T/kn: peak force "
                     f"error {pct(p['e_F'], 4)} (expected below 1%)")
+            lt = rec["lat"]
+            say(abs(lt["e_grip"]) < 0.01, f"lattice, 6 rows, at dt = {REC_FRACTION:g} x entry 6: "
+                f"modulus (grip strain) {pct(lt['e_grip'], 4)} against 2 K / sqrt(3) (expected "
+                "below 1%)")
+            say(abs(lt["e_corr"]) < 1e-3, f"lattice, 6 rows: gauge modulus {pct(lt['e_corr'], 3)} "
+                f"against 2 K / sqrt(3) times the height factor {lt['hf']:.6f} (expected below "
+                "0.1%)")
+            say(lt["broken"] == 0 and abs(lt["nu"] - 1 / 3) < 0.01,
+                f"lattice, 6 rows: broken bonds {lt['broken']}, Poisson ratio {lt['nu']:.5f} "
+                "(expected 0 and within 1% of 1/3)")
     print("accuracy checks: " + ("passed" if ok else "FAILED"))
     return 0 if ok else 1
 

@@ -139,7 +139,9 @@ endforeach()
 # the region's width stays fixed. accuracy_recommended: at the recommended timestep (0.1 x
 # compute pair entry 6; T/kn / 20 per step of prescribed pull-off) the head-on collision's
 # duration, peak overlap and rebound speed, the oscillator's period and the pull-off peak force
-# are within 1% of their closed forms. Both run LAMMPS through ${lmp}; exit status 1 on failure.
+# are within 1% of their closed forms, and so is the modulus of examples/tension's strip with
+# normal springs only (6 rows) against the triangular lattice's 2 K / sqrt(3); its gauge modulus
+# within 0.1% of that times the stress convention's closed-form height factor. Both run LAMMPS through ${lmp}; exit status 1 on failure.
 foreach(subset order recommended)
   add_test(NAME accuracy_${subset}
     COMMAND timeout 120 /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/accuracy.py
