@@ -641,9 +641,20 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
                      "moved more than the skin in one step (a diverging run, or speeds too high "
                      "for the timestep)",
                      STYLE, tag[i], tag[j], state.delta, radsum - r);
-        if (advancing)
+        if (advancing) {
           pd::advance<F>(kparams[itype * ntp1 + type[j]], radi, radius[j], state, omega[i][2] * dt,
                          omega[j][2] * dt, nx, ny);
+        } else {
+          // Between runs the approach can only change by hand (displace_atoms, set ... x,
+          // change_box ... remap): a move in no time, which the dashpots must not read as a rate
+          // (it tore bonds apart). The stored approaches follow it; the springs see it.
+          const double jump = (radsum - r) - state.delta;
+          if (std::fabs(jump) > 1e-10 * radsum) {
+            state.delta += jump;
+            state.delta_prev += jump;
+            pd::pack<F::tangential, F::cohesion>(state, hist);
+          }
+        }
       }
       const int jtype = type[j];
       const bool was_bond = touch[jj] && !state.region.empty();

@@ -682,6 +682,41 @@ TEST(Bookkeeping, AContactMovedByHandStopsTheRun)
   EXPECT_NE(msg.find("does not fit them"), std::string::npos) << msg;
 }
 
+// A bonded disc moved by hand within the skin (set ... x) to the bond's force-free approach,
+// delta0 / 3 for a bond formed at delta0 (docs/calibration.md): the move takes no time, so the
+// dashpots must not read it as a rate. The bond keeps its width and carries no force; before,
+// the dashpot read the move as a separation at 133 m/s and tore the bond off.
+TEST(Bookkeeping, ABondMovedByHandWithinTheSkinKeepsItsBond)
+{
+  const double d0 = 2e-6;
+  LammpsSession s;
+  s.cmds(std::string(two_disc_box) + fmt::format(R"(
+create_atoms 1 single 0 0 0
+create_atoms 1 single {} 0 0
+set type 1 diameter 0.01
+set type 1 density/disc 2600
+pair_style gran/plane/history
+pair_coeff 1 1 1e12 0 0.1 0 0 0 tension 2e6
+neighbor 0.0005 bin
+timestep 1e-8
+compute cp all pair gran/plane/history
+compute pl all pair/local p1 p4
+compute pls all reduce sum c_pl[1] c_pl[2] inputs local
+thermo_style custom step c_cp[1] c_pls[1] c_pls[2]
+run 10
+)",
+                                                 0.01 - d0));
+  const double width = s.equal("c_pls[2]"), force = s.equal("c_pls[1]");
+  ASSERT_GT(force, 0.0);
+  s.cmds(fmt::format("set atom 2 x {:.17g}\nrun 0", 0.01 - d0 / 3));
+  EXPECT_EQ(s.compute_vector("cp", 0), 1.0);
+  EXPECT_DOUBLE_EQ(s.equal("c_pls[2]"), width);
+  EXPECT_LT(std::fabs(s.equal("c_pls[1]")), 1e-9 * force);
+  s.cmd("run 10");    // and the run goes on from there
+  EXPECT_EQ(s.compute_vector("cp", 0), 1.0);
+  EXPECT_DOUBLE_EQ(s.equal("c_pls[2]"), width);
+}
+
 // Reads the test cluster back from a data file that write_data wrote (its bonds come from the
 // contacts file the data file's coefficients name), as cluster_from_data.lmp does.
 void continue_cluster_from_data(LammpsSession &s, const std::string &file, int steps)
