@@ -89,6 +89,16 @@ add_test(NAME example_brazilian_outputs
 set_tests_properties(example_brazilian_outputs PROPERTIES FIXTURES_REQUIRED example_brazilian)
 set_tests_properties(example_brazilian_run example_brazilian_outputs PROPERTIES LABELS "examples")
 
+# brazilian, quasi-static (in.quasistatic, a 313-disc specimen of D = 0.2 m instead of the
+# README's 2000-disc one): the kinetic energy at the peak load is below 1% of the strain energy
+# put in, 1 and 2 ranks build the same packing and agree on the peak load within 5%, and jaws
+# twice as slow give the same peak within 5% (a rate-dependent, dynamic peak would not)
+add_test(NAME example_brazilian_quasistatic
+  COMMAND /usr/bin/python3 ${ex}/brazilian/scatter.py --check --D 0.2 --seeds 1 --ranks 2
+    --slower 2 --mpiexec ${MPIEXEC_EXECUTABLE} --out ${work}/quasistatic)
+set_tests_properties(example_brazilian_quasistatic PROPERTIES LABELS "examples" TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "CHECK passed" FAIL_REGULAR_EXPRESSION "FAILED|Traceback|failed")
+
 # collapse: a shortened column (0.06 m x 0.12 m, 0.2 s of flow) of cohesive clay and of sand;
 # the clay bonds and runs out less, and no disc gains more than gravity gives; dumps read
 foreach(material clay sand)

@@ -1,0 +1,149 @@
+#!/usr/bin/python3
+"""Quasi-static Brazilian test (in.quasistatic): rank agreement and seed scatter.
+
+Runs the deck for each seed on one rank and the first seed again on more ranks, checks that
+the packings are the same, and prints a table of the peak load P, 2P/(pi D), the ratio of the
+kinetic to the strain energy at the peak, the load at crack initiation at the centre, and the
+wall time of each run; then the mean and standard deviation over the seeds and the relative
+differences between the rank counts.
+
+  examples/brazilian/scatter.py [--D 0.5] [--seeds 1 2 3 4 5] [--ranks 4] [--out DIR]
+  examples/brazilian/scatter.py --check --D 0.2 --seeds 1 --ranks 2 --slower 2   (the tests')
+
+--check exits 1 unless the kinetic energy is below 1% of the strain energy at every peak (the
+deck stops at the first sample above) and at 0.4 to 0.6 of it (the loading), the packings agree and the peak loads and 2P/(pi D) agree between the rank counts within 5%, and
+(with --slower) the peak load with slower jaws within 5%: the load does not depend on the rate.
+Runs one at a time, under nice; MPI runs oversubscribe (as root they need the OMPI_ALLOW_*
+variables, which this script sets).
+"""
+import argparse
+import math
+import os
+import re
+import statistics
+import subprocess
+import sys
+import time
+
+here = os.path.dirname(os.path.abspath(__file__))
+root = os.path.dirname(os.path.dirname(here))
+lmp = os.path.join(root, "tools", "lmp")
+deck = os.path.join(here, "in.quasistatic")
+
+num = r"([-+0-9.eE]+)"
+peak_re = re.compile(
+    r"RESULT quasistatic: seed \S+, discs (\d+), peak load " + num + r" N/m, tensile strength "
+    r"2P/\(pi D\) = " + num + r" Pa, at travel " + num + r" m \(closing 2 travel/D " + num +
+    r", " + num + r" transit times\), kinetic energy " + num + r" J/m, strain energy " + num +
+    r" J/m, ratio " + num + r" \(at 0.4 to 0.6 of the peak " + num + r"\), timestep " + num +
+    r" of the estimate, broken bonds " + num + r"; largest load of all samples " + num)
+centre_re = re.compile(r"RESULT quasistatic centre: seed \S+, crack initiation at the centre at "
+                       r"load " + num + r" N/m, 2P/\(pi D\) = " + num + r" Pa")
+setup_re = re.compile(r"QUASISTATIC setup: .* jaw speed " + num + r" m/s, timestep " + num)
+
+
+def run(D, seed, ranks, out, extra, mpiexec):
+    os.makedirs(out, exist_ok=True)
+    cmd = ["nice", "-n", "10", "timeout", "900"]
+    if ranks > 1:
+        cmd += [mpiexec, "--oversubscribe", "-np", str(ranks)]
+    cmd += [lmp, "-in", deck, "-log", os.path.join(out, "log.lammps"), "-screen", "none",
+            "-var", "D", str(D), "-var", "seed", str(seed), "-var", "out", out] + extra
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    t0 = time.time()
+    proc = subprocess.run(cmd, env=env, cwd=here)
+    wall = time.time() - t0
+    log = open(os.path.join(out, "log.lammps")).read()
+    p, c, s = peak_re.search(log), centre_re.search(log), setup_re.search(log)
+    if proc.returncode != 0 or not (p and c and s):
+        sys.exit("scatter.py: the run in %s failed (exit %d); see its log.lammps"
+                 % (out, proc.returncode))
+    g = [float(x) for x in p.groups()]
+    return dict(seed=seed, ranks=ranks, discs=int(g[0]), P=g[1], sigma=g[2], travel=g[3],
+                transits=g[5], ek=g[6], es=g[7], ratio=g[8], ratio_half=g[9], dtfrac=g[10],
+                broken=g[11], Pall=g[12], Pc=float(c.group(1)), sigmac=float(c.group(2)),
+                speed=float(s.group(1)), dt=float(s.group(2)), wall=wall,
+                packing=open(os.path.join(out, "quasistatic.packing.dump")).read().split(
+                    "ITEM: ATOMS", 1)[1])
+
+
+def rel(a, b):
+    return abs(a - b) / abs(b)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--D", type=float, default=0.5)
+    ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5])
+    ap.add_argument("--ranks", type=int, default=4, help="rank count compared with 1")
+    ap.add_argument("--out", default="quasistatic_runs")
+    ap.add_argument("--check", action="store_true")
+    ap.add_argument("--mpiexec", default="mpirun")
+    ap.add_argument("--slower", type=float, default=0,
+                    help="also run the first seed with the jaws this many times slower")
+    ap.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
+                    help="further deck variables")
+    a = ap.parse_args()
+    extra = [x for nv in a.var for x in ("-var", nv[0], nv[1])]
+    rows = [run(a.D, s, 1, os.path.join(a.out, "seed%d_np1" % s), extra, a.mpiexec) for s in a.seeds]
+    if a.ranks > 1:
+        rows.append(run(a.D, a.seeds[0], a.ranks,
+                        os.path.join(a.out, "seed%d_np%d" % (a.seeds[0], a.ranks)), extra, a.mpiexec))
+    if a.slower > 0:
+        given = [float(v) for n, v in a.var if n == "transits"]
+        others = [x for nv in a.var if nv[0] != "transits" for x in ("-var", nv[0], nv[1])]
+        transits = (given[0] if given else 100) * a.slower    # the deck's default is 100
+        slow = run(a.D, a.seeds[0], 1, os.path.join(a.out, "seed%d_slower" % a.seeds[0]),
+                   others + ["-var", "transits", "%g" % transits], a.mpiexec)
+        slow["ranks"] = 1
+    print("Quasi-static Brazilian test, D = %g m, jaw speed %.6g m/s, timestep %.6g s"
+          % (a.D, rows[0]["speed"], rows[0]["dt"]))
+    print("| seed | ranks | discs | peak P (N/m) | 2P/(pi D) (Pa) | transit times to peak "
+          "| E_kin/E_strain at peak | at 0.4-0.6 peak | centre crack P (N/m) | its 2P/(pi D) (Pa) "
+          "| wall (s) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        print("| %d | %d | %d | %.8g | %.8g | %.4g | %.3e | %.3e | %.8g | %.8g | %.1f |"
+              % (r["seed"], r["ranks"], r["discs"], r["P"], r["sigma"], r["transits"],
+                 r["ratio"], r["ratio_half"], r["Pc"], r["sigmac"], r["wall"]))
+    if a.slower > 0:
+        print("| %d, jaws %g times slower | 1 | %d | %.8g | %.8g | %.4g | %.3e | %.3e | %.8g | %.8g "
+              "| %.1f |" % (slow["seed"], a.slower, slow["discs"], slow["P"], slow["sigma"],
+                            slow["transits"], slow["ratio"], slow["ratio_half"], slow["Pc"],
+                            slow["sigmac"], slow["wall"]))
+    ok = all(r["ratio"] < 0.01 and r["ratio_half"] < 0.01 for r in rows)
+    one = [r for r in rows if r["ranks"] == 1]
+    if len(one) > 1:
+        for key, name in (("sigma", "2P/(pi D) at the peak"), ("sigmac", "2P/(pi D) at the "
+                                                                          "centre crack")):
+            v = [r[key] for r in one]
+            m, sd = statistics.mean(v), statistics.stdev(v)
+            print("%s over %d seeds: mean %.6g Pa, standard deviation %.6g Pa (%.3g%%)"
+                  % (name, len(v), m, sd, 100 * sd / m))
+    if a.ranks > 1:
+        r1, rn = rows[0], rows[-1]
+        same = r1["packing"] == rn["packing"]
+        dP, dPc = rel(rn["P"], r1["P"]), rel(rn["Pc"], r1["Pc"])
+        print("seed %d, 1 against %d ranks: packings %s; peak load %.8g and %.8g N/m, relative "
+              "difference %.3e; centre crack load %.8g and %.8g N/m, relative difference %.3e"
+              % (r1["seed"], a.ranks, "identical" if same else "DIFFERENT", r1["P"], rn["P"],
+                 dP, r1["Pc"], rn["Pc"], dPc))
+        ok = ok and same and dP < 0.05 and rel(rn["sigma"], r1["sigma"]) < 0.05
+    if a.slower > 0:
+        r1 = rows[0]
+        dP, dPc = rel(slow["P"], r1["P"]), rel(slow["Pc"], r1["Pc"])
+        print("seed %d, jaws %g times slower: peak load %.8g N/m, relative difference %.3e; "
+              "centre crack load %.8g N/m, relative difference %.3e"
+              % (r1["seed"], a.slower, slow["P"], dP, slow["Pc"], dPc))
+        ok = ok and dP < 0.05 and slow["ratio"] < 0.01 and slow["ratio_half"] < 0.01
+    print("CHECK %s: kinetic energy below 1%% of the strain energy at every peak and at 0.4 to 0.6 of it%s"
+          % ("passed" if ok else "FAILED",
+             ", same packing and peak within 5%% on 1 and %d ranks" % a.ranks
+             if a.ranks > 1 else "") + (", peak within 5%% with the jaws %g times slower"
+                                          % a.slower if a.slower > 0 else ""))
+    if a.check and not ok:
+        sys.exit(1)
+
+
+if __name__ == "__main__":
+    main()
