@@ -67,6 +67,35 @@ def run(D, seed, ranks, out, extra, mpiexec):
                     "ITEM: ATOMS", 1)[1])
 
 
+def plot(out, D, png):
+    """The first run's load and energy ratio against the jaw travel, and its final damage."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    rows = [list(map(float, l.split())) for l in open(os.path.join(out, "quasistatic.curve.dat"))
+            if not l.startswith("#")]
+    travel = [r[1] * 1e6 for r in rows]
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.5))
+    ax.plot(travel, [r[3] / 1e3 for r in rows], "k-", label="load (mean over a sample)")
+    ax.set_xlabel("travel of each jaw (um)")
+    ax.set_ylabel("load P (kN/m)")
+    ax2 = ax.twinx()
+    ax2.semilogy(travel, [r[4] / r[5] if r[5] > 0 else float("nan") for r in rows], "r-",
+                 lw=0.8, label="kinetic / strain energy")
+    ax2.axhline(0.01, color="r", ls=":")
+    ax2.set_ylabel("kinetic / strain energy", color="r")
+    ax.set_title("load and energy ratio (dotted: 1%)")
+    atoms = open(os.path.join(out, "quasistatic.final.dump")).read().split("ITEM: ATOMS")[1]
+    a = [list(map(float, l.split())) for l in atoms.split("\n")[1:] if l.strip()]
+    sc = bx.scatter([r[1] for r in a], [r[2] for r in a], c=[r[3] for r in a], s=4,
+                    cmap="inferno_r", vmin=0, vmax=1)
+    fig.colorbar(sc, ax=bx, label="damage")
+    bx.set_aspect("equal")
+    bx.set_title("damage at the end of the run (D = %g m)" % D)
+    fig.tight_layout()
+    fig.savefig(png, dpi=90)
+
+
 def rel(a, b):
     return abs(a - b) / abs(b)
 
@@ -79,6 +108,7 @@ def main():
     ap.add_argument("--out", default="quasistatic_runs")
     ap.add_argument("--check", action="store_true")
     ap.add_argument("--mpiexec", default="mpirun")
+    ap.add_argument("--plot", metavar="PNG", help="draw the first run's curve and damage")
     ap.add_argument("--slower", type=float, default=0,
                     help="also run the first seed with the jaws this many times slower")
     ap.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
@@ -92,10 +122,12 @@ def main():
     if a.slower > 0:
         given = [float(v) for n, v in a.var if n == "transits"]
         others = [x for nv in a.var if nv[0] != "transits" for x in ("-var", nv[0], nv[1])]
-        transits = (given[0] if given else 100) * a.slower    # the deck's default is 100
+        transits = (given[0] if given else 200) * a.slower    # the deck's default is 200
         slow = run(a.D, a.seeds[0], 1, os.path.join(a.out, "seed%d_slower" % a.seeds[0]),
                    others + ["-var", "transits", "%g" % transits], a.mpiexec)
         slow["ranks"] = 1
+    if a.plot:
+        plot(os.path.join(a.out, "seed%d_np1" % a.seeds[0]), a.D, a.plot)
     print("Quasi-static Brazilian test, D = %g m, jaw speed %.6g m/s, timestep %.6g s"
           % (a.D, rows[0]["speed"], rows[0]["dt"]))
     print("| seed | ranks | discs | peak P (N/m) | 2P/(pi D) (Pa) | transit times to peak "
