@@ -11,13 +11,14 @@ differences between the rank counts.
   examples/brazilian/scatter.py --check --D 0.2 --seeds 1 --ranks 2 --slower 2   (the tests')
 
 --check exits 1 unless the kinetic energy is below 1% of the strain energy at every peak (the
-deck stops at the first sample above) and at 0.4 to 0.6 of it (the loading), the packings agree and the peak loads and 2P/(pi D) agree between the rank counts within 5%, and
-(with --slower) the peak load with slower jaws within 5%: the load does not depend on the rate.
+deck takes the peak among such samples) and at 0.4 to 0.6 of it (the loading), the packings
+agree, the peak loads and 2P/(pi D) agree between the rank counts within 5%, and (with
+--slower) the peak load with slower jaws agrees within 5%: the peak does not depend on the rate.
+--plot PNG draws the first seed's load, energy ratio and final damage.
 Runs one at a time, under nice; MPI runs oversubscribe (as root they need the OMPI_ALLOW_*
 variables, which this script sets).
 """
 import argparse
-import math
 import os
 import re
 import statistics
