@@ -16,6 +16,7 @@
 //
 //   quadrature_bench [--repeats R (rounds, default 21)] [--quick]
 // prints a table and `row ...` lines for bench/quadrature.py.
+#include "driver.h"
 #include "plane_contact.h"
 #include "pointwise_reference.h"
 #include "quadrature_law.h"
@@ -135,38 +136,8 @@ Trace run_exact(const Scenario &sc, int reference_every, int per_piece, bool ene
     tr.width_last = R.width();
     tr.L = std::max({tr.L, std::fabs(R.lo()), std::fabs(R.hi())});
     if (reference_every > 0 && (k % reference_every == 0 || k == n - 1)) {
-      pointwise::Input in = [&] {
-        pointwise::Input q;
-        q.ri = g.ri;
-        q.rj = g.rj;
-        q.kn = sc.p.kn;
-        q.ks = sc.p.ks;
-        q.zeta_n = q.zeta_s = 0;
-        q.mu = sc.p.mu;
-        q.cohesion = sc.p.cohesion;
-        q.tension = sc.p.tension;
-        q.mass = g.mean_mass;
-        q.dt = g.dt;
-        q.damping = F::damping;
-        q.cohesive = F::cohesion;
-        q.tangential = F::tangential;
-        q.plastic = F::plastic;
-        q.delta = g.delta;
-        q.ti = before.theta_i;
-        q.tj = before.theta_j;
-        q.delta0 = before.delta_prev;
-        q.ti0 = before.theta_i_prev;
-        q.tj0 = before.theta_j_prev;
-        q.origin = before.origin;
-        q.common = before.common;
-        for (int m = 0; m < 3; ++m) {
-          q.slip[m] = before.slip_prev[m];
-          q.normal[m] = before.normal[m];
-        }
-        q.bstar = 0;
-        for (int m = 0; m < R.n; ++m) q.pieces.push_back({R.piece[m].lo, R.piece[m].hi});
-        return q;
-      }();
+      // without dashpots (the kernel runs without them here)
+      const pointwise::Input in = test_support::pointwise_input<F>(sc.p, g, before, s, r);
       // the midpoint rule's h^2 term taken out by Richardson extrapolation from h and h / 2
       const pointwise::Output o1 = pointwise::integrate(in, per_piece / 2);
       const pointwise::Output o = pointwise::integrate(in, per_piece);
@@ -182,22 +153,10 @@ Trace run_exact(const Scenario &sc, int reference_every, int per_piece, bool ene
   return tr;
 }
 
-quadrature::Params element_params(const ContactParams &p)
-{
-  quadrature::Params q;
-  q.kn = p.kn;
-  q.ks = p.ks;
-  q.mu = p.mu;
-  q.cohesion = p.cohesion;
-  q.tension = p.tension;
-  q.rolling = p.rolling;
-  return q;
-}
-
 Trace run_elements(const Scenario &sc, int N, double L, bool project = false)
 {
   Trace tr;
-  quadrature::Law law(element_params(sc.p), sc.r, sc.r, L, N);
+  quadrature::Law law(quadrature::params_of(sc.p), sc.r, sc.r, L, N);
   law.project_slip = project;
   const int n = static_cast<int>(sc.path.size());
   for (int k = 0; k < n; ++k) {
@@ -356,7 +315,8 @@ int main(int argc, char **argv)
     for (int project = 0; project < 2; ++project)
       for (int N : Ns)
         if (N <= timed_max) {
-          auto law = std::make_shared<quadrature::Law>(element_params(sc.p), sc.r, sc.r, ex.L, N);
+          auto law =
+              std::make_shared<quadrature::Law>(quadrature::params_of(sc.p), sc.r, sc.r, ex.L, N);
           law->project_slip = project;
           passes.push_back(element_pass(sc, law));
         }

@@ -14,6 +14,7 @@
 // at r_min. Frame: n fixed along +X, x along t, as the core's tests drive it.
 #pragma once
 
+#include "plane_contact.h"
 #include "trig.h"
 
 #include <algorithm>
@@ -26,6 +27,19 @@ struct Params {
   double kn = 0, ks = 0, mu = 0, cohesion = 0, tension = 0;
   bool rolling = true;
 };
+
+// the element law's coefficients of the kernel's (without dashpots)
+inline Params params_of(const planedem::ContactParams &p)
+{
+  Params q;
+  q.kn = p.kn;
+  q.ks = p.ks;
+  q.mu = p.mu;
+  q.cohesion = p.cohesion;
+  q.tension = p.tension;
+  q.rolling = p.rolling;
+  return q;
+}
 
 struct Result {
   double Fn = 0, Fs = 0, M = 0, width = 0;

@@ -1,34 +1,22 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# --- contact-law core, no LAMMPS
-add_executable(test_plane_contact core/test_plane_contact.cpp)
-target_include_directories(test_plane_contact PRIVATE core)
-target_link_libraries(test_plane_contact PRIVATE planedem_core GTest::gtest_main)
-gtest_discover_tests(test_plane_contact PROPERTIES LABELS "unit")
+# --- contact-law core, no LAMMPS: core/<name>.cpp, label unit (extra include folders after it)
+function(add_core_test name)
+  add_executable(${name} core/${name}.cpp)
+  target_include_directories(${name} PRIVATE core ${ARGN})
+  target_link_libraries(${name} PRIVATE planedem_core GTest::gtest_main)
+  gtest_discover_tests(${name} PROPERTIES LABELS "unit")
+endfunction()
 
-add_executable(test_law_under_stress core/test_law_under_stress.cpp)
-target_include_directories(test_law_under_stress PRIVATE core)
-target_link_libraries(test_law_under_stress PRIVATE planedem_core GTest::gtest_main)
-gtest_discover_tests(test_law_under_stress PROPERTIES LABELS "unit")
-
-add_executable(test_fast_paths core/test_fast_paths.cpp)
-target_include_directories(test_fast_paths PRIVATE core)
-target_link_libraries(test_fast_paths PRIVATE planedem_core GTest::gtest_main)
-gtest_discover_tests(test_fast_paths PROPERTIES LABELS "unit")
-
+add_core_test(test_plane_contact)
+add_core_test(test_law_under_stress)
+add_core_test(test_fast_paths)
 # interval sets, quadratic roots, the timestep bound and the contact geometry on their own
-add_executable(test_primitives core/test_primitives.cpp)
-target_include_directories(test_primitives PRIVATE core)
-target_link_libraries(test_primitives PRIVATE planedem_core GTest::gtest_main)
-gtest_discover_tests(test_primitives PROPERTIES LABELS "unit")
-
+add_core_test(test_primitives)
 # the N-element (flat-joint) law of bench/quadrature_law.h, which bench/quadrature_bench.cpp
 # compares with the kernel
-add_executable(test_quadrature_law core/test_quadrature_law.cpp)
-target_include_directories(test_quadrature_law PRIVATE core ${PROJECT_SOURCE_DIR}/bench)
-target_link_libraries(test_quadrature_law PRIVATE planedem_core GTest::gtest_main)
-gtest_discover_tests(test_quadrature_law PROPERTIES LABELS "unit")
+add_core_test(test_quadrature_law ${PROJECT_SOURCE_DIR}/bench)
 
 if(PLANEDEM_HAVE_LAMMPS)
   add_subdirectory(lammps)

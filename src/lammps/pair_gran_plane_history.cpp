@@ -1286,20 +1286,6 @@ void PairGranPlaneHistory::write_data_all(FILE *fp)
     }
 }
 
-// write_data noinit skips init(), which writes the contacts: say what the file lacks
-void PairGranPlaneHistory::warn_if_contacts_not_written()
-{
-  bool noinit = false;
-  for (int k = 1; k < input->narg; ++k) noinit = noinit || strcmp(input->arg[k], "noinit") == 0;
-  if (noinit) contacts_written.clear();    // that of an earlier write_data
-  if (contacts_written.empty() && (bonds_last > 0.0 || pvector[CONTACTS] > 0.0))
-    error->warning(FLERR,
-                   "Pair {}: write_data noinit does not write the per-contact history: the {} "
-                   "bonds and the slip, turns and regions of all {} contacts are lost when this "
-                   "file is read (read_data starts fresh contacts)",
-                   STYLE, bonds_last, pvector[CONTACTS]);
-}
-
 double PairGranPlaneHistory::memory_usage()
 {
   return 3.0 * nmax_stab * sizeof(double);

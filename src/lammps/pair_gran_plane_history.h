@@ -147,6 +147,7 @@ class PairGranPlaneHistory : public Pair {
   void request_contacts(const std::string &file);
   void load_contacts();
   void warn_if_contacts_not_written();
+  bool command_option(const char *word) const;
   static constexpr int NTOTALS = 5;    // broken, damping, slip, released, work
   void totals_to_array(double *t) const;
   void totals_from_array(const double *t);

@@ -32,12 +32,8 @@ void PairGranPlaneHistory::write_contacts_for_data_file()
 {
   contacts_written.clear();
   if (!input->command || strcmp(input->command, "write_data") != 0 || input->narg < 1) return;
-  bool nocoeff = false, noinit = false;
-  for (int k = 1; k < input->narg; ++k) {
-    nocoeff = nocoeff || strcmp(input->arg[k], "nocoeff") == 0;
-    noinit = noinit || strcmp(input->arg[k], "noinit") == 0;
-  }
-  if (noinit) return;    // no init(): write_data() warns
+  const bool nocoeff = command_option("nocoeff");
+  if (command_option("noinit")) return;    // no init(): write_data() warns
   // the data file's name as write_data makes it ('*' is the timestep)
   std::string path = input->arg[0];
   const size_t star = path.find('*');
@@ -112,6 +108,26 @@ void PairGranPlaneHistory::write_contacts_for_data_file()
     error->all(FLERR, "Pair {}: cannot write the per-contact history to {}: {}", STYLE, path,
                utils::getsyserror());
   contacts_written = path;
+}
+
+// write_data noinit skips init(), which writes the contacts: say what the file lacks
+void PairGranPlaneHistory::warn_if_contacts_not_written()
+{
+  if (command_option("noinit")) contacts_written.clear();    // that of an earlier write_data
+  if (contacts_written.empty() && (bonds_last > 0.0 || pvector[CONTACTS] > 0.0))
+    error->warning(FLERR,
+                   "Pair {}: write_data noinit does not write the per-contact history: the {} "
+                   "bonds and the slip, turns and regions of all {} contacts are lost when this "
+                   "file is read (read_data starts fresh contacts)",
+                   STYLE, bonds_last, pvector[CONTACTS]);
+}
+
+// Whether the command now running (write_data, read_data) has this keyword after its file name.
+bool PairGranPlaneHistory::command_option(const char *word) const
+{
+  for (int k = 1; k < input->narg; ++k)
+    if (strcmp(input->arg[k], word) == 0) return true;
+  return false;
 }
 
 // pair_coeff ... contacts FILE: read FILE at the next init. Inside read_data, a relative name

@@ -124,13 +124,7 @@ std::vector<double> largest_differences(const planedem::ContactParams &p,
     const IntervalSet R = region_in_plane(s);
     L = std::max({L, std::fabs(R.lo()), std::fabs(R.hi())});
   }
-  quadrature::Params q;
-  q.kn = p.kn;
-  q.ks = p.ks;
-  q.mu = p.mu;
-  q.cohesion = p.cohesion;
-  q.tension = p.tension;
-  quadrature::Law law(q, r, r, L, N);
+  quadrature::Law law(quadrature::params_of(p), r, r, L, N);
   law.project_slip = project;
   double scale = 0.0;
   for (size_t k = 0; k < path.size(); ++k)

@@ -92,6 +92,17 @@ struct LammpsSession {
   }
 };
 
+// The message of the LAMMPS error that f ends in, or "" when it runs through.
+template <class Fn> std::string error_from(Fn &&f)
+{
+  try {
+    f();
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    return e.what();
+  }
+  return "";
+}
+
 inline std::string read_text(const std::string &path)
 {
   std::ifstream in(path);

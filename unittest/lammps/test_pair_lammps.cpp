@@ -28,24 +28,18 @@ std::string tmpdir()
   return dir;
 }
 
-// A 2d granular deck in SI units with periodic boundaries, before its box.
-const char *periodic_deck = R"(
-units si
-dimension 2
-atom_style sphere
-atom_modify map array
-boundary p p p
-comm_modify vel yes
-)";
+// A 2d granular deck in SI units, before its box: boundaries periodic, or fixed in x and y.
+std::string granular_deck(const char *boundary)
+{
+  return fmt::format("units si\ndimension 2\natom_style sphere\natom_modify map array\n"
+                     "boundary {}\ncomm_modify vel yes\n",
+                     boundary);
+}
+const std::string periodic_deck = granular_deck("p p p");
+const std::string fixed_deck = granular_deck("f f p");
 
 // Two discs on the x axis; everything else as the deck says.
-const char *two_disc_box = R"(
-units si
-dimension 2
-atom_style sphere
-atom_modify map array
-boundary f f p
-comm_modify vel yes
+const std::string two_disc_box = fixed_deck + R"(
 region box block -0.05 0.05 -0.05 0.05 -0.001 0.001
 create_box 1 box
 )";
@@ -54,7 +48,7 @@ create_box 1 box
 // each other with speed v each; the deck adds the pair style, coefficients and timestep.
 std::string head_on(double x, double v, const std::string &pair)
 {
-  return std::string(two_disc_box) + fmt::format(R"(
+  return two_disc_box + fmt::format(R"(
 create_atoms 1 single {} 0 0
 create_atoms 1 single {} 0 0
 set type 1 diameter 0.02
@@ -68,14 +62,14 @@ neighbor 0.001 bin
 fix 1 all nve/sphere disc
 fix 2 all enforce2d
 )",
-                                                 -x, x, v, -v, pair);
+                                    -x, x, v, -v, pair);
 }
 
 // A disc (diameter 5 mm, a soil-like bond) bonded to a free neighbour and spinning at omega
 // (rad/s): the bond rolls round like a zipper.
 std::string spinning_pair(const std::string &omega)
 {
-  return std::string(two_disc_box) + fmt::format(R"(
+  return two_disc_box + fmt::format(R"(
 create_atoms 1 single 0 0 0 units box
 create_atoms 1 single 0.004998 0 0 units box
 set type 1 diameter 0.005
@@ -88,7 +82,7 @@ fix 2 all enforce2d
 set atom 2 omega 0 0 {}
 timestep 1e-6
 )",
-                                                 omega);
+                                    omega);
 }
 
 std::vector<std::vector<double>> read_columns(const std::string &path)
@@ -335,12 +329,7 @@ TEST(Restart, AnotherHistoryLayoutStops)
       out << patched;
     }
     LammpsSession s;
-    std::string msg;
-    try {
-      s.cmd("read_restart " + old_file);
-    } catch (LAMMPS_NS::LAMMPSException &e) {
-      msg = e.what();
-    }
+    const std::string msg = error_from([&] { s.cmd("read_restart " + old_file); });
     const std::string stored = old_stamp ? "stores 38 per-contact history values"
                                          : "stores 38 or fewer (an earlier version)";
     EXPECT_NE(msg.find(stored), std::string::npos) << msg;
@@ -425,13 +414,10 @@ namespace {
 
 std::string error_of(const std::string &deck)
 {
-  try {
+  return error_from([&] {
     LammpsSession s;
     s.cmds(deck);
-  } catch (LAMMPS_NS::LAMMPSException &e) {
-    return e.what();
-  }
-  return "";
+  });
 }
 
 std::string good_setup(const std::string &dim = "2", const std::string &style = "sphere",
@@ -576,7 +562,7 @@ namespace {
 // Two discs at rest, overlapping by `delta`, held in place.
 std::string two_discs_at_rest(double delta, const std::string &coeff)
 {
-  return std::string(two_disc_box) + fmt::format(R"(
+  return two_disc_box + fmt::format(R"(
 create_atoms 1 single 0 0 0
 create_atoms 1 single {} 0.0 0
 set type 1 diameter 0.02
@@ -591,7 +577,7 @@ compute pls all reduce sum c_pl[1] c_pl[2] c_pl[3] c_pl[4] c_pl[5] inputs local
 compute press all pressure NULL virial
 thermo_style custom step pe c_pls[1] c_pls[4] c_pls[5] c_press[1]
 )",
-                                                 0.02 - delta, coeff);
+                                    0.02 - delta, coeff);
 }
 
 }    // namespace
@@ -638,7 +624,7 @@ TEST(Bookkeeping, ABondTornApartWithinOneStepCountsAsBroken)
 TEST(Bookkeeping, ABondDroppedByARebuildWhileItHoldsStopsTheRun)
 {
   LammpsSession s;
-  s.cmds(std::string(two_disc_box) + R"(
+  s.cmds(two_disc_box + R"(
 create_atoms 1 single 0 0 0
 create_atoms 1 single 0.0198 0 0
 set type 1 diameter 0.02
@@ -656,12 +642,7 @@ run 10
 fix m right move linear 0.01 0 0
 set atom 2 omega 0 0 1000
 )");
-  std::string msg;
-  try {
-    s.cmd("run 30000");
-  } catch (LAMMPS_NS::LAMMPSException &e) {
-    msg = e.what();
-  }
+  const std::string msg = error_from([&] { s.cmd("run 30000"); });
   EXPECT_NE(msg.find("their bond still holds (bent open like a hinge)"), std::string::npos) << msg;
 }
 
@@ -673,12 +654,7 @@ TEST(Bookkeeping, AContactMovedByHandStopsTheRun)
   LammpsSession s;
   s.cmds(two_discs_at_rest(2e-4, "pair_coeff 1 1 1e10 0 0 0 0 1e5"));
   s.cmds("run 10\ngroup mover id 2\ndisplace_atoms mover move 0.0011 0 0 units box");
-  std::string msg;
-  try {
-    s.cmd("run 1");
-  } catch (LAMMPS_NS::LAMMPSException &e) {
-    msg = e.what();
-  }
+  const std::string msg = error_from([&] { s.cmd("run 1"); });
   EXPECT_NE(msg.find("does not fit them"), std::string::npos) << msg;
 }
 
@@ -690,7 +666,7 @@ TEST(Bookkeeping, ABondMovedByHandWithinTheSkinKeepsItsBond)
 {
   const double d0 = 2e-6;
   LammpsSession s;
-  s.cmds(std::string(two_disc_box) + fmt::format(R"(
+  s.cmds(two_disc_box + fmt::format(R"(
 create_atoms 1 single 0 0 0
 create_atoms 1 single {} 0 0
 set type 1 diameter 0.01
@@ -705,7 +681,7 @@ compute pls all reduce sum c_pl[1] c_pl[2] inputs local
 thermo_style custom step c_cp[1] c_pls[1] c_pls[2]
 run 10
 )",
-                                                 0.01 - d0));
+                                    0.01 - d0));
   const double width = s.equal("c_pls[2]"), force = s.equal("c_pls[1]");
   ASSERT_GT(force, 0.0);
   s.cmds(fmt::format("set atom 2 x {:.17g}\nrun 0", 0.01 - d0 / 3));
@@ -851,12 +827,7 @@ TEST(DataFile, AMissingContactsFileStopsAndNoinitWarns)
             std::string::npos);
   std::remove((file + ".contacts").c_str());
   LammpsSession s;
-  std::string msg;
-  try {
-    continue_cluster_from_data(s, file, 10);
-  } catch (LAMMPS_NS::LAMMPSException &e) {
-    msg = e.what();
-  }
+  const std::string msg = error_from([&] { continue_cluster_from_data(s, file, 10); });
   EXPECT_NE(msg.find("cannot open " + file + ".contacts"), std::string::npos) << msg;
   EXPECT_NE(msg.find("keep the two together"), std::string::npos) << msg;
 }
@@ -1243,7 +1214,7 @@ run 0
 // 0.01 m/s (fix move): pulled beyond pull-off after about 1000 steps of 1e-6 s.
 std::string damaged_pair(double kn, double T)
 {
-  return std::string(two_disc_box) + fmt::format(R"(
+  return two_disc_box + fmt::format(R"(
 create_atoms 1 single 0 0 0
 create_atoms 1 single {} 0.0 0
 set type 1 diameter 0.02
@@ -1256,7 +1227,7 @@ group mover id 2
 fix f2 mover move linear 0.01 0 0
 timestep 1e-6
 )",
-                                                 0.02 - T / kn, kn, T);
+                                    0.02 - T / kn, kn, T);
 }
 
 TEST(Output, DamagePerAtomFollowsTheBrokenBonds)
@@ -1286,13 +1257,8 @@ TEST(Output, DamageRoundTripsThroughADataFile)
     s.cmds(damaged_pair(1e10, 1e5) + "run 3000\nwrite_data " + file + "\n");
   }
   LammpsSession s;
+  s.cmds(fixed_deck);
   s.cmds(fmt::format(R"(
-units si
-dimension 2
-atom_style sphere
-atom_modify map array
-boundary f f p
-comm_modify vel yes
 pair_style gran/plane/history damage yes
 read_data {} fix PLANEDEM_DAMAGE NULL PLANEDEM_DAMAGE
 compute dmg all property/atom d_damage d_bonds_max
@@ -1588,7 +1554,7 @@ TEST(Bookkeeping, RenumberingAtomsWithContactsStops)
 // region reaches the smaller radius before the overlap does, is counted (entry 11) and goes on.
 std::string unequal_head_on(double v, double dsmall)
 {
-  return std::string(two_disc_box) + fmt::format(R"(
+  return two_disc_box + fmt::format(R"(
 create_atoms 1 single -0.021 0 0
 create_atoms 1 single {} 0 0
 set atom 1 diameter 0.04
@@ -1608,7 +1574,7 @@ thermo 100
 timestep 2e-7
 run 6000
 )",
-                                                 0.5 * dsmall + 0.0005, dsmall, -v);
+                                    0.5 * dsmall + 0.0005, dsmall, -v);
 }
 
 TEST(Stability, AFastImpactStopsInsteadOfPassingThrough)
@@ -1654,13 +1620,8 @@ BondScale bond_at_scale(double scale, bool modulus_form)
                    : fmt::format("pair_coeff 1 1 {} {} 0 0 0.5 {}", kn, kn / kratio, T);
   {
     LammpsSession s;
+    s.cmds(fixed_deck);
     s.cmds(fmt::format(R"(
-units si
-dimension 2
-atom_style sphere
-atom_modify map array
-boundary f f p
-comm_modify vel yes
 region box block {} {} {} {} -0.001 0.001
 create_box 1 box
 create_atoms 1 single 0 0 0
@@ -1758,7 +1719,7 @@ TEST(RunReport, TheBalanceCountsTheEnergyOfFixesThatReportIt)
 {
   auto drop = [](bool energy, double &balance, double &ke_scale) {
     LammpsSession s;
-    s.cmds(std::string(two_disc_box) + R"(
+    s.cmds(two_disc_box + R"(
 create_atoms 1 single 0 0 0
 create_atoms 1 single 0 0.0202 0
 set type 1 diameter 0.02
