@@ -24,6 +24,8 @@ set(LAMMPS_BINARY_DIR "" CACHE PATH "LAMMPS build folder with liblammps.so and l
 # --- contact-law core: header-only, no LAMMPS
 add_library(planedem_core INTERFACE)
 target_include_directories(planedem_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src/core)
+# sqrt without the errno branch: the law never reads errno, and the root finding is on its hot path
+target_compile_options(planedem_core INTERFACE -fno-math-errno)
 
 # --- core-only benchmark: exact integration against N-point quadrature (bench/quadrature.py,
 # docs/quadrature.md); not a test

@@ -115,19 +115,25 @@ template <bool Tangential, bool Cohesion> inline void pack(const ContactState &s
   }
 }
 
-// Fields a layout does not store come back as zero.
-template <bool Tangential, bool Cohesion> inline ContactState unpack(const double *h)
+// Reads a history into s: the fields the layout stores, and zero for those it does not (the
+// adaptor keeps one state for all its contacts, so nothing is constructed or copied per contact).
+template <bool Tangential, bool Cohesion> inline void unpack_into(const double *h, ContactState &s)
 {
-  ContactState s;
   int k = 0;
 #define PLANEDEM_GET(field, rule, other) s.field = h[k++];
+#define PLANEDEM_ZERO(field, rule, other) s.field = 0.0;
   PLANEDEM_CORE_FIELDS(PLANEDEM_GET)
   if constexpr (Tangential) {
     PLANEDEM_TANGENTIAL_FIELDS(PLANEDEM_GET)
+  } else {
+    PLANEDEM_TANGENTIAL_FIELDS(PLANEDEM_ZERO)
   }
   if constexpr (Cohesion) {
     PLANEDEM_COHESION_FIELDS(PLANEDEM_GET)
+  } else {
+    PLANEDEM_COHESION_FIELDS(PLANEDEM_ZERO)
   }
+#undef PLANEDEM_ZERO
 #undef PLANEDEM_GET
   if constexpr (Cohesion) {
     const int n = static_cast<int>(h[k++]);
@@ -138,6 +144,13 @@ template <bool Tangential, bool Cohesion> inline ContactState unpack(const doubl
     s.region.n = piece.empty() ? 0 : 1;
     s.region.piece[0] = piece;
   }
+}
+
+// Fields a layout does not store come back as zero.
+template <bool Tangential, bool Cohesion> inline ContactState unpack(const double *h)
+{
+  ContactState s;
+  unpack_into<Tangential, Cohesion>(h, s);
   return s;
 }
 

@@ -17,9 +17,19 @@ struct SinOmc {
   double sin = 0.0, omc = 0.0;
 };
 
+// Below this |t| three terms of each series are exact to round-off (the first term left out is
+// below 1e-20 of the result); a contact's turns are nearly always this small.
+constexpr double tiny_angle = 2e-3;
+
 inline SinOmc sin_omc(double t)
 {
-  if (std::fabs(t) < small_angle) {
+  const double at = std::fabs(t);
+  if (at < tiny_angle) {
+    const double z = t * t;
+    return {t * (1.0 + z * (-1.0 / 6 + z * (1.0 / 120))),
+            z * (0.5 + z * (-1.0 / 24 + z * (1.0 / 720)))};
+  }
+  if (at < small_angle) {
     const double z = t * t;
     // sin: t (1 - z/3! + z^2/5! - ... - z^7/15!), 1 - cos: z (1/2! - z/4! + ... - z^7/16!)
     const double s =

@@ -580,6 +580,9 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
   int *ilist = list->ilist;
   int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
+  // one state and one set of coefficients serve every contact: nothing is constructed per pair
+  pd::ContactState state;
+  pd::ContactParams pradii;
 
   for (int ii = 0; ii < inum; ++ii) {
     const int i = ilist[ii];
@@ -615,13 +618,12 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
                    "direction (two atoms created at the same place?)",
                    STYLE, tag[i], tag[j]);
       const double nx = dx / r, ny = dy / r;
-      pd::ContactState state;
       const double key = pair_key(tag[i], tag[j]);
       if (!touch[jj]) {
         state = new_contact(v, i, j, nx, ny, radsum - r, dt);
         state.pair_key = key;
       } else {
-        state = pd::unpack<F::tangential, F::cohesion>(hist);
+        pd::unpack_into<F::tangential, F::cohesion>(hist, state);
         // FixNeighHistory finds a pair's history by the atom IDs: renumbering atoms
         // (delete_atoms compress yes, reset_atoms id) hands it to whichever pair has the IDs now
         if (state.pair_key != key)
@@ -667,7 +669,6 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
       g.energy = eflag != 0;
       // the modulus form takes kn and ks from this pair's radii
       const pd::ContactParams &ptype = kparams[itype * ntp1 + jtype];
-      pd::ContactParams pradii;
       if (ptype.modulus > 0.0) pradii = pd::at_radii(ptype, radi, radius[j]);
       const pd::ContactParams &p = ptype.modulus > 0.0 ? pradii : ptype;
       const pd::ContactResult res = pd::evaluate<F>(p, g, state);
