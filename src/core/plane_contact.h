@@ -273,7 +273,7 @@ namespace detail {
   // eta / dt of a damping ratio zeta and stiffness kk for the width b: zeta 2 sqrt(m kk / b) / dt
   inline double eta_over_dt(double zeta, double kk, double b, const PairGeometry &g)
   {
-    return zeta * 2.0 * std::sqrt(g.mean_mass * kk) / g.dt / std::sqrt(b);
+    return zeta * 2.0 * std::sqrt(g.mean_mass * kk / b) / g.dt;
   }
 
   template <class F>
@@ -410,10 +410,11 @@ namespace detail {
     return vm > capm ? cap : (vm < -capm ? -1.0 * cap : v);
   }
 
+  // `compressed` is {f_n >= 0}, the region rule's part I: f_n changes sign at its ends.
   template <class F>
   inline TangentialResult tangential(const ContactParams &p, const IntervalSet &R, const Poly &fn,
-                                     const Poly &spring_trial, const Poly &dashpot_s,
-                                     const Poly &dus, bool energy)
+                                     const Interval &compressed, const Poly &spring_trial,
+                                     const Poly &dashpot_s, const Poly &dus, bool energy)
   {
     TangentialResult out;
     const double coh = F::cohesion ? p.cohesion : 0.0;
@@ -518,11 +519,16 @@ namespace detail {
     for (int m = 0; m < R.n; ++m) {
       const double a = R.piece[m].lo, b = R.piece[m].hi;
       // the cap is c + mu f_n where f_n > 0 and c elsewhere: split the piece where f_n changes
-      // sign (without cohesion the region is {f_n >= 0}: no root inside)
+      // sign, at the ends of {f_n >= 0} (without cohesion the region is that set: no end inside)
       double pts[4];
       int np = 0;
       pts[np++] = a;
-      if constexpr (F::cohesion) add_roots(fn, a, b, pts, np);
+      if constexpr (F::cohesion) {
+        if (!compressed.empty()) {
+          if (compressed.lo > a && compressed.lo < b) pts[np++] = compressed.lo;
+          if (compressed.hi > a && compressed.hi < b) pts[np++] = compressed.hi;
+        }
+      }
       pts[np++] = b;
       for (int q = 0; q + 1 < np; ++q) {
         const double t0 = pts[q], t1 = pts[q + 1];
@@ -752,7 +758,7 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
           p.ks * (detail::linear(s0 + s1 * xo, s1) -
                   Poly::quadratic(s.slip_prev[0], s.slip_prev[1], s.slip_prev[2]));
       const detail::TangentialResult tr =
-          detail::tangential<F>(p, R, fn, spring_trial, eta_s_dt * dus, dus, g.energy);
+          detail::tangential<F>(p, R, fn, region_I, spring_trial, eta_s_dt * dus, dus, g.energy);
       out.Fs = tr.Fs;
       out.energy += tr.energy / (2.0 * p.ks);
       out.dissipated_damping += tr.dissipated_damping;
