@@ -102,6 +102,12 @@ template <bool Damping, bool Cohesion, bool Tangential, bool Plastic> struct Fea
   static constexpr bool plastic = Plastic;
 };
 
+// the x-independent part of u_s for the given turns
+inline double s0_of(double rpi, double rpj, double sin_i, double sin_j)
+{
+  return -(rpi * sin_i + rpj * sin_j);
+}
+
 namespace detail {
 
   // {t : p(t) >= level} for a concave quadratic p (c[2] < 0): one interval or empty.
@@ -539,13 +545,146 @@ namespace detail {
     return out;
   }
 
-}    // namespace detail
+  // Stage 2 and its consequence, the normal force profile: whether the region may re-form, the
+  // damping width b* and the dashpots it gives, f_n = k_n u_n + eta_n du_n / dt.
+  struct NormalLaw {
+    bool regrow = true;
+    double bstar = 0.0, eta_n_dt = 0.0, eta_s_dt = 0.0;    // eta / dt, and the b* it comes from
+    bool have_compressed = false;
+    Interval compressed;    // {f_n >= 0}, where the damping width found it on the way
+    Poly dashpot_n, fn;
+  };
 
-// the x-independent part of u_s for the given turns
-inline double s0_of(double rpi, double rpj, double sin_i, double sin_j)
-{
-  return -(rpi * sin_i + rpj * sin_j);
-}
+  template <class F>
+  inline NormalLaw normal_law(const ContactParams &p, const PairGeometry &g, const Kinematics &k,
+                              const ContactState &s)
+  {
+    NormalLaw n;
+    // An overlapping pair whose region emptied (width_prev == 0, not first touch) re-forms its
+    // region only while the elements approach: while they separate, the dashpot tension that
+    // emptied it would empty it again, and the lagged damping law would make the region flicker
+    // on and off from step to step (docs/model.md, open point 8).
+    const bool dormant = s.width_prev == 0.0 && s.region.empty();
+    n.regrow = !dormant || k.dun(-s.origin) > 0.0;
+    if constexpr (F::damping) {
+      const DampingWidth dw = damping_width<F>(p, g, k, s.width_prev, n.regrow);
+      n.bstar = dw.bstar;
+      n.have_compressed = dw.have_compressed;
+      n.compressed = dw.compressed;
+      if (n.bstar > 0.0 && g.dt > 0.0) {
+        n.eta_n_dt = eta_over_dt(p.zeta_n, p.kn, n.bstar, g);
+        n.eta_s_dt = eta_over_dt(p.zeta_s, p.ks, n.bstar, g);
+      }
+    }
+    n.dashpot_n = n.eta_n_dt * k.dun;
+    n.fn = p.kn * k.un + n.dashpot_n;
+    return n;
+  }
+
+  // Stage 3, the contact region (I u III) n II = I u (III n II), since I lies inside II: I the
+  // compressed part {f_n >= 0}, II the part within the tensile limit {f_n >= -T}, III the region
+  // one step before. Clipped to the plane |x| <= r_min; with the normal spring energy that the
+  // change of region releases.
+  struct Region {
+    IntervalSet R;
+    Interval compressed;    // I
+    int flags = 0;          // too_wide, region_overflow
+    double released = 0.0;
+  };
+
+  template <class F>
+  inline Region region_rule(const ContactParams &p, const Kinematics &k, const NormalLaw &n,
+                            const IntervalSet &before)
+  {
+    Region out;
+    out.compressed =
+        !n.regrow ? Interval{} : (n.have_compressed ? n.compressed : superlevel(n.fn, 0.0));
+    IntervalSet &R = out.R;
+    bool overflowed = false;
+    if constexpr (F::cohesion) {
+      R = before;
+      R.intersect_with(superlevel(n.fn, -p.tension));
+      overflowed = R.unite_with(out.compressed);
+    } else if (!out.compressed.empty()) {    // R = I
+      R.n = 1;
+      R.piece[0] = out.compressed;
+    }
+    if (R.lo() < k.plane.lo || R.hi() > k.plane.hi) {
+      out.flags |= too_wide;
+      R.intersect_with(k.plane);
+    }
+    if (overflowed) out.flags |= region_overflow;
+    out.released = released_energy(p.kn, k, before, R);
+    return out;
+  }
+
+  // Stage 5a, the tangential displacement on the plane and the spring it loads:
+  // u_s(x) = (1 - cos ti) x - r'_i sin ti - (1 - cos tj) x - r'_j sin tj, at the faces' total
+  // turns: the kept ones plus the common turn that re-anchoring keeps as an angle
+  // (contact_state.h), so that u_s is the paper's function of (delta, theta). The spring trial
+  // is k_s (u_s - s), the offset s holding what re-anchoring moved out of the rotations plus the
+  // plastic slip.
+  struct ShearDisplacement {
+    Poly spring_trial, dus;    // k_s (u_s - s) and the change of u_s over the step, in t
+  };
+
+  inline ShearDisplacement shear_displacement(const ContactParams &p, const Kinematics &k,
+                                              const ContactState &s)
+  {
+    SinOmc ui = k.ti, uj = k.tj, ui0 = k.ti0, uj0 = k.tj0;
+    if (s.common != 0.0) {
+      // sin and 1 - cos of theta + common by the addition theorems (one sine pair for all)
+      const SinOmc c = sin_omc(s.common);
+      auto turned = [&](SinOmc &a) {
+        const SinOmc a0 = a;
+        a.sin = a0.sin * (1.0 - c.omc) + (1.0 - a0.omc) * c.sin;
+        a.omc = a0.omc + c.omc - a0.omc * c.omc + a0.sin * c.sin;
+      };
+      turned(ui);
+      turned(uj);
+      turned(ui0);
+      turned(uj0);
+    }
+    const double xo = s.origin;
+    const double s0 = s0_of(k.rpi, k.rpj, ui.sin, uj.sin), s1 = ui.omc - uj.omc;
+    const double s00 = s0_of(k.rpi0, k.rpj0, ui0.sin, uj0.sin), s10 = ui0.omc - uj0.omc;
+    ShearDisplacement out;
+    out.dus = linear((s0 - s00) + (s1 - s10) * xo, s1 - s10);
+    out.spring_trial = p.ks * (linear(s0 + s1 * xo, s1) -
+                               Poly::quadratic(s.slip_prev[0], s.slip_prev[1], s.slip_prev[2]));
+    return out;
+  }
+
+  // Stage 5c, the offset after this step: the one the step started from plus the least-squares
+  // quadratic of the point-wise plastic slip (docs/model.md, open point 3).
+  template <class F>
+  inline void slip_after(const IntervalSet &R, const double before[3], const TangentialResult &tr,
+                         double after[3])
+  {
+    for (int m = 0; m < 3; ++m) after[m] = before[m];
+    if constexpr (F::plastic) {
+      const double *S = tr.slip_moments;
+      if (S[0] != 0.0 || S[1] != 0.0 || S[2] != 0.0) {
+        double ds[3];
+        project_quadratic(R, S, ds);
+        for (int m = 0; m < 3; ++m) after[m] = before[m] + ds[m];
+      }
+    }
+  }
+
+  // The work the two elements did on the contact over the step (ContactResult::work): the
+  // trapezoid of the resultants at both ends of the step (the state holds those of the last
+  // evaluation) over the step's increments of delta and of the turns.
+  inline double work_of(const ContactResult &now, const Kinematics &k, const ContactState &s)
+  {
+    const double dd = s.delta - s.delta_prev, dti = s.theta_i - s.theta_i_prev,
+                 dtj = s.theta_j - s.theta_j_prev;
+    return 0.5 * ((now.Fn + s.Fn_last) * dd - (now.M + s.M_last) * (dti - dtj) -
+                  (now.Fs * k.rpi + s.Fs_last * k.rpi0) * dti -
+                  (now.Fs * k.rpj + s.Fs_last * k.rpj0) * dtj);
+  }
+
+}    // namespace detail
 
 // Stage 6, re-anchoring (docs/model.md): the next step starts from a new reference that keeps
 // the displacements of the contact's material points, computed from the state
@@ -663,133 +802,58 @@ template <class F>
 ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactState &s)
 {
   ContactResult out;
-  const double xo = s.origin, delta = g.delta;
-  s.delta = delta;
+  s.delta = g.delta;
   const detail::Kinematics k = detail::kinematics(g, s);
-  if (delta > k.rmin) out.flags |= beyond_validity;
+  if (g.delta > k.rmin) out.flags |= beyond_validity;
   if (!(k.rpi > 0.0 && k.rpj > 0.0)) {
     out.flags |= too_deep;
     out.alive = true;
     return out;
   }
-  const double rpi = k.rpi, rpj = k.rpj, rpi0 = k.rpi0, rpj0 = k.rpj0;
+  const detail::NormalLaw n = detail::normal_law<F>(p, g, k, s);
+  out.damping_width = n.eta_n_dt > 0.0 || n.eta_s_dt > 0.0 ? n.bstar : 0.0;
 
-  // An overlapping pair whose region emptied (width_prev == 0, not first touch) re-forms its
-  // region only while the elements approach: while they separate, the dashpot tension that
-  // emptied it would empty it again, and the lagged damping law would make the region flicker
-  // on and off from step to step (docs/model.md, open point 8).
-  const bool dormant = s.width_prev == 0.0 && s.region.empty();
-  const bool regrow = !dormant || k.dun(-xo) > 0.0;
-
-  double eta_n_dt = 0.0, eta_s_dt = 0.0, bstar = 0.0;    // eta / dt, and b* it comes from
-  detail::DampingWidth dw;
-  if constexpr (F::damping) {
-    dw = detail::damping_width<F>(p, g, k, s.width_prev, regrow);
-    bstar = dw.bstar;
-    if (bstar > 0.0 && g.dt > 0.0) {
-      eta_n_dt = detail::eta_over_dt(p.zeta_n, p.kn, bstar, g);
-      eta_s_dt = detail::eta_over_dt(p.zeta_s, p.ks, bstar, g);
-    }
-  }
-  out.damping_width = eta_n_dt > 0.0 || eta_s_dt > 0.0 ? bstar : 0.0;
-  const Poly dashpot_n = eta_n_dt * k.dun;
-  const Poly fn = p.kn * k.un + dashpot_n;
-
-  // Stage 3, contact region: (I u III) n II = I u (III n II), since I lies inside II
-  const Interval region_I =
-      !regrow ? Interval{} : (dw.have_compressed ? dw.compressed : detail::superlevel(fn, 0.0));
+  const detail::Region region = detail::region_rule<F>(p, k, n, s.region);
+  const IntervalSet &R = region.R;
   const bool had_region = !s.region.empty();
-  IntervalSet R;
-  bool overflowed = false;
-  if constexpr (F::cohesion) {
-    R = s.region;
-    R.intersect_with(detail::superlevel(fn, -p.tension));
-    overflowed = R.unite_with(region_I);
-  } else if (!region_I.empty()) {    // R = I
-    R.n = 1;
-    R.piece[0] = region_I;
-  }
-  if (R.lo() < k.plane.lo || R.hi() > k.plane.hi) {
-    out.flags |= too_wide;
-    R.intersect_with(k.plane);
-  }
-  if (overflowed) out.flags |= region_overflow;
-  out.released = detail::released_energy(p.kn, k, s.region, R);
   s.region = R;
+  out.flags |= region.flags;
+  out.released = region.released;
 
-  // M = int f_n x dx = int f_n t dt + xo F_n
-  const detail::NormalResultants nr =
-      detail::normal_resultants<F>(R, region_I, fn, k.un, dashpot_n, k.dun, xo, g.energy);
+  const detail::NormalResultants nr = detail::normal_resultants<F>(
+      R, region.compressed, n.fn, k.un, n.dashpot_n, k.dun, s.origin, g.energy);
   out.Fn = nr.Fn;
   out.width = nr.width;
-  out.M = nr.Mt + xo * nr.Fn;
+  out.M = nr.Mt + s.origin * nr.Fn;    // M = int f_n x dx = int f_n t dt + xo F_n
   out.tension_width = std::max(0.0, nr.width - nr.compressed);
   out.energy = 0.5 * p.kn * nr.energy;
   out.dissipated_damping = nr.dissipated;
   out.stiff_n = p.kn * nr.width;
   out.stiff_r = p.kn * nr.X2;
 
-  // u_s(x) = (1 - cos ti) x - r'_i sin ti - (1 - cos tj) x - r'_j sin tj, at the faces' total
-  // turns: the kept ones plus the common turn that re-anchoring keeps as an angle
-  // (contact_state.h), so that u_s is the paper's function of (delta, theta)
   bool gross_sliding = false;
   if constexpr (F::tangential) {
     if (p.ks > 0.0) {
-      SinOmc ui = k.ti, uj = k.tj, ui0 = k.ti0, uj0 = k.tj0;
-      if (s.common != 0.0) {
-        // sin and 1 - cos of theta + common by the addition theorems (one sine pair for all)
-        const SinOmc c = sin_omc(s.common);
-        auto turned = [&](SinOmc &a) {
-          const SinOmc a0 = a;
-          a.sin = a0.sin * (1.0 - c.omc) + (1.0 - a0.omc) * c.sin;
-          a.omc = a0.omc + c.omc - a0.omc * c.omc + a0.sin * c.sin;
-        };
-        turned(ui);
-        turned(uj);
-        turned(ui0);
-        turned(uj0);
-      }
-      const double s0 = s0_of(rpi, rpj, ui.sin, uj.sin), s1 = ui.omc - uj.omc;
-      const double s00 = s0_of(rpi0, rpj0, ui0.sin, uj0.sin), s10 = ui0.omc - uj0.omc;
-      const Poly dus = detail::linear((s0 - s00) + (s1 - s10) * xo, s1 - s10);
-      // spring trial: the offset holds what re-anchoring moved out of the rotations, plus the
-      // plastic slip
-      const Poly spring_trial =
-          p.ks * (detail::linear(s0 + s1 * xo, s1) -
-                  Poly::quadratic(s.slip_prev[0], s.slip_prev[1], s.slip_prev[2]));
-      const detail::TangentialResult tr =
-          detail::tangential<F>(p, R, fn, region_I, spring_trial, eta_s_dt * dus, dus, g.energy);
+      const detail::ShearDisplacement us = detail::shear_displacement(p, k, s);
+      const detail::TangentialResult tr = detail::tangential<F>(
+          p, R, n.fn, region.compressed, us.spring_trial, n.eta_s_dt * us.dus, us.dus, g.energy);
       out.Fs = tr.Fs;
       out.energy += tr.energy / (2.0 * p.ks);
       out.dissipated_damping += tr.dissipated_damping;
       out.dissipated_slip = tr.dissipated_slip;
       out.stiff_s = p.ks * nr.width;
       gross_sliding = tr.gross_sliding;
-      for (int m = 0; m < 3; ++m) s.slip[m] = s.slip_prev[m];
-      if constexpr (F::plastic) {
-        const double *S = tr.slip_moments;
-        if (S[0] != 0.0 || S[1] != 0.0 || S[2] != 0.0) {
-          double ds[3];
-          detail::project_quadratic(R, S, ds);
-          for (int m = 0; m < 3; ++m) s.slip[m] = s.slip_prev[m] + ds[m];
-        }
-      }
+      detail::slip_after<F>(R, s.slip_prev, tr, s.slip);
     }
   }
 
-  out.Ti = out.M + rpi * out.Fs;
-  out.Tj = -out.M + rpj * out.Fs;
-  {
-    const double dd = delta - s.delta_prev, dti = s.theta_i - s.theta_i_prev,
-                 dtj = s.theta_j - s.theta_j_prev;
-    out.work =
-        0.5 * ((out.Fn + s.Fn_last) * dd - (out.M + s.M_last) * (dti - dtj) -
-               (out.Fs * rpi + s.Fs_last * rpi0) * dti - (out.Fs * rpj + s.Fs_last * rpj0) * dtj);
-    s.Fn_last = out.Fn;
-    s.Fs_last = out.Fs;
-    s.M_last = out.M;
-  }
-  out.alive = !R.empty() || delta > 0.0;
+  out.Ti = out.M + k.rpi * out.Fs;
+  out.Tj = -out.M + k.rpj * out.Fs;
+  out.work = detail::work_of(out, k, s);
+  s.Fn_last = out.Fn;
+  s.Fs_last = out.Fs;
+  s.M_last = out.M;
+  out.alive = !R.empty() || g.delta > 0.0;
   out.broken = had_region && R.empty() && F::cohesion && p.tension > 0.0;
   if constexpr (F::tangential) s.sliding = gross_sliding ? 1.0 : 0.0;
   return out;
