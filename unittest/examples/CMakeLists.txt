@@ -99,6 +99,17 @@ add_test(NAME example_brazilian_quasistatic
 set_tests_properties(example_brazilian_quasistatic PROPERTIES LABELS "examples" TIMEOUT 300
   PASS_REGULAR_EXPRESSION "CHECK passed" FAIL_REGULAR_EXPRESSION "FAILED|Traceback|failed")
 
+# beam, quasi-static (in.quasistatic, 40 discs by 8 rows instead of the README's 100 by 10):
+# the kinetic energy at the first crack is below 1% of the strain energy put in, 1 and 2 ranks
+# build the same packing and agree on the first-crack load within 5%, and an indenter 20 times
+# faster breaks the 1% bound or moves the load by more than 5% (the check can fail)
+add_test(NAME example_beam_quasistatic
+  COMMAND /usr/bin/python3 ${ex}/beam/scatter.py --check --var nx 40 --var ny 8
+    --var travelcrack 5e-5 --seeds 1 --ranks 2 --faster 20 --mpiexec ${MPIEXEC_EXECUTABLE}
+    --out ${work}/beam_quasistatic)
+set_tests_properties(example_beam_quasistatic PROPERTIES LABELS "examples" TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "CHECK passed" FAIL_REGULAR_EXPRESSION "FAILED|Traceback|failed")
+
 # collapse: a shortened column (0.06 m x 0.12 m, 0.2 s of flow) of cohesive clay and of sand;
 # the clay bonds and runs out less, and no disc gains more than gravity gives; dumps read
 foreach(material clay sand)
