@@ -416,11 +416,23 @@ namespace detail {
     return vm > capm ? cap : (vm < -capm ? -1.0 * cap : v);
   }
 
+  // |q| <= c on [a, b]: at both ends, and at the extremum where it lies inside (found without a
+  // division: q' changes sign there, and q(v) = c0 - c1^2 / (4 c2))
+  inline bool within(const Poly &q, double c, double a, double b)
+  {
+    if (!(std::fabs(q(a)) <= c && std::fabs(q(b)) <= c)) return false;
+    const double da = 2.0 * q.c[2] * a + q.c[1], db = 2.0 * q.c[2] * b + q.c[1];
+    if (!((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0))) return true;    // monotone
+    return std::fabs(4.0 * q.c[2] * q.c[0] - q.c[1] * q.c[1]) <= 4.0 * std::fabs(q.c[2]) * c;
+  }
+
   // `compressed` is {f_n >= 0}, the region rule's part I: f_n changes sign at its ends.
+  // `stuck_path` false takes the general path where the stuck bond's would do (for its test).
   template <class F>
   inline TangentialResult tangential(const ContactParams &p, const IntervalSet &R, const Poly &fn,
                                      const Interval &compressed, const Poly &spring_trial,
-                                     const Poly &dashpot_s, const Poly &dus, bool energy)
+                                     const Poly &dashpot_s, const Poly &dus, bool energy,
+                                     bool stuck_path = true)
   {
     TangentialResult out;
     const double coh = F::cohesion ? p.cohesion : 0.0;
@@ -521,6 +533,20 @@ namespace detail {
         }
       }
     };
+
+    // A bond whose spring and force stay within the cohesion c over the whole region is stuck
+    // throughout (the cap, c + mu f_n where f_n > 0, is never below c): nothing splits its
+    // pieces. The general path gives the same integrals, split at the ends of {f_n >= 0}.
+    if constexpr (F::cohesion) {
+      if (stuck_path && coh > 0.0 && R.n > 0 && within(spring_trial, coh, R.lo(), R.hi()) &&
+          within(total, coh, R.lo(), R.hi())) {
+        out.gross_sliding = false;
+        for (int m = 0; m < R.n; ++m)
+          if (wide(R.piece[m].lo, R.piece[m].hi))
+            segment(R.piece[m].lo, R.piece[m].hi, spring_trial, total);
+        return out;
+      }
+    }
 
     for (int m = 0; m < R.n; ++m) {
       const double a = R.piece[m].lo, b = R.piece[m].hi;
