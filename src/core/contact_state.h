@@ -221,8 +221,7 @@ inline double n_axis_increment(double nx0, double ny0, double nx1, double ny1)
 }
 
 // A contact that starts now: no rotation accumulated, the n axis is the current one, and the
-// approach one step before is delta_prev (the adaptor passes delta - dt * approach speed, so
-// the dashpot sees the true approach rate even for pairs created overlapping; docs/model.md).
+// approach one step before is delta_prev.
 inline ContactState first_touch(double nx, double ny, double delta_prev)
 {
   ContactState s;
@@ -232,6 +231,14 @@ inline ContactState first_touch(double nx, double ny, double delta_prev)
   s.delta = delta_prev;
   s.delta_prev = delta_prev;
   return s;
+}
+
+// The same for a pair at approach delta whose normal relative speed is vn (> 0 apart): one step
+// before, it approached at that speed, so that the dashpot sees the true approach rate even
+// for pairs created overlapping (docs/model.md, first touch).
+inline ContactState first_touch(double nx, double ny, double delta, double vn, double dt)
+{
+  return first_touch(nx, ny, delta + vn * dt);
 }
 
 // The new reference a contact's plane restarts from at the start of a step (re-anchoring,

@@ -44,13 +44,12 @@ double PairGranPlaneHistory::pair_key(tagint a, tagint b)
   return static_cast<double>(mixed >> 11) + 1.0;
 }
 
-// A contact that starts now: one step before, the pair approached at its current normal
-// relative speed (docs/model.md, first touch).
+// A contact that starts now, from the pair's normal relative speed.
 static pd::ContactState new_contact(double **v, int i, int j, double nx, double ny, double delta,
                                     double dt)
 {
   const double vn = (v[j][0] - v[i][0]) * nx + (v[j][1] - v[i][1]) * ny;    // > 0 apart
-  return pd::first_touch(nx, ny, delta + vn * dt);
+  return pd::first_touch(nx, ny, delta, vn, dt);
 }
 
 PairGranPlaneHistory::PairGranPlaneHistory(LAMMPS *lmp) : Pair(lmp)
