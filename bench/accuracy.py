@@ -3,7 +3,9 @@
 
   /usr/bin/python3 bench/accuracy.py              # writes docs/accuracy.md and docs/accuracy/*.png
   /usr/bin/python3 bench/accuracy.py --check      # short subset, exit status 1 if a check fails
-  /usr/bin/python3 bench/accuracy.py --check order        # or: --check recommended (CTest)
+  /usr/bin/python3 bench/accuracy.py --check order        # or: recommended, beam (CTest)
+  /usr/bin/python3 bench/accuracy.py --sections beam,brazil [--data FILE]
+                                                  # only sections 5 and 6, spliced into the doc
   /usr/bin/python3 bench/accuracy.py --lmp PATH   # another lmp wrapper (default tools/lmp)
 
 Problems (decks in bench/accuracy/), each against a closed form derived from docs/model.md,
@@ -18,6 +20,12 @@ never from the code's own output:
               the modulus of a triangular lattice of central springs K = kn b, E = 2 K / sqrt(3),
               against dt and against the resolution (rows across the height, at a fixed aspect
               ratio); in dt also the dynamic stress during the pull (Richardson reference)
+  beam        examples/beam/in.elastic's beam with normal springs only (bench/accuracy/beam.lmp):
+              the midspan deflection under a small static load against Euler-Bernoulli and
+              Timoshenko with the lattice's E, against dt and the rows (at a fixed aspect
+              ratio), and against its Richardson extrapolation in 1/ny
+  brazil      examples/brazilian/in.quasistatic (its deck, unchanged): the strength 2P/(pi D)
+              against dt, the jaw speed and D/d, each against its Richardson extrapolation
 For each: the error against the timestep (steps per contact / per period / per pull-off
 stretch) and against LAMMPS's Loop time, the observed order in dt, the cost of 1% and 0.1%.
 
@@ -28,7 +36,10 @@ per-step output of fix print costs several times the simulation itself for two d
 fixed) and each problem at the recommended timestep (`recommended`: error below 1%; for the
 lattice at 6 rows also the gauge modulus within 0.1% of E times the closed-form height factor
 and the Poisson ratio within 1% of 1/3), without timing runs: a few seconds. The lattice runs
-take their Loop time from the run itself (it has no per-step output).
+take their Loop time from the run itself (it has no per-step output), and so do the beam and
+the Brazilian runs. --check beam: the beam at 4 rows (about 20 s). --sections runs only
+sections 5 and 6 (about 10 and 8 minutes) and replaces them, and their summary rows, in
+docs/accuracy.md; the full report runs them as well.
 """
 import argparse
 import datetime
@@ -67,7 +78,7 @@ def lammps(deck, variables, lmp, tmp):
         args += ["-var", k, str(v)]
     res = subprocess.run(args, cwd=tmp, timeout=600, capture_output=True, text=True)
     text = open(log).read() if os.path.exists(log) else ""
-    if res.returncode != 0 or "ERROR" in text:
+    if res.returncode != 0 or re.search(r"^ERROR", text, re.M):
         sys.exit("LAMMPS failed: %s\n%s\n%s" % (" ".join(args), text[-2000:], res.stderr[-2000:]))
     loops = [float(x) for x in re.findall(r"Loop time of (\S+)", text)]
     return sum(loops), text
@@ -353,6 +364,151 @@ def lattice(ny, frac, opts, tmp, gamma=None, tload=None, thold=None):
                 e_corr=Eh / (cf["E"] * cf["hf"]) - 1, e_end=Eg / (cf["E"] * cf["hf"]) - 1,
                 overshoot=(s_pull - s0) / (s_end - s0) - 1)
 
+# The beam: examples/beam/in.elastic's simply supported strip of the lattice's discs and bonds
+# (normal springs only), at ny rows, nx = 100 ny / 6 discs and supports at +-(ks - 1/2) a,
+# ks = round(0.43 nx) (the example's aspect ratio), under a step load P on the top disc at
+# midspan, damped near critically for the lowest bending mode for BEAM["settle"] / omega_1
+BEAM = dict(P=5.0, frac=0.5, settle=20.0, kappa=5.0 / 6.0)
+
+
+def beam_closed_form(ny):
+    """Euler-Bernoulli and Timoshenko (shear coefficient kappa = 5/6) midspan deflections of a
+    simply supported beam under a central point load, with the lattice's E = 2 K / sqrt(3),
+    nu = 1/3 (G = E / (2 (1 + nu)) = 3 E / 8) and the height that ny rows of spacing a carry,
+    h = ny a sqrt(3)/2 (section 4); the lowest bending mode omega_1 = (pi/S)^2 sqrt(E I / mu)."""
+    nx, ks = int(round(100 * ny / 6)), int(round(0.43 * 100 * ny / 6))
+    d, d0 = LAT["d"], LAT["overlap"]
+    E = lattice_closed_form()["E"]
+    a1 = d - d0 / 3                            # spacing at rest
+    S = 2 * (ks - 0.5) * a1
+    h = ny * a1 * math.sqrt(3) / 2
+    I = h ** 3 / 12
+    G = 3 * E / 8
+    P = BEAM["P"]
+    dEB = P * S ** 3 / (48 * E * I)
+    dsh = P * S / (4 * BEAM["kappa"] * G * h)
+    mu = ny * M_LAT / a1                        # mass per length (per unit thickness)
+    w1 = (math.pi / S) ** 2 * math.sqrt(E * I / mu)
+    return dict(nx=nx, ks=ks, S=S, h=h, I=I, E=E, G=G, dEB=dEB, dsh=dsh, dT=dEB + dsh,
+                shear=dsh / dEB, w1=w1, gamma=2 * M_LAT * w1, thold=BEAM["settle"] / w1)
+
+
+def beam(ny, frac, opts, tmp):
+    """One run of bench/accuracy/beam.lmp (its Loop time is the cost)."""
+    cf = beam_closed_form(ny)
+    loop, text = lammps("beam.lmp", {
+        "ny": ny, "nx": cf["nx"], "ks": cf["ks"], "frac": repr(frac),
+        "thold": repr(cf["thold"]), "gamma": repr(cf["gamma"]), "P": BEAM["P"],
+        "overlap": LAT["overlap"]}, opts.lmp, tmp)
+    n, bonds, e6, dt, nl, nr, nt, nb, w0 = result(
+        text, r"RESULT beam: (\S+) discs, bonds (\S+), entry 6 (\S+), dt (\S+), supports (\S+) "
+        r"(\S+) at \S+, load discs (\S+), midspan bottom discs (\S+), width sum (\S+)")
+    if (nl, nr, nt, nb) != (1, 1, 1, 2):
+        sys.exit(f"beam at {ny} rows: supports {nl} {nr}, load {nt}, midspan {nb} discs")
+    dq, = result(text, r"RESULT quarter: time \S+ deflection (\S+)")
+    d3, = result(text, r"RESULT three quarters: time \S+ deflection (\S+)")
+    de, top, span, broken, w1, steps = result(
+        text, r"RESULT end: time \S+ deflection (\S+) top (\S+) span (\S+) broken (\S+) "
+        r"width sum (\S+) steps (\S+)")
+    if abs(span / cf["S"] - 1) > 1e-9:
+        sys.exit(f"beam at {ny} rows: span {span} against {cf['S']}")
+    return dict(ny=ny, nx=cf["nx"], n=int(n), bonds=int(bonds), e6=e6, dt=dt, frac=dt / e6,
+                per=e6 / dt, steps=int(steps), loop=loop, defl=de, dq=dq, d3=d3, top=top,
+                broken=int(broken), wchange=w1 / w0 - 1, settle=d3 / de - 1,
+                ratio=de / cf["dEB"], e_EB=de / cf["dEB"] - 1, e_T=de / cf["dT"] - 1,
+                cf=cf)
+
+
+# The Brazilian test: examples/brazilian/in.quasistatic (its defaults: seed 1, spread 1e-6,
+# rows vertical, dtfrac 0.5, transits 200), small specimens. `sample` (steps between the
+# samples of the load, each the mean over them) scales so that the samples stay the same
+# stretch of the loading: with 1/dtfrac, with transits and with D.
+BZ = dict(D=0.2, dtfrac=0.5, transits=200, sample=50, seed=1)
+BZ_DECK = os.path.join(REPO, "examples", "brazilian", "in.quasistatic")
+
+
+def brazil(opts, tmp, D=None, dtfrac=None, transits=None, seed=None):
+    D = BZ["D"] if D is None else D
+    seed = BZ["seed"] if seed is None else seed
+    dtfrac = BZ["dtfrac"] if dtfrac is None else dtfrac
+    transits = BZ["transits"] if transits is None else transits
+    sample = int(round(BZ["sample"] * (BZ["dtfrac"] / dtfrac) * (transits / BZ["transits"]) *
+                       (D / BZ["D"])))
+    if 6000 % sample:      # the loading starts at step 6000: fix ave/time needs a multiple
+        sys.exit(f"brazil: sample {sample} does not divide 6000 (D {D}, dtfrac {dtfrac}, "
+                 f"transits {transits})")
+    loop, text = lammps(BZ_DECK, {"D": repr(D), "seed": seed, "dtfrac": repr(dtfrac),
+                                  "transits": repr(transits), "sample": sample, "out": tmp},
+                        opts.lmp, tmp)
+    speed, dt = result(text, r"QUASISTATIC setup: .* jaw speed (\S+) m/s, timestep (\S+) s")
+    n, P, sig, tr, ratio, rhalf, dtpk, br, pall = result(
+        text, r"RESULT quasistatic: seed \S+, discs (\S+), peak load (\S+) N/m, tensile strength "
+        r"2P/\(pi D\) = (\S+) Pa, at travel \S+ m \(closing 2 travel/D \S+, (\S+) transit "
+        r"times\), kinetic energy \S+ J/m, strain energy \S+ J/m, ratio (\S+) \(at 0.4 to 0.6 "
+        r"of the peak (\S+)\), timestep (\S+) of the estimate, broken bonds (\S+); largest load "
+        r"of all samples (\S+) N/m")
+    pc, sc, steps = result(
+        text, r"RESULT quasistatic centre: seed \S+, crack initiation at the centre at load (\S+) "
+        r"N/m, 2P/\(pi D\) = (\S+) Pa; at the end \(step (\S+)\)")
+    return dict(D=D, seed=seed, dtfrac=dtfrac, transits=transits, sample=sample, n=int(n), P=P,
+                sigma=sig,
+                tr=tr, ratio=ratio, rhalf=rhalf, dtpk=dtpk, broken=int(br), Pall=pall, Pc=pc,
+                sigc=sc, steps=int(steps), loop=loop, speed=speed, dt=dt)
+
+
+def no_order(q):
+    """Why three values admit no Richardson extrapolation."""
+    q1, q2, q3 = q
+    if (q1 - q2) * (q2 - q3) <= 0:
+        return "the differences change sign"
+    return "the differences do not shrink fast enough for a positive order"
+
+
+def richardson(h, q):
+    """Richardson extrapolation of q(h) = q0 + C h^p through three points (h1 > h2 > h3, any
+    ratios): (p, q0), or (None, None) where the differences change sign or p is not positive."""
+    (h1, h2, h3), (q1, q2, q3) = h, q
+    if (q1 - q2) * (q2 - q3) <= 0:
+        return None, None
+    r = (q1 - q2) / (q2 - q3)
+    g = lambda p: (h1 ** p - h2 ** p) / (h2 ** p - h3 ** p)
+    lo, hi = 1e-3, 20.0
+    if not g(lo) < r < g(hi):
+        return None, None
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if g(mid) < r else (lo, mid)
+    p = 0.5 * (lo + hi)
+    C = (q2 - q3) / (h2 ** p - h3 ** p)
+    return p, q3 - C * h3 ** p
+
+# the sweeps of sections 5 and 6
+BNY = (4, 6, 8, 10, 12)                      # rows, at BEAM["frac"] x entry 6
+BFRAC = (1.0, 0.7, 0.5, 0.35, 0.25, 0.125)   # dt / entry 6, at 6 rows
+BHALF = (1.0, 0.5, 0.25, 0.125)              # the halvings among BFRAC
+BZ_DT = (0.625, 0.5, 0.3125, 0.25, 0.125)    # dtfrac, halvings 0.5 0.25 0.125
+BZ_TR = (100, 200, 400, 800)                 # transits, doublings 200 400 800
+BZ_D = (0.2, 0.3, 0.4, 0.5)                  # specimen diameter (m), discs of 10 mm
+BZ_SEEDS = (2, 3)                            # more packings at the three smaller D
+
+
+def new_runs(opts, tmp, which):
+    """The runs of the beam (section 5) and the Brazilian test (section 6)."""
+    data = {}
+    if "beam" in which:
+        data["beam_ny"] = [beam(n, BEAM["frac"], opts, tmp) for n in BNY]
+        data["beam_dt"] = [data["beam_ny"][BNY.index(6)] if f == BEAM["frac"] else
+                           beam(6, f, opts, tmp) for f in BFRAC]
+    if "brazil" in which:
+        base = brazil(opts, tmp)
+        data["bz_dt"] = [base if f == BZ["dtfrac"] else brazil(opts, tmp, dtfrac=f)
+                         for f in BZ_DT]
+        data["bz_tr"] = [base if t == BZ["transits"] else brazil(opts, tmp, transits=t)
+                         for t in BZ_TR]
+        data["bz_D"] = [base if D == BZ["D"] else brazil(opts, tmp, D=D) for D in BZ_D]
+        data["bz_seeds"] = [brazil(opts, tmp, D=D, seed=sd) for D in BZ_D[:3] for sd in BZ_SEEDS]
+    return data
+
 
 # ---------------------------------------------------------------- report
 
@@ -464,6 +620,7 @@ def full(opts):
         lat_load = [lattice(6, LAT_FRAC, opts, tmp, gamma=g, tload=tl, thold=th)
                     for g, tl, th in ((20, 0.01, 0.0194), (20, 0.01, 0.08), (300, 0.0025, 0.02),
                                       (300, 0.04, 0.02))]
+        new = new_runs(opts, tmp, ("beam", "brazil"))
     elapsed = (datetime.datetime.now() - start).total_seconds()
     stamp1 = plugin_stamp()
 
@@ -553,7 +710,9 @@ def full(opts):
     w("# Accuracy: error against run time\n")
     w("Generated by `/usr/bin/python3 bench/accuracy.py` (decks in `bench/accuracy/`); "
       "`/usr/bin/python3 bench/accuracy.py --check` runs the subset that CTest runs "
-      "(CTest: `accuracy_order` and `accuracy_recommended`, label `examples`).\n")
+      "(CTest: `accuracy_order`, `accuracy_recommended` and `accuracy_beam`, label "
+      "`examples`); `--sections beam,brazil` runs only sections 5 and 6 and splices them "
+      "in.\n")
     w(f"- date: {start.strftime('%Y-%m-%d %H:%M')}, {elapsed:.0f} s for the whole report")
     w(f"- machine: {machine()}; one LAMMPS process at a time, 1 MPI rank")
     note = ""
@@ -892,13 +1051,13 @@ def full(opts):
       "(0.9969 in examples/tension/README.md, with its own relaxation and dashpots) is such "
       "an unsettled value. Settled, the modulus does not depend on the loading rate (tload "
       "0.0025 and 0.04 s above); the overshoot at the end of the pull does.\n")
-    w("Not done: the beam's deflection against Euler-Bernoulli. One resolution of "
-      "`examples/beam/in.elastic` takes about 40 s (examples/beam/README.md) and a sweep to "
-      "12 rows several minutes; its reference carries model differences of a few percent "
-      "(shear deformation, the grips' gauge length) and its modulus is the one above.\n")
+    new_lines, new_rows = new_sections(new)
+    for key in ("beam", "brazil"):
+        for line in new_lines[key]:
+            w(line)
 
     # ---- the law's integration (core only: docs/quadrature.md, bench/quadrature.py)
-    w("## 5. The law's integration: exact against N-point quadrature\n")
+    w("## 7. The law's integration: exact against N-point quadrature\n")
     w("Core only, without LAMMPS: [quadrature.md](quadrature.md) (`bench/quadrature.py`, "
       "`build/quadrature_bench`) drives the kernel and the same law on N midpoint elements with "
       "their own state (as PFC's flat joint does; N = 2 to 4096) along a compressed, a partly "
@@ -943,6 +1102,8 @@ def full(opts):
       f"{REC_FRACTION:g} x entry 6 ({LAT_FRAC:g} as good), 6 rows: {rl['loop']:.3g} s | grip "
       f"modulus {pct(rl['e_grip'])}, gauge {pct(rl['e_gauge'])}, gauge / f_h "
       f"{pct(rl['e_corr'])} |")
+    w(new_rows["beam"])
+    w(new_rows["brazil"])
     w("")
     e03 = -math.pi ** 2 / (6 * (osc_e6 / 0.3) ** 2)
     w(f"The collision and the bonded oscillator are second order in dt, as velocity Verlet "
@@ -960,6 +1121,466 @@ def full(opts):
     open(DOC, "w").write("\n".join(doc) + "\n")
     print(f"wrote {DOC} and {FIGS}/*.png in {elapsed:.0f} s")
 
+def local_orders_of(rows, key, hs, hkey="frac"):
+    """Observed orders from successive halvings (rows at the values hs of hkey), without a
+    reference: log(|q(2h) - q(h)| / |q(h) - q(h/2)|) / log(2), coarse to fine."""
+    h = sorted([r for r in rows if any(abs(r[hkey] - x) < 0.01 * x for x in hs)],
+               key=lambda r: -r[hkey])
+    d = [h[i][key] - h[i + 1][key] for i in range(len(h) - 1)]
+    return [math.log(abs(d[i] / d[i + 1])) / math.log(h[i][hkey] / h[i + 1][hkey])
+            if d[i] and d[i + 1] else float("nan") for i in range(len(d) - 1)]
+
+
+def fmt_reach(c, unit, fmt="{:.3g}"):
+    if c is None:
+        return "not reached"
+    tag, s, t = c
+    return ("<= " if tag == "<=" else "") + fmt.format(s) + f" {unit}, {t:.3g} s"
+
+
+def beam_section(data):
+    """Section 5: lines of docs/accuracy.md and the summary row."""
+    out = []
+    w = out.append
+    rows, rdt = data["beam_ny"], data["beam_dt"]
+    c6 = beam_closed_form(6)
+    r6 = rows[BNY.index(6)]
+    w("## 5. Elastic beam: midspan deflection against Euler-Bernoulli and Timoshenko\n")
+    w("The beam of `examples/beam/in.elastic` (a simply supported strip of the 10 mm bonded "
+      "discs of section 4 under a small load at midspan), in `bench/accuracy/beam.lmp`, at ny "
+      "rows of nx = 100 ny / 6 discs with the supports under the bottom-row discs at "
+      "x = +-(ks - 1/2) a, ks = round(0.43 x 100 ny / 6) (the example's aspect ratio; ny = 6, "
+      "nx = 100, ks = 43 is the example). Made for a sweep in dt and size, as the strip of "
+      "section 4: normal springs only and no dashpots (`tangential no damping no`), the exact "
+      "relaxed start (the positions scaled to the force-free overlap), the supports two "
+      "bottom-row discs held in y (rollers, free in x, without a contact of their own), the "
+      f"load P = {BEAM['P']:g} N/m on the top disc at midspan from the start, and fix viscous "
+      "gamma = 2 m omega_1 (critical for the lowest bending mode, omega_1 = (pi/S)^2 "
+      "sqrt(E I / mu), mu = ny m / a the mass per length) over a hold of "
+      f"{BEAM['settle']:g} / omega_1 ({c6['thold']:.4f} s at 6 rows); dt = thold / (4 "
+      "ceil(thold / (4 f x entry 6))), so that every run samples the same times. The "
+      "deflection is that of in.elastic: the midspan bottom discs against the supports. "
+      f"P is a tenth of in.elastic's 50 N/m: at 50 N/m the bending stretches the bottom bonds' "
+      "edges past T/kn and the regions shrink; here the summed width of all bonded regions "
+      "(`compute pair/local` p4) is unchanged over every run (largest relative change "
+      f"{max(abs(r['wchange']) for r in rows + rdt):.1e}) and no bond breaks: the beam is the "
+      "linear lattice of section 4.\n")
+    w("**The closed form.** With the lattice's E = 2 K / sqrt(3) = "
+      f"{c6['E']:.6e} Pa and nu = 1/3 (section 4; G = E / (2 (1 + nu)) = 3 E / 8), the height "
+      "that ny rows of spacing a carry, h = ny a sqrt(3)/2 (section 4's gauge modulus is E to "
+      "0.004% with it), I = h^3 / 12 and the span S between the supports:\n")
+    w("    Euler-Bernoulli:  w_EB = P S^3 / (48 E I)")
+    w("    Timoshenko:       w_T  = w_EB + P S / (4 k G h),  k = 5/6:  w_T / w_EB = 1 + "
+      "(E / (k G)) (h/S)^2 = 1 + 3.2 (h/S)^2\n")
+    w(f"(at 6 rows S = {c6['S']:.6f} m, h = {c6['h']:.6f} m, S/h = {c6['S'] / c6['h']:.3f}, "
+      f"w_EB = {c6['dEB']:.6e} m, shear share {pct(c6['shear'], 4)}; the shear share is the "
+      "same at every ny to the rounding of ks, since the aspect ratio is fixed). Both are beam "
+      "theories: the plane-stress solution of a point-loaded strip differs from Timoshenko "
+      "by terms of order (h/S)^2 as well (the load's local field, the supports at the bottom "
+      "fibre), so that neither is the continuum limit of this sweep. That limit is taken "
+      "from the runs: a Richardson extrapolation in 1/ny of w / w_T, q(ny) = q_inf + "
+      "C ny^-p, through the three finest resolutions (p solved from their differences).\n")
+    qs = [r["defl"] / r["cf"]["dT"] for r in rows]
+    ps = [richardson([1.0 / rows[i + k]["ny"] for k in range(3)], qs[i:i + 3])
+          for i in range(len(rows) - 2)]
+    p_fin, q_inf = ps[-1]
+    for r, q in zip(rows, qs):
+        r["e_inf"] = q / q_inf - 1 if q_inf else float("nan")
+    w("**Resolution** (dt = " f"{BEAM['frac']:g} x entry 6; the static deflection does not "
+      "depend on dt, see below). Settling: the deflection at 3/4 of the hold against its "
+      "end.\n")
+    w("| rows ny | discs nx | discs | steps | Loop time (s) | deflection (m) | w / w_EB | "
+      "against w_EB | against w_T | against the extrapolated limit | settling |")
+    w("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    for r in rows:
+        w(f"| {r['ny']} | {r['nx']} | {r['n']} | {r['steps']} | {r['loop']:.3f} | "
+          f"{r['defl']:.9e} | {r['ratio']:.5f} | {pct(r['e_EB'], 4)} | {pct(r['e_T'], 4)} | "
+          f"{pct(r['e_inf'], 3)} | {r['settle']:+.1e} |")
+    w("")
+    w("Richardson in 1/ny of w / w_T, per triple of successive resolutions (coarse to fine): "
+      "orders " + ", ".join(f"{p:.3f}" if p else "none" for p, _ in ps) + "; limits " +
+      ", ".join(f"{q:.6f}" if q else "none" for _, q in ps) + ". The finest triple gives "
+      f"w / w_T -> {q_inf:.6f} (w / w_EB -> {q_inf * (1 + rows[-1]['cf']['shear']):.6f} at "
+      f"12 rows' span), {pct(q_inf - 1, 3)} from Timoshenko.\n")
+    ny = [r["ny"] for r in rows]
+    lt = [r["loop"] for r in rows]
+    w("| deflection against | observed order in 1/ny | 1% reached at | 0.1% reached at |")
+    w("| --- | --- | --- | --- |")
+    o_T = fit_order([1.0 / n for n in ny], [r["e_T"] for r in rows])
+    o_inf = fit_order([1.0 / n for n in ny], [r["e_inf"] for r in rows])
+    res = {}
+    for name, key, o in (("Euler-Bernoulli", "e_EB", None), ("Timoshenko", "e_T", o_T),
+                         ("the extrapolated limit", "e_inf", o_inf)):
+        c1, c2 = (cost_to_reach(ny, lt, [r[key] for r in rows], t) for t in (1e-2, 1e-3))
+        res[key] = (c1, c2)
+        ot = f"{o:.2f} (least squares, all rows)" if o is not None else \
+            f"none: tends to the shear share {pct(c6['shear'], 3)}"
+        fin = f" (finest: {pct(rows[-1][key], 3)} at {rows[-1]['ny']} rows)"
+        w(f"| {name} | {ot} | {fmt_reach(c1, 'rows')}{'' if c1 else fin} | "
+          f"{fmt_reach(c2, 'rows')}{'' if c2 else fin} |")
+    w("")
+    ny01 = t01 = None
+    if p_fin and abs(rows[-1]["e_inf"]) > 1e-3:     # where 0.1% of the limit lies, by C ny^-p
+        ny01 = rows[-1]["ny"] * (abs(rows[-1]["e_inf"]) / 1e-3) ** (1 / p_fin)
+        t01 = rows[-1]["loop"] * (ny01 / rows[-1]["ny"]) ** 3
+    w("(cost: Loop time of the whole deck, interpolated in ny as in section 4; it grows as "
+      "ny^3, ny^2 discs for a hold proportional to the bending period, proportional to ny at "
+      "a fixed aspect ratio.) At a fixed aspect ratio the beam never reaches Euler-Bernoulli: "
+      "the deflection tends to the continuum's, which has the shear share of Timoshenko "
+      f"({pct(c6['shear'], 3)}) and {'a little more' if q_inf > 1 else 'a little less'} "
+      f"({pct(q_inf - 1, 3)} against Timoshenko by the extrapolation; the plane-stress "
+      "corrections to the beam theory are of order (h/S)^2 = "
+      f"{(c6['h'] / c6['S']) ** 2:.2e}). The discreteness error of a few rows is large and "
+      "falls as about 1/ny^2: "
+      f"{pct(rows[0]['e_T'], 3)} against Timoshenko at {rows[0]['ny']} rows, "
+      f"{pct(r6['e_T'], 3)} at 6 (in.elastic's section), {pct(rows[-1]['e_T'], 3)} at "
+      f"{rows[-1]['ny']}" + (
+          f"; 0.1% of the limit would take about {ny01:.0f} rows by the finest triple's "
+          f"C ny^-p, some {t01:.2g} s by the ny^3 cost" if ny01 else "") +
+      ". examples/beam's 1.145 (README) is a different comparison: "
+      "tangential springs as well, the modulus 2.7428e8 Pa that examples/tension measures "
+      "with its grips (its own errors: section 4), and h = H + d; here, with the lattice's "
+      f"closed-form E and h, the same 6-row beam gives w / w_EB = {r6['ratio']:.5f}.\n")
+    w("![beam: resolution](accuracy/beam.png)\n")
+    # ---- timestep
+    fine = min(rdt, key=lambda r: r["dt"])
+    for r in rdt:
+        r["e_stat"] = r["defl"] / fine["defl"] - 1
+        r["e_q"] = r["dq"] / fine["dq"] - 1
+    lo_s = local_orders_of(rdt, "defl", BHALF)
+    lo_q = local_orders_of(rdt, "dq", BHALF)
+    w(f"**Timestep** (6 rows, dt = f x entry 6, entry 6 = {r6['e6']:.6e} s; errors against "
+      "the finest run): the deflection at the end of the hold (static) and at a quarter of "
+      "it (t = 5 / omega_1, a dynamic state: the beam is still moving towards its rest, at "
+      f"{pct(fine['dq'] / fine['defl'] - 1, 3)} of it). Local orders from the halvings "
+      f"({', '.join(f'{f:g}' for f in BHALF)} x entry 6), as in section 4.\n")
+    w("| f = dt / entry 6 | dt (s) | steps | Loop time (s) | deflection (m) | against the "
+      "finest dt | at a quarter of the hold, against the finest dt |")
+    w("| --- | --- | --- | --- | --- | --- | --- |")
+    for r in rdt:
+        w(f"| {r['frac']:.4f} | {r['dt']:.4e} | {r['steps']} | {r['loop']:.3f} | "
+          f"{r['defl']:.9e} | {r['e_stat']:+.2e} | {r['e_q']:+.3e} |")
+    w("")
+    fmt_lo = lambda v: ", ".join(f"{x:.2f}" for x in v)
+    w(f"Local orders, coarse to fine: static {fmt_lo(lo_s)}; at a quarter of the hold "
+      f"{fmt_lo(lo_q)}. The static deflection moves by "
+      f"{max(abs(r['e_stat']) for r in rdt):.1e} at most over the sweep, what is left of the "
+      "transient (settling column above): the static state is a fixed point of velocity "
+      "Verlet at any dt, and with the regions fixed the lattice is linear, so the timestep "
+      "has no share in the error against the beam theories. In the dynamic state the "
+      f"differences are at most {max(abs(r['e_q']) for r in rdt):.1e} of the deflection, "
+      "first order (LAMMPS's fix viscous takes the half-step velocity). Recommended: any "
+      f"stable dt for the static deflection (here {BEAM['frac']:g} x entry 6 for the sweep); "
+      f"the recommended {REC_FRACTION:g} x entry 6 costs 5 times as much for the same "
+      "number (CTest `accuracy_beam` checks it at 4 rows). The accuracy of a beam is set by "
+      "its rows.\n")
+    w("![beam: timestep](accuracy/beam_dt.png)\n")
+    c1T, c2T = res["e_T"]
+    c1i, c2i = res["e_inf"]
+    row = (f"| elastic beam: midspan deflection | in dt none (static; at a quarter of the "
+           f"hold local orders {fmt_lo(lo_q)}); in 1/ny {o_T:.2f} (against w_T) | "
+           f"{fmt_reach(c1T, 'rows')} (w_T), {fmt_reach(c1i, 'rows')} (limit); w_EB not "
+           f"reached ({pct(rows[-1]['e_EB'], 3)} at {rows[-1]['ny']} rows) | "
+           f"{fmt_reach(c2T, 'rows')} (w_T), {fmt_reach(c2i, 'rows')} (limit; "
+           f"{pct(rows[-1]['e_inf'], 3)} at {rows[-1]['ny']} rows"
+           + (f", about {ny01:.0f} rows by extrapolation" if ny01 else "") + ") | any stable dt "
+           f"({BEAM['frac']:g} x entry 6 here); rows decide | 6 rows: w / w_EB "
+           f"{r6['ratio']:.4f}, against w_T {pct(r6['e_T'], 3)}, {r6['loop']:.3g} s |")
+    return out, row, dict(q_inf=q_inf, p=p_fin)
+
+
+def brazil_section(data):
+    out = []
+    w = out.append
+    seqs = (("timestep", "bz_dt", "dtfrac", lambda r: r["dt"], "dt (s)", BZ_DT[1:2] + BZ_DT[3:]),
+            ("jaw speed", "bz_tr", "transits", lambda r: r["speed"], "jaw speed (m/s)",
+             BZ_TR[1:]),
+            ("resolution", "bz_D", "D", lambda r: LAT["d"] / r["D"], "d / D", BZ_D[1:]))
+    w("## 6. A failure observable: the Brazilian strength, Richardson-extrapolated\n")
+    w("`examples/brazilian/in.quasistatic` (README, section \"Quasi-static test: a material "
+      "constant\"): 10 mm bonded sandstone discs (sizes d +- 1 um from seed "
+      f"{BZ['seed']}), rows along the loaded diameter, curved jaws closing in `transits` wave "
+      "transit times D / c to the expected peak, dt = `dtfrac` x entry 6 with the jaws in "
+      "place; the observable is the indirect tensile strength 2 P / (pi D) at the peak load "
+      "P (the largest of the loads averaged over `sample` steps whose kinetic energy is "
+      "below 1% of the strain energy). Its defaults (dtfrac 0.5, transits 200, sample 50) "
+      f"at D = {BZ['D']:g} m are the base point of three sequences, each varying one of: the "
+      "timestep (dtfrac), the jaw speed (transits; the speed is proportional to "
+      "1/transits) and the resolution (D / d at fixed d: D = "
+      f"{', '.join(f'{D:g}' for D in BZ_D)} m). `sample` scales with 1/dtfrac, with "
+      "transits and with D, so that a sample is always the same stretch of the loading (the "
+      "same closing 2 travel / D); nothing else differs from the deck's defaults. There is "
+      "no closed form; the reference of each sequence is its Richardson extrapolation "
+      "through its three finest points, q(h) = q_inf + C h^p, h the varied quantity (dt, "
+      "jaw speed, d / D), with p solved from the differences (the sequences' ratios of h are "
+      "2, 2 and 4/3, 5/4). The relaxation (6000 steps at 0.3 x entry 6 of the packing) is "
+      "the same in every run and is included in the Loop time.\n")
+    summary = []
+    refs = {}
+    for name, key, var, hfun, hname, finest in seqs:
+        rows = data[key]
+        fin = [r for r in rows if any(abs(r[var] - x) < 1e-9 * x for x in finest)]
+        fin.sort(key=lambda r: -hfun(r))
+        p, q_inf = richardson([hfun(r) for r in fin], [r["sigma"] for r in fin])
+        ref = q_inf if q_inf else fin[-1]["sigma"]
+        refs[key] = (p, q_inf)
+        for r in rows:
+            r["e_ref"] = r["sigma"] / ref - 1
+        w(f"**{name.capitalize()}**" + (f" (D = {BZ['D']:g} m, transits 200)" if key == "bz_dt"
+                                        else f" (D = {BZ['D']:g} m, dtfrac 0.5)" if key == "bz_tr"
+                                        else " (dtfrac 0.5, transits 200)") + ":\n")
+        w(f"| {var} | {hname} | sample | discs | steps | Loop time (s) | peak P (N/m) | "
+          "2P/(pi D) (Pa) | against the extrapolation | transit times to the peak | "
+          "E_kin/E_strain at the peak | at 0.4-0.6 of it | dt / entry 6 at the peak | centre "
+          "crack 2P/(pi D) (Pa) |")
+        w("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | "
+          "--- |")
+        for r in rows:
+            w(f"| {r[var]:g} | {hfun(r):.4g} | {r['sample']} | {r['n']} | {r['steps']} | "
+              f"{r['loop']:.2f} | {r['P']:.8g} | {r['sigma']:.8g} | {pct(r['e_ref'], 3)} | "
+              f"{r['tr']:.4g} | {r['ratio']:.3e} | {r['rhalf']:.3e} | {r['dtpk']:.3f} | "
+              f"{r['sigc']:.8g} |")
+        w("")
+        # refinement: larger is finer
+        refn = [1.0 / hfun(r) for r in rows]
+        c1, c2 = (cost_to_reach(refn, [r["loop"] for r in rows], [r["e_ref"] for r in rows],
+                                t) for t in (1e-2, 1e-3))
+        inv = {"bz_dt": ("1/dt", lambda v: f"dt = {1 / v:.3g} s"),
+               "bz_tr": ("1/speed", lambda v: f"jaw speed {1 / v:.3g} m/s"),
+               "bz_D": ("D/d", lambda v: f"D/d = {v:.3g}")}[key][1]
+
+        # without a reference (no order) a cost means something only where every point
+        # lies within 0.1% of the finest
+        undetermined = not p and max(abs(r["e_ref"]) for r in rows) >= 1e-3
+
+        def reach(c, inv=inv, undetermined=undetermined):
+            if undetermined:
+                return "undetermined (no converging sequence)"
+            if c is None:
+                return "not reached"
+            return ("<= " if c[0] == "<=" else "") + f"{inv(c[1])}, {c[2]:.3g} s"
+        if p:
+            w(f"Richardson through {', '.join(f'{x:g}' for x in finest)}: order p = {p:.3f}, "
+              f"2P/(pi D) -> {q_inf:.8g} Pa; the finest point is {pct(fin[-1]['e_ref'], 3)} "
+              f"from it; cost of 1%: {reach(c1)}; of 0.1%: {reach(c2)}.\n")
+        else:
+            w(f"Richardson through {', '.join(f'{x:g}' for x in finest)}: "
+              f"{no_order([r['sigma'] for r in fin])}: no order; the errors above are against "
+              f"the finest point; cost of 1%: {reach(c1)}; of 0.1%: {reach(c2)}.\n")
+        spread = (max(r["sigma"] for r in rows) - min(r["sigma"] for r in rows)) / ref
+        summary.append((name, p, q_inf, c1, c2, spread, reach))
+    # the resolution over three packings (seeds) at each of the three smaller D
+    if data.get("bz_seeds"):
+        by = {}
+        for r in [r for r in data["bz_D"] if r["D"] in BZ_D[:3]] + data["bz_seeds"]:
+            by.setdefault(r["D"], []).append(r)
+        Ds = sorted(by)
+        mean = {D: sum(r["sigma"] for r in by[D]) / len(by[D]) for D in Ds}
+        sd = {D: math.sqrt(sum((r["sigma"] - mean[D]) ** 2 for r in by[D]) / (len(by[D]) - 1))
+              for D in Ds}
+        cost = {D: sum(r["loop"] for r in by[D]) for D in Ds}
+        p, q_inf = richardson([LAT["d"] / D for D in Ds], [mean[D] for D in Ds])
+        ref = q_inf if q_inf else mean[Ds[-1]]
+        seeds = sorted({r["seed"] for D in Ds for r in by[D]})
+        w(f"**Resolution over packings**: seeds {', '.join(map(str, seeds))} at D = "
+          f"{', '.join(f'{D:g}' for D in Ds)} m (dtfrac 0.5, transits 200); the mean over the "
+          "seeds against its Richardson extrapolation in d / D.\n")
+        w("| D (m) | D/d | " + " | ".join(f"seed {x}: 2P/(pi D) (Pa)" for x in seeds) +
+          " | mean (Pa) | standard deviation | mean against the extrapolation | Loop time, all "
+          "seeds (s) |")
+        w("| --- | --- | " + " | ".join("---" for _ in seeds) + " | --- | --- | --- | --- |")
+        for D in Ds:
+            vals = {r["seed"]: r["sigma"] for r in by[D]}
+            w(f"| {D:g} | {D / LAT['d']:.0f} | " + " | ".join(f"{vals[x]:.8g}" for x in seeds) +
+              f" | {mean[D]:.8g} | {sd[D] / mean[D] * 100:.3g}% | {pct(mean[D] / ref - 1, 3)} | "
+              f"{cost[D]:.1f} |")
+        w("")
+        errs = [mean[D] / ref - 1 for D in Ds]
+        c1, c2 = (cost_to_reach([D / LAT["d"] for D in Ds], [cost[D] for D in Ds], errs, t)
+                  for t in (1e-2, 1e-3))
+        rr = lambda c: "undetermined (no converging sequence)" if not p else \
+            "not reached" if c is None else \
+            ("<= " if c[0] == "<=" else "") + f"D/d = {c[1]:.3g}, {c[2]:.3g} s"
+        if p:
+            w(f"Richardson through the means: order p = {p:.3f}, 2P/(pi D) -> {q_inf:.8g} Pa. "
+              f"1% reached at {rr(c1)}; 0.1% at {rr(c2)} (the cost of all seeds at that D).\n")
+        else:
+            w(f"Richardson through the means: {no_order([mean[D] for D in Ds])}: no "
+              "order; the errors above are against the finest mean; cost of 1%: "
+              f"{rr(c1)}; of 0.1%: {rr(c2)}.\n")
+        refs["bz_seeds"] = (p, q_inf, sd, mean, rr(c1), rr(c2))
+    w("![Brazilian strength](accuracy/brazil.png)\n")
+    return out, summary, refs
+
+
+def new_sections(data):
+    """Sections 5 and 6 from the runs of new_runs (those present), their figures and their
+    rows of the summary table: (lines by section, summary rows by section)."""
+    os.makedirs(FIGS, exist_ok=True)
+    lines, rows = {}, {}
+    if "beam_ny" in data:
+        lines["beam"], rows["beam"], _ = beam_section(data)
+        br, bd = data["beam_ny"], data["beam_dt"]
+        plot(os.path.join(FIGS, "beam.png"), "Elastic beam (normal springs only): resolution",
+             [(name, [r["ny"] for r in br], [r["loop"] for r in br], [r[k] for r in br])
+              for name, k in (("against Euler-Bernoulli", "e_EB"), ("against Timoshenko", "e_T"),
+                              ("against the extrapolated limit", "e_inf"))],
+             f"rows ny (nx = 100 ny / 6, dt = {BEAM['frac']:g} x entry 6)", [])
+        plot(os.path.join(FIGS, "beam_dt.png"), "Elastic beam, 6 rows: timestep (against the "
+             "finest run)",
+             [(name, [r["per"] for r in bd], [r["loop"] for r in bd], [r[k] for r in bd])
+              for name, k in (("static deflection", "e_stat"),
+                              ("deflection at a quarter of the hold", "e_q"))],
+             "entry 6 / dt", [])
+    if "bz_dt" in data:
+        out, summary, refs = brazil_section(data)
+        w = out.append
+        (_, p_dt, q_dt, c1_dt, c2_dt, s_dt, r_dt), (_, p_tr, q_tr, c1_tr, c2_tr, s_tr, r_tr), \
+            (_, p_D, q_D, c1_D, c2_D, s_D, r_D) = summary
+        base = data["bz_dt"][BZ_DT.index(BZ["dtfrac"])]
+        dts = data["bz_dt"]
+        dmax = (max(r["sigma"] for r in dts) - min(r["sigma"] for r in dts)) / base["sigma"]
+        tr = data["bz_tr"]
+        e200 = tr[BZ_TR.index(200)]["e_ref"]
+        w(f"**The timestep** has no measurable share: over dtfrac {min(BZ_DT):g} to "
+          f"{max(BZ_DT):g} ({min(r['dtpk'] for r in dts):.3f} to "
+          f"{max(r['dtpk'] for r in dts):.3f} of the estimate at the peak) the strength moves "
+          f"by {dmax:.1e} of it, not monotonically, so that no order can be fitted. With "
+          "`sample` fixed at the deck's 50 steps instead, halving dt moved it by 6.6e-4 "
+          "(README: 12887.244 and 12895.777 N/m): there the samples of the peak moved with "
+          "dt, not the integration. "
+          "Recommended: the deck's 0.5 x entry 6.\n")
+        w(f"**The jaw speed** is the largest controllable error: order {p_tr:.2f} in the speed "
+          f"through transits 200, 400 and 800 (Richardson), the deck's 200 transit times "
+          f"{pct(e200, 3)} from the extrapolated quasi-static strength {q_tr:.8g} Pa, 0.1% "
+          f"reached at {r_tr(c2_tr)} (one triple: the order is that of these three "
+          f"points); twice as fast ({BZ_TR[0]} transits) {pct(tr[0]['e_ref'], 3)}" +
+          (", outside the asymptotic range (there faster jaws raise the strength; from 200 "
+           "transits on it rises as the jaws slow)" if tr[0]["sigma"] > tr[1]["sigma"] <
+           tr[2]["sigma"] else "") + ".\n" if p_tr else
+          "**The jaw speed**: the differences change sign, no order.\n")
+        sq = refs.get("bz_seeds")
+        if sq:
+            p_s, q_s, sd, mean, s1, s2 = sq
+            sdm = max(sd[D] / mean[D] for D in sd)
+            w(f"**The resolution** is not a converging sequence at this size: for one seed the "
+              f"strength moves by {s_D:.2e} of its reference over D/d = 20 to 50, not "
+              "monotonically, because each D cuts another specimen from the lattice with other "
+              f"disc sizes at its sites; over seeds the standard deviation at one D is up to "
+              f"{sdm * 100:.3g}% of the mean (1.99% at D = 0.5 m over 5 seeds, README). "
+              + (f"The seed means give an order {p_s:.2f} and a limit {q_s:.8g} Pa, but with "
+                 f"three seeds each mean is uncertain by {sdm / math.sqrt(3) * 100:.2g}% (the "
+                 "standard deviation over sqrt(3)), larger than or comparable to the "
+                 "differences the extrapolation uses: the limit is not better than that."
+                 if p_s else
+                 "The seed means fall with D ("
+                 + ", ".join(f"{mean[D]:.6g}" for D in sorted(mean)) + " Pa) with differences "
+                 "that do not shrink, and their standard errors (the standard deviation over "
+                 f"sqrt(3), up to {sdm / math.sqrt(3) * 100:.2g}%) are comparable to those "
+                 "differences" + ("; at D = 0.5 m the mean over 5 seeds, 40005.7 Pa (README), "
+                                  "lies above the mean at 0.4 m" if mean[max(mean)] < 40005.7
+                                  else "") +
+                 ": the sequence is not in an asymptotic range, and no reference can be "
+                 "extrapolated from it.") +
+              " A strength to 1% needs the mean over packings, at a size where their scatter "
+              "falls below it; the timestep and the jaw speed vary on one packing.\n")
+        lines["brazil"] = out
+        seq = [("dt", "bz_dt", "dtfrac", lambda r: BZ["dtfrac"] / r["dtfrac"]),
+               ("jaw speed", "bz_tr", "transits", lambda r: r["transits"] / BZ["transits"]),
+               ("resolution D/d", "bz_D", "D", lambda r: r["D"] / BZ["D"])]
+        plot(os.path.join(FIGS, "brazil.png"), "Brazilian strength against its Richardson "
+             "extrapolations",
+             [(name, [f(r) for r in data[k]], [r["loop"] for r in data[k]],
+               [r["e_ref"] for r in data[k]]) for name, k, _, f in seq],
+             "refinement against the default (dt, jaw speed: 1/x; D: x)", [])
+        fo = lambda p: f"{p:.2f}" if p else "none (differences change sign)"
+        D1, D2 = r_D(c1_D) + " (seed 1)", r_D(c2_D) + " (seed 1)"
+        if sq:
+            D1, D2 = sq[4] + " (mean of 3 seeds)", sq[5] + " (mean of 3 seeds)"
+        rows["brazil"] = (
+            f"| Brazilian strength 2P/(pi D) (in.quasistatic, D = {BZ['D']:g} m) | dt "
+            f"{fo(p_dt)}, jaw speed {fo(p_tr)}, d/D {fo(p_D)} (Richardson) | {r_dt(c1_dt)}; "
+            f"{r_tr(c1_tr)}; {D1} | {r_dt(c2_dt)}; {r_tr(c2_tr)}; {D2} | the deck's "
+            f"0.5 x entry 6 and 200 transits | {base['sigma']:.8g} Pa: "
+            f"{pct(data['bz_dt'][BZ_DT.index(0.5)]['e_ref'], 3)} (dt), "
+            f"{pct(data['bz_tr'][BZ_TR.index(200)]['e_ref'], 3)} (speed), "
+            f"{pct(data['bz_D'][BZ_D.index(BZ['D'])]['e_ref'], 3)} (D) from the "
+            f"extrapolations, {base['loop']:.3g} s |")
+        if sq:
+            rows["brazil"] = rows["brazil"].replace(
+                f"d/D {fo(p_D)} (Richardson)", f"d/D {fo(p_D)} (seed 1), "
+                f"{fo(sq[0])} (mean of 3 seeds; Richardson)")
+    return lines, rows
+
+
+SECTION_HEADS = {"beam": "## 5. Elastic beam", "brazil": "## 6. A failure observable"}
+
+
+def splice(lines, rows, note):
+    """Replaces (or inserts) sections 5 and 6 and their summary rows in docs/accuracy.md,
+    keeping the other sections' generated text."""
+    doc = open(DOC).read().split("\n")
+    doc = [l for l in doc if not l.startswith("Not done: the beam's deflection")]
+    for key in ("beam", "brazil"):
+        if key not in lines:
+            continue
+        new = "\n".join(lines[key]).split("\n")
+        start = next((i for i, l in enumerate(doc) if l.startswith(SECTION_HEADS[key])), None)
+        if start is None:
+            start = end = next(i for i, l in enumerate(doc)
+                               if re.match(r"## \d\. The law's integration", l))
+        else:
+            end = next(i for i in range(start + 1, len(doc)) if doc[i].startswith("## "))
+        doc[start:end] = new
+        tag = "| elastic beam:" if key == "beam" else "| Brazilian strength"
+        at = next((i for i, l in enumerate(doc) if l.startswith(tag)), None)
+        if at is not None:
+            doc[at] = rows[key]
+        else:
+            after = "| elastic beam:" if key == "brazil" and any(
+                l.startswith("| elastic beam:") for l in doc) else "| elastic strip:"
+            at = next(i for i, l in enumerate(doc) if l.startswith(after))
+            doc.insert(at + 1, rows[key])
+    doc = [re.sub(r"^## 5\. The law's integration", "## 7. The law's integration", l)
+           for l in doc]
+    doc = [l for l in doc if not l.startswith("- sections 5 and 6:")]
+    doc = [l.replace("(CTest: `accuracy_order` and `accuracy_recommended`, label `examples`).",
+                     "(CTest: `accuracy_order`, `accuracy_recommended` and `accuracy_beam`, "
+                     "label `examples`); `--sections beam,brazil` runs only sections 5 and 6 "
+                     "and splices them in.") for l in doc]
+    at = next(i for i, l in enumerate(doc) if l.startswith("- date:"))
+    doc.insert(at + 1, note)
+    open(DOC, "w").write("\n".join(doc))
+
+
+def sections(opts, which):
+    """--sections: runs sections 5 (beam) and/or 6 (brazil) and splices them into DOC."""
+    import json
+    bad = [x for x in which if x not in ("beam", "brazil")]
+    if bad:
+        sys.exit(f"--sections: unknown {bad} (beam, brazil)")
+    start = datetime.datetime.now()
+    if opts.data and os.path.exists(opts.data):
+        data = json.load(open(opts.data))
+        when = datetime.datetime.fromtimestamp(os.path.getmtime(opts.data))
+    else:
+        with tempfile.TemporaryDirectory() as tmp:
+            data = new_runs(opts, tmp, which)
+        data["elapsed"] = (datetime.datetime.now() - start).total_seconds()
+        data["commit"] = git("rev-parse", "--short", "HEAD") or "unknown"
+        when = start
+        if opts.data:
+            json.dump(data, open(opts.data, "w"))
+    lines, rows = new_sections({k: v for k, v in data.items()
+                                if ("beam" in which and k.startswith("beam")) or
+                                ("brazil" in which and k.startswith("bz"))})
+    note = (f"- sections 5 and 6: generated by `bench/accuracy.py --sections "
+            f"{','.join(which)}`, {when.strftime('%Y-%m-%d %H:%M')}, {data['elapsed']:.0f} s "
+            f"of runs (each run once: its Loop time is its cost), commit `{data['commit']}`; "
+            "the other sections as above")
+    splice(lines, rows, note)
+    print(f"spliced sections {', '.join(which)} into {DOC}")
+
 # ---------------------------------------------------------------- --check
 
 
@@ -976,7 +1597,7 @@ def check(opts, which="all"):
 
     with tempfile.TemporaryDirectory() as tmp:
         pers = (20, 40, 80, 160) if which in ("all", "order") else (40,)
-        osc = [oscillator(p, opts, tmp) for p in pers]
+        osc = [oscillator(p, opts, tmp) for p in pers] if which != "beam" else []
         if which in ("all", "order"):
             order = fit_order([o["dt"] for o in osc], [o["e_P"] for o in osc])
             say(1.8 <= order <= 2.2,
@@ -1010,14 +1631,40 @@ def check(opts, which="all"):
             say(lt["broken"] == 0 and abs(lt["nu"] - 1 / 3) < 0.01,
                 f"lattice, 6 rows: broken bonds {lt['broken']}, Poisson ratio {lt['nu']:.5f} "
                 "(expected 0 and within 1% of 1/3)")
+        if which in ("all", "beam"):
+            # the beam at 4 rows, at the recommended dt and at the sweep's: linear (no bond
+            # breaks, the regions' summed width unchanged), static (the deflection the same at
+            # both dt: a fixed point of velocity Verlet), and between the beam theories' w_T
+            # (Euler-Bernoulli plus the closed-form shear share) and 1.1 w_T (the lattice's
+            # discreteness: docs/accuracy.md, section 5; it falls with the rows)
+            b1, b5 = beam(4, REC_FRACTION, opts, tmp), beam(4, BEAM["frac"], opts, tmp)
+            cf = b1["cf"]
+            say(b1["broken"] == 0 and abs(b1["wchange"]) < 1e-12 and abs(b5["wchange"]) < 1e-12,
+                f"beam, 4 rows: broken bonds {b1['broken']}, regions' width changed by "
+                f"{b1['wchange']:.1e} (expected 0 and below 1e-12: linear)")
+            dd = b1["defl"] / b5["defl"] - 1
+            say(abs(dd) < 1e-6, f"beam, 4 rows: static deflection at {b1['frac']:.4f} and "
+                f"{b5['frac']:.4f} x entry 6 differs by {dd:.2e} (expected below 1e-6)")
+            say(abs(b1["settle"]) < 1e-3, f"beam, 4 rows: settled to {b1['settle']:.1e} "
+                "(3/4 of the hold against its end; expected below 1e-3)")
+            q = b1["defl"] / cf["dT"]
+            say(1.0 <= q <= 1.1, f"beam, 4 rows, at dt = {REC_FRACTION:g} x entry 6: "
+                f"deflection {b1['defl']:.6e} m, w / w_EB {b1['ratio']:.5f} (Euler-Bernoulli "
+                f"{cf['dEB']:.6e} m with E = 2 K / sqrt(3), h = ny a sqrt(3)/2), w / w_T {q:.5f} "
+                f"(Timoshenko, shear share {pct(cf['shear'], 4)}; expected 1 to 1.1)")
     print("accuracy checks: " + ("passed" if ok else "FAILED"))
     return 0 if ok else 1
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--check", nargs="?", const="all", choices=("all", "order", "recommended"),
+    ap.add_argument("--check", nargs="?", const="all",
+                    choices=("all", "order", "recommended", "beam"),
                     help="short subset for CTest (default all): exit status 1 if a check fails")
+    ap.add_argument("--sections", help="only the sections 'beam' and/or 'brazil' (comma "
+                    "separated), spliced into docs/accuracy.md, the other sections kept")
+    ap.add_argument("--data", help="with --sections: a JSON file of their runs; read if it "
+                    "exists (no runs), written otherwise")
     ap.add_argument("--lmp", default=LMP, help="lmp wrapper (default tools/lmp)")
     ap.add_argument("--repeat", type=int, default=3, help="timing runs per point (best kept)")
     opts = ap.parse_args()
@@ -1026,7 +1673,10 @@ def main():
         sys.exit("run tools/setup.sh first (tools/lmp needs build/planedem.env)")
     if opts.check:
         sys.exit(check(opts, opts.check))
-    full(opts)
+    if opts.sections:
+        sections(opts, opts.sections.split(","))
+    else:
+        full(opts)
 
 
 if __name__ == "__main__":

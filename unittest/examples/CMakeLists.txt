@@ -159,6 +159,16 @@ foreach(subset order recommended)
   set_tests_properties(accuracy_${subset} PROPERTIES LABELS "examples" TIMEOUT 150
     FAIL_REGULAR_EXPRESSION "FAILED|ERROR")
 endforeach()
+# accuracy_beam (about 20 s): examples/beam's elastic beam with normal springs only at 4 rows
+# (bench/accuracy/beam.lmp), at 0.1 and 0.5 x entry 6: no bond breaks and the bonded regions
+# stay fixed (linear), the static deflection is the same at both dt (1e-6), and it lies between
+# Timoshenko's (Euler-Bernoulli with the lattice's E = 2 K / sqrt(3) and the closed-form shear
+# share) and 1.1 times it (the discreteness of 4 rows; docs/accuracy.md, section 5).
+add_test(NAME accuracy_beam
+  COMMAND timeout 120 /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/accuracy.py
+    --check beam --lmp ${lmp})
+set_tests_properties(accuracy_beam PROPERTIES LABELS "examples" TIMEOUT 150
+  FAIL_REGULAR_EXPRESSION "FAILED|ERROR")
 
 # ---------------------------------------------------------------- Python (issue 11)
 # examples/python: a parameter study through LAMMPS's own Python module, 4 points against the
