@@ -38,7 +38,7 @@ lattice at 6 rows also the gauge modulus within 0.1% of E times the closed-form 
 and the Poisson ratio within 1% of 1/3), without timing runs: a few seconds. The lattice runs
 take their Loop time from the run itself (it has no per-step output), and so do the beam and
 the Brazilian runs. --check beam: the beam at 4 rows (about 20 s). --sections runs only
-sections 5 and 6 (about 10 and 8 minutes) and replaces them, and their summary rows, in
+sections 5 and 6 (some 9 and 12 minutes) and replaces them, and their summary rows, in
 docs/accuracy.md; the full report runs them as well.
 """
 import argparse
@@ -483,7 +483,7 @@ def richardson(h, q):
     return p, q3 - C * h3 ** p
 
 # the sweeps of sections 5 and 6
-BNY = (4, 6, 8, 10, 12)                      # rows, at BEAM["frac"] x entry 6
+BNY = (4, 6, 8, 10, 12, 16)                  # rows, at BEAM["frac"] x entry 6
 BFRAC = (1.0, 0.7, 0.5, 0.35, 0.25, 0.125)   # dt / entry 6, at 6 rows
 BHALF = (1.0, 0.5, 0.25, 0.125)              # the halvings among BFRAC
 BZ_DT = (0.625, 0.5, 0.3125, 0.25, 0.125)    # dtfrac, halvings 0.5 0.25 0.125
@@ -495,10 +495,13 @@ BZ_SEEDS = (2, 3)                            # more packings at the three smalle
 def new_runs(opts, tmp, which):
     """The runs of the beam (section 5) and the Brazilian test (section 6)."""
     data = {}
+    t0 = datetime.datetime.now()
     if "beam" in which:
         data["beam_ny"] = [beam(n, BEAM["frac"], opts, tmp) for n in BNY]
         data["beam_dt"] = [data["beam_ny"][BNY.index(6)] if f == BEAM["frac"] else
                            beam(6, f, opts, tmp) for f in BFRAC]
+        data["elapsed_beam"] = (datetime.datetime.now() - t0).total_seconds()
+        t0 = datetime.datetime.now()
     if "brazil" in which:
         base = brazil(opts, tmp)
         data["bz_dt"] = [base if f == BZ["dtfrac"] else brazil(opts, tmp, dtfrac=f)
@@ -507,6 +510,7 @@ def new_runs(opts, tmp, which):
                          for t in BZ_TR]
         data["bz_D"] = [base if D == BZ["D"] else brazil(opts, tmp, D=D) for D in BZ_D]
         data["bz_seeds"] = [brazil(opts, tmp, D=D, seed=sd) for D in BZ_D[:3] for sd in BZ_SEEDS]
+        data["elapsed_brazil"] = (datetime.datetime.now() - t0).total_seconds()
     return data
 
 
@@ -1201,7 +1205,7 @@ def beam_section(data):
       "orders " + ", ".join(f"{p:.3f}" if p else "none" for p, _ in ps) + "; limits " +
       ", ".join(f"{q:.6f}" if q else "none" for _, q in ps) + ". The finest triple gives "
       f"w / w_T -> {q_inf:.6f} (w / w_EB -> {q_inf * (1 + rows[-1]['cf']['shear']):.6f} at "
-      f"12 rows' span), {pct(q_inf - 1, 3)} from Timoshenko.\n")
+      f"{rows[-1]['ny']} rows' span), {pct(q_inf - 1, 3)} from Timoshenko.\n")
     ny = [r["ny"] for r in rows]
     lt = [r["loop"] for r in rows]
     w("| deflection against | observed order in 1/ny | 1% reached at | 0.1% reached at |")
@@ -1408,7 +1412,8 @@ def brazil_section(data):
             w(f"Richardson through the means: {no_order([mean[D] for D in Ds])}: no "
               "order; the errors above are against the finest mean; cost of 1%: "
               f"{rr(c1)}; of 0.1%: {rr(c2)}.\n")
-        refs["bz_seeds"] = (p, q_inf, sd, mean, rr(c1), rr(c2))
+        refs["bz_seeds"] = (p, q_inf, sd, mean, rr(c1), rr(c2),
+                            ([D / BZ["D"] for D in Ds], [cost[D] for D in Ds], errs))
     w("![Brazilian strength](accuracy/brazil.png)\n")
     return out, summary, refs
 
@@ -1461,7 +1466,7 @@ def new_sections(data):
           "**The jaw speed**: the differences change sign, no order.\n")
         sq = refs.get("bz_seeds")
         if sq:
-            p_s, q_s, sd, mean, s1, s2 = sq
+            p_s, q_s, sd, mean, s1, s2, _ = sq
             sdm = max(sd[D] / mean[D] for D in sd)
             w(f"**The resolution** is not a converging sequence at this size: for one seed the "
               f"strength moves by {s_D:.2e} of its reference over D/d = 20 to 50, not "
@@ -1487,11 +1492,16 @@ def new_sections(data):
         lines["brazil"] = out
         seq = [("dt", "bz_dt", "dtfrac", lambda r: BZ["dtfrac"] / r["dtfrac"]),
                ("jaw speed", "bz_tr", "transits", lambda r: r["transits"] / BZ["transits"]),
-               ("resolution D/d", "bz_D", "D", lambda r: r["D"] / BZ["D"])]
+               ("resolution D/d, seed 1", "bz_D", "D", lambda r: r["D"] / BZ["D"])]
         plot(os.path.join(FIGS, "brazil.png"), "Brazilian strength against its Richardson "
              "extrapolations",
-             [(name, [f(r) for r in data[k]], [r["loop"] for r in data[k]],
-               [r["e_ref"] for r in data[k]]) for name, k, _, f in seq],
+             [(name + (" (Richardson reference)" if refs[k][0] else " (against the finest)"),
+               [f(r) for r in data[k]], [r["loop"] for r in data[k]],
+               [r["e_ref"] for r in data[k]]) for name, k, _, f in seq] +
+             ([("resolution D/d, mean of 3 seeds, Loop time of all 3 " +
+                ("(Richardson reference)" if refs["bz_seeds"][0] else "(against the finest)"),) +
+               refs["bz_seeds"][6]]
+              if refs.get("bz_seeds") else []),
              "refinement against the default (dt, jaw speed: 1/x; D: x)", [])
         fo = lambda p: f"{p:.2f}" if p else "none (differences change sign)"
         D1, D2 = r_D(c1_D) + " (seed 1)", r_D(c2_D) + " (seed 1)"
@@ -1516,7 +1526,7 @@ def new_sections(data):
 SECTION_HEADS = {"beam": "## 5. Elastic beam", "brazil": "## 6. A failure observable"}
 
 
-def splice(lines, rows, note):
+def splice(lines, rows, notes):
     """Replaces (or inserts) sections 5 and 6 and their summary rows in docs/accuracy.md,
     keeping the other sections' generated text."""
     doc = open(DOC).read().split("\n")
@@ -1543,13 +1553,16 @@ def splice(lines, rows, note):
             doc.insert(at + 1, rows[key])
     doc = [re.sub(r"^## 5\. The law's integration", "## 7. The law's integration", l)
            for l in doc]
-    doc = [l for l in doc if not l.startswith("- sections 5 and 6:")]
+    doc = [l for l in doc if not l.startswith("- sections 5 and 6:") and
+           not any(l.startswith(n.split(":")[0] + ":") for n in notes.values())]
     doc = [l.replace("(CTest: `accuracy_order` and `accuracy_recommended`, label `examples`).",
                      "(CTest: `accuracy_order`, `accuracy_recommended` and `accuracy_beam`, "
                      "label `examples`); `--sections beam,brazil` runs only sections 5 and 6 "
                      "and splices them in.") for l in doc]
     at = next(i for i, l in enumerate(doc) if l.startswith("- date:"))
-    doc.insert(at + 1, note)
+    for key in ("brazil", "beam"):       # section 5's line first
+        if key in notes:
+            doc.insert(at + 1, notes[key])
     open(DOC, "w").write("\n".join(doc))
 
 
@@ -1566,7 +1579,6 @@ def sections(opts, which):
     else:
         with tempfile.TemporaryDirectory() as tmp:
             data = new_runs(opts, tmp, which)
-        data["elapsed"] = (datetime.datetime.now() - start).total_seconds()
         data["commit"] = git("rev-parse", "--short", "HEAD") or "unknown"
         when = start
         if opts.data:
@@ -1574,11 +1586,11 @@ def sections(opts, which):
     lines, rows = new_sections({k: v for k, v in data.items()
                                 if ("beam" in which and k.startswith("beam")) or
                                 ("brazil" in which and k.startswith("bz"))})
-    note = (f"- sections 5 and 6: generated by `bench/accuracy.py --sections "
-            f"{','.join(which)}`, {when.strftime('%Y-%m-%d %H:%M')}, {data['elapsed']:.0f} s "
-            f"of runs (each run once: its Loop time is its cost), commit `{data['commit']}`; "
-            "the other sections as above")
-    splice(lines, rows, note)
+    notes = {k: f"- section {SECTION_HEADS[k][3]} ({k}): generated by `bench/accuracy.py "
+                f"--sections {','.join(which)}`, {when.strftime('%Y-%m-%d %H:%M')}, "
+                f"{data['elapsed_' + k]:.0f} s of runs (each run once: its Loop time is its "
+                f"cost), commit `{data['commit']}`" for k in which}
+    splice(lines, rows, notes)
     print(f"spliced sections {', '.join(which)} into {DOC}")
 
 # ---------------------------------------------------------------- --check
