@@ -1296,6 +1296,8 @@ def beam_section(data):
 def brazil_section(data):
     out = []
     w = out.append
+    for key in ("bz_dt", "bz_tr", "bz_D"):   # the base run is in all three: one copy each
+        data[key] = [dict(r) for r in data[key]]
     seqs = (("timestep", "bz_dt", "dtfrac", lambda r: r["dt"], "dt (s)", BZ_DT[1:2] + BZ_DT[3:]),
             ("jaw speed", "bz_tr", "transits", lambda r: r["speed"], "jaw speed (m/s)",
              BZ_TR[1:]),
@@ -1317,7 +1319,8 @@ def brazil_section(data):
       "no closed form; the reference of each sequence is its Richardson extrapolation "
       "through its three finest points, q(h) = q_inf + C h^p, h the varied quantity (dt, "
       "jaw speed, d / D), with p solved from the differences (the sequences' ratios of h are "
-      "2, 2 and 4/3, 5/4). The relaxation (6000 steps at 0.3 x entry 6 of the packing) is "
+      "2, 2 and 4/3, 5/4), or, where the three admit no positive order, the finest point. "
+      "The relaxation (6000 steps at 0.3 x entry 6 of the packing) is "
       "the same in every run and is included in the Loop time.\n")
     summary = []
     refs = {}
@@ -1334,7 +1337,7 @@ def brazil_section(data):
                                         else f" (D = {BZ['D']:g} m, dtfrac 0.5)" if key == "bz_tr"
                                         else " (dtfrac 0.5, transits 200)") + ":\n")
         w(f"| {var} | {hname} | sample | discs | steps | Loop time (s) | peak P (N/m) | "
-          "2P/(pi D) (Pa) | against the extrapolation | transit times to the peak | "
+          "2P/(pi D) (Pa) | against the reference | transit times to the peak | "
           "E_kin/E_strain at the peak | at 0.4-0.6 of it | dt / entry 6 at the peak | centre "
           "crack 2P/(pi D) (Pa) |")
         w("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | "
@@ -1390,7 +1393,7 @@ def brazil_section(data):
           f"{', '.join(f'{D:g}' for D in Ds)} m (dtfrac 0.5, transits 200); the mean over the "
           "seeds against its Richardson extrapolation in d / D.\n")
         w("| D (m) | D/d | " + " | ".join(f"seed {x}: 2P/(pi D) (Pa)" for x in seeds) +
-          " | mean (Pa) | standard deviation | mean against the extrapolation | Loop time, all "
+          " | mean (Pa) | standard deviation | mean against the reference | Loop time, all "
           "seeds (s) |")
         w("| --- | --- | " + " | ".join("---" for _ in seeds) + " | --- | --- | --- | --- |")
         for D in Ds:
@@ -1465,6 +1468,7 @@ def new_sections(data):
            tr[2]["sigma"] else "") + ".\n" if p_tr else
           "**The jaw speed**: the differences change sign, no order.\n")
         sq = refs.get("bz_seeds")
+        sdm_all = max(sq[2][D] / sq[3][D] for D in sq[2]) if sq else float("nan")
         if sq:
             p_s, q_s, sd, mean, s1, s2, _ = sq
             sdm = max(sd[D] / mean[D] for D in sd)
@@ -1503,23 +1507,22 @@ def new_sections(data):
                refs["bz_seeds"][6]]
               if refs.get("bz_seeds") else []),
              "refinement against the default (dt, jaw speed: 1/x; D: x)", [])
-        fo = lambda p: f"{p:.2f}" if p else "none (differences change sign)"
+        fo = lambda p: f"{p:.2f}" if p else "none"
         D1, D2 = r_D(c1_D) + " (seed 1)", r_D(c2_D) + " (seed 1)"
+        dD = f"d/D {fo(p_D)} (seed 1)"
         if sq:
             D1, D2 = sq[4] + " (mean of 3 seeds)", sq[5] + " (mean of 3 seeds)"
+            dD += f", {fo(sq[0])} (mean of 3 seeds)"
+        ref_of = lambda p: "the extrapolation" if p else "the finest point"
+        e_dt = data["bz_dt"][BZ_DT.index(BZ["dtfrac"])]["e_ref"]
+        e_tr = data["bz_tr"][BZ_TR.index(BZ["transits"])]["e_ref"]
         rows["brazil"] = (
-            f"| Brazilian strength 2P/(pi D) (in.quasistatic, D = {BZ['D']:g} m) | dt "
-            f"{fo(p_dt)}, jaw speed {fo(p_tr)}, d/D {fo(p_D)} (Richardson) | {r_dt(c1_dt)}; "
-            f"{r_tr(c1_tr)}; {D1} | {r_dt(c2_dt)}; {r_tr(c2_tr)}; {D2} | the deck's "
-            f"0.5 x entry 6 and 200 transits | {base['sigma']:.8g} Pa: "
-            f"{pct(data['bz_dt'][BZ_DT.index(0.5)]['e_ref'], 3)} (dt), "
-            f"{pct(data['bz_tr'][BZ_TR.index(200)]['e_ref'], 3)} (speed), "
-            f"{pct(data['bz_D'][BZ_D.index(BZ['D'])]['e_ref'], 3)} (D) from the "
-            f"extrapolations, {base['loop']:.3g} s |")
-        if sq:
-            rows["brazil"] = rows["brazil"].replace(
-                f"d/D {fo(p_D)} (Richardson)", f"d/D {fo(p_D)} (seed 1), "
-                f"{fo(sq[0])} (mean of 3 seeds; Richardson)")
+            f"| Brazilian strength 2P/(pi D) (in.quasistatic, D = {BZ['D']:g} m) | Richardson: "
+            f"dt {fo(p_dt)}, jaw speed {fo(p_tr)}, {dD} | {r_dt(c1_dt)}; {r_tr(c1_tr)}; {D1} | "
+            f"{r_dt(c2_dt)}; {r_tr(c2_tr)}; {D2} | the deck's 0.5 x entry 6 and 200 "
+            f"transits | {base['sigma']:.8g} Pa: {pct(e_dt, 3)} from {ref_of(p_dt)} in dt, "
+            f"{pct(e_tr, 3)} from {ref_of(p_tr)} in the jaw speed; in D/d no reference "
+            f"(the seed scatter: {sdm_all * 100:.3g}% at one D), {base['loop']:.3g} s |")
     return lines, rows
 
 
