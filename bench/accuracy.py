@@ -38,7 +38,7 @@ lattice at 6 rows also the gauge modulus within 0.1% of E times the closed-form 
 and the Poisson ratio within 1% of 1/3), without timing runs: a few seconds. The lattice runs
 take their Loop time from the run itself (it has no per-step output), and so do the beam and
 the Brazilian runs. --check beam: the beam at 4 rows (about 20 s). --sections runs only
-sections 5 and 6 (some 9 and 12 minutes) and replaces them, and their summary rows, in
+sections 5 and 6 (404 and 514 s here) and replaces them, and their summary rows, in
 docs/accuracy.md; the full report runs them as well.
 """
 import argparse
