@@ -26,13 +26,12 @@ import argparse
 import os
 import re
 import statistics
-import subprocess
 import sys
-import time
 
 here = os.path.dirname(os.path.abspath(__file__))
-root = os.path.dirname(os.path.dirname(here))
-lmp = os.path.join(root, "tools", "lmp")
+sys.path.insert(0, os.path.join(os.path.dirname(here), "common"))
+from deck_runs import packing, rel, run_deck  # noqa: E402
+
 deck = os.path.join(here, "in.quasistatic")
 
 num = r"([-+0-9.eE]+)"
@@ -51,29 +50,18 @@ setup_re = re.compile(r"QUASISTATIC beam setup: .* lowest bending period " + num
 
 
 def run(seed, ranks, out, extra, mpiexec):
-    os.makedirs(out, exist_ok=True)
-    cmd = ["nice", "-n", "10", "timeout", "900"]
-    if ranks > 1:
-        cmd += [mpiexec, "--oversubscribe", "-np", str(ranks)]
-    cmd += [lmp, "-in", deck, "-log", os.path.join(out, "log.lammps"), "-screen", "none",
-            "-var", "seed", str(seed), "-var", "out", out] + extra
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    t0 = time.time()
-    proc = subprocess.run(cmd, env=env, cwd=here)
-    wall = time.time() - t0
-    log = open(os.path.join(out, "log.lammps")).read()
+    status, log, wall = run_deck(deck, ranks, out, ["-var", "seed", str(seed)] + extra, mpiexec)
     c, a, s = crack_re.search(log), after_re.search(log), setup_re.search(log)
-    if proc.returncode != 0 or not (c and a and s):
+    if status != 0 or not (c and a and s):
         sys.exit("scatter.py: the run in %s failed (exit %d); see its log.lammps"
-                 % (out, proc.returncode))
+                 % (out, status))
     g = [float(x) for x in c.groups()]
     return dict(seed=seed, ranks=ranks, discs=int(g[0]), S=g[1], h=g[2], P=g[3], Pstep=g[4],
                 sigma=g[5], travel=g[6], periods=g[7], ek=g[8], es=g[9], ratio=g[10],
                 ratio_half=g[11], dtfrac=g[12], broken=g[13], x=g[14], y=g[15],
                 Pall=float(a.group(1)), ratio_all=float(a.group(4)), T1=float(s.group(1)), speed=float(s.group(2)),
                 dt=float(s.group(3)), wall=wall,
-                packing=open(os.path.join(out, "quasistatic.packing.dump")).read().split(
-                    "ITEM: ATOMS", 1)[1])
+                packing=packing(out))
 
 
 def plot(out, png):
@@ -100,10 +88,6 @@ def plot(out, png):
     ax.set_title("quasi-static three-point bending")
     fig.tight_layout()
     fig.savefig(png, dpi=90)
-
-
-def rel(a, b):
-    return abs(a - b) / abs(b)
 
 
 def main():

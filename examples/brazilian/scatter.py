@@ -22,13 +22,12 @@ import argparse
 import os
 import re
 import statistics
-import subprocess
 import sys
-import time
 
 here = os.path.dirname(os.path.abspath(__file__))
-root = os.path.dirname(os.path.dirname(here))
-lmp = os.path.join(root, "tools", "lmp")
+sys.path.insert(0, os.path.join(os.path.dirname(here), "common"))
+from deck_runs import packing, rel, run_deck  # noqa: E402
+
 deck = os.path.join(here, "in.quasistatic")
 
 num = r"([-+0-9.eE]+)"
@@ -44,28 +43,18 @@ setup_re = re.compile(r"QUASISTATIC setup: .* jaw speed " + num + r" m/s, timest
 
 
 def run(D, seed, ranks, out, extra, mpiexec):
-    os.makedirs(out, exist_ok=True)
-    cmd = ["nice", "-n", "10", "timeout", "900"]
-    if ranks > 1:
-        cmd += [mpiexec, "--oversubscribe", "-np", str(ranks)]
-    cmd += [lmp, "-in", deck, "-log", os.path.join(out, "log.lammps"), "-screen", "none",
-            "-var", "D", str(D), "-var", "seed", str(seed), "-var", "out", out] + extra
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    t0 = time.time()
-    proc = subprocess.run(cmd, env=env, cwd=here)
-    wall = time.time() - t0
-    log = open(os.path.join(out, "log.lammps")).read()
+    status, log, wall = run_deck(deck, ranks, out,
+                                 ["-var", "D", str(D), "-var", "seed", str(seed)] + extra, mpiexec)
     p, c, s = peak_re.search(log), centre_re.search(log), setup_re.search(log)
-    if proc.returncode != 0 or not (p and c and s):
+    if status != 0 or not (p and c and s):
         sys.exit("scatter.py: the run in %s failed (exit %d); see its log.lammps"
-                 % (out, proc.returncode))
+                 % (out, status))
     g = [float(x) for x in p.groups()]
     return dict(seed=seed, ranks=ranks, discs=int(g[0]), P=g[1], sigma=g[2], travel=g[3],
                 transits=g[5], ek=g[6], es=g[7], ratio=g[8], ratio_half=g[9], dtfrac=g[10],
                 broken=g[11], Pall=g[12], Pc=float(c.group(1)), sigmac=float(c.group(2)),
                 speed=float(s.group(1)), dt=float(s.group(2)), wall=wall,
-                packing=open(os.path.join(out, "quasistatic.packing.dump")).read().split(
-                    "ITEM: ATOMS", 1)[1])
+                packing=packing(out))
 
 
 def plot(out, D, png):
@@ -95,10 +84,6 @@ def plot(out, D, png):
     bx.set_title("damage at the end of the run (D = %g m)" % D)
     fig.tight_layout()
     fig.savefig(png, dpi=90)
-
-
-def rel(a, b):
-    return abs(a - b) / abs(b)
 
 
 def main():

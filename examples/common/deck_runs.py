@@ -1,0 +1,34 @@
+"""Running an example deck from a script: one LAMMPS run under nice and a timeout, on one rank or
+oversubscribed MPI ranks (as root MPI needs the OMPI_ALLOW_* variables, which this sets)."""
+import os
+import subprocess
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+LMP = os.path.join(ROOT, "tools", "lmp")
+
+
+def run_deck(deck, ranks, out, variables, mpiexec, timeout=900):
+    """Runs `deck` (from its folder) with `-var` pairs `variables` into the folder `out` (made if
+    needed, passed as -var out); returns the exit status, the text of its log and the wall time."""
+    os.makedirs(out, exist_ok=True)
+    cmd = ["nice", "-n", "10", "timeout", str(timeout)]
+    if ranks > 1:
+        cmd += [mpiexec, "--oversubscribe", "-np", str(ranks)]
+    log = os.path.join(out, "log.lammps")
+    cmd += [LMP, "-in", deck, "-log", log, "-screen", "none", "-var", "out", out] + variables
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    t0 = time.time()
+    proc = subprocess.run(cmd, env=env, cwd=os.path.dirname(deck))
+    wall = time.time() - t0
+    text = open(log).read() if os.path.exists(log) else ""
+    return proc.returncode, text, wall
+
+
+def packing(out):
+    """The atoms of the packing dump a quasi-static deck writes (to compare rank counts)."""
+    return open(os.path.join(out, "quasistatic.packing.dump")).read().split("ITEM: ATOMS", 1)[1]
+
+
+def rel(a, b):
+    return abs(a - b) / abs(b)
