@@ -408,10 +408,17 @@ def main():
     p.add_argument("--million-steps", type=int, default=100)
     p.add_argument("--million-np", type=int, default=2)
     p.add_argument("--timeout", type=int, default=TIMEOUT, help="seconds per LAMMPS run")
-    p.add_argument("--out", default=os.path.join(BENCH, "compare.md"), help="Markdown report")
-    p.add_argument("--png", default=os.path.join(REPO, "docs", "performance.png"),
-                   help="bar chart of the ratios ('none': no chart)")
+    p.add_argument("--out", default=None,
+                   help="Markdown report (default bench/compare.md; with --quick a temporary file)")
+    p.add_argument("--png", default=None,
+                   help="bar chart of the ratios ('none': no chart; default docs/performance.png; "
+                   "with --quick none, so that a smoke test leaves the docs' chart alone)")
     args = p.parse_args()
+    if args.out is None:
+        args.out = (os.path.join(tempfile.gettempdir(), "planedem-compare-quick.md") if args.quick
+                    else os.path.join(BENCH, "compare.md"))
+    if args.png is None:
+        args.png = "none" if args.quick else os.path.join(REPO, "docs", "performance.png")
     if not os.path.exists(os.path.join(REPO, "build", "planedem.env")):
         sys.exit("run tools/setup.sh first")
     if args.quick:

@@ -138,7 +138,7 @@ def main():
         print("| %d | %s | %.8g | %.8g | %.4g | %.4g | %.3e | %.3e | %.4g, %.4g | %.8g | %.3e | %.1f |"
               % (r["seed"], r["ranks"], r["P"], r["sigma"], 1e6 * r["travel"], r["periods"],
                  r["ratio"], r["ratio_half"], r["x"], r["y"], r["Pall"], r["ratio_all"], r["wall"]))
-    ok = all(r["ratio"] < 0.01 for r in rows)
+    ok = all(0.0 <= r["ratio"] < 0.01 for r in rows)
     one = [r for r in rows if r["ranks"] == 1]
     if len(one) > 1:
         for key, name, unit in (("P", "first-crack load", "N/m"),

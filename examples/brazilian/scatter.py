@@ -129,7 +129,7 @@ def main():
               "| %.1f |" % (slow["seed"], a.slower, slow["discs"], slow["P"], slow["sigma"],
                             slow["transits"], slow["ratio"], slow["ratio_half"], slow["Pc"],
                             slow["sigmac"], slow["wall"]))
-    ok = all(r["ratio"] < 0.01 and r["ratio_half"] < 0.01 for r in rows)
+    ok = all(0.0 <= r["ratio"] < 0.01 and 0.0 <= r["ratio_half"] < 0.01 for r in rows)
     one = [r for r in rows if r["ranks"] == 1]
     if len(one) > 1:
         for key, name in (("sigma", "2P/(pi D) at the peak"), ("sigmac", "2P/(pi D) at the "

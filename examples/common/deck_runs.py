@@ -11,6 +11,7 @@ LMP = os.path.join(ROOT, "tools", "lmp")
 def run_deck(deck, ranks, out, variables, mpiexec, timeout=900):
     """Runs `deck` (from its folder) with `-var` pairs `variables` into the folder `out` (made if
     needed, passed as -var out); returns the exit status, the text of its log and the wall time."""
+    out = os.path.abspath(out)    # LAMMPS runs in the deck's folder
     os.makedirs(out, exist_ok=True)
     cmd = ["nice", "-n", "10", "timeout", str(timeout)]
     if ranks > 1:
@@ -21,8 +22,10 @@ def run_deck(deck, ranks, out, variables, mpiexec, timeout=900):
     t0 = time.time()
     proc = subprocess.run(cmd, env=env, cwd=os.path.dirname(deck))
     wall = time.time() - t0
-    text = open(log).read() if os.path.exists(log) else ""
-    return proc.returncode, text, wall
+    if not os.path.exists(log):
+        raise SystemExit("%s: LAMMPS wrote no log %s (exit %d): it could not start or open it"
+                         % (os.path.basename(deck), log, proc.returncode))
+    return proc.returncode, open(log).read(), wall
 
 
 def packing(out):
