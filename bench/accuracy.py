@@ -163,11 +163,13 @@ def fit_order(h, err, floor=1e-9):
 def cost_to_reach(steps, times, err, thr):
     """(steps, wall time) at which |err| falls below thr for good, interpolated log-log between
     the last point above and the first point below; None if not reached; ("<=", ...) if the
-    coarsest point is already below."""
+    coarsest point is already below; ("by", ...) at the first point below where the error changes
+    sign between the two (the log-log interpolation means nothing there)."""
     idx = sorted(range(len(steps)), key=lambda i: steps[i])
     s = [steps[i] for i in idx]
     t = [times[i] for i in idx]
-    e = [abs(err[i]) for i in idx]
+    signed = [err[i] for i in idx]
+    e = [abs(x) for x in signed]
     first = None
     for i in range(len(e)):
         if all(x < thr for x in e[i:]):
@@ -178,6 +180,8 @@ def cost_to_reach(steps, times, err, thr):
     if first == 0:
         return ("<=", s[0], t[0])
     a, b = first - 1, first
+    if signed[a] * signed[b] < 0:
+        return ("by", s[b], t[b])
     # log e linear in log steps between a and b
     la, lb = math.log(e[a]), math.log(max(e[b], 1e-300))
     f = (math.log(thr) - la) / (lb - la)
@@ -193,7 +197,13 @@ def fmt_cost(c, unit="steps"):
     tag, s, t = c
     if tag == "<=":
         return f"reached at the coarsest point ({s:.0f} {unit}, {t * 1e3:.3g} ms)"
-    return f"{s:.3g} {unit}, {t * 1e3:.3g} ms"
+    return reach_prefix(tag) + f"{s:.3g} {unit}, {t * 1e3:.3g} ms"
+
+
+def reach_prefix(tag):
+    """'<= ' (reached at the coarsest point), 'by ' (at that point, the error changing sign
+    since the one before) or nothing (interpolated)."""
+    return {"<=": "<= ", "by": "by "}.get(tag, "")
 
 # ---------------------------------------------------------------- the problems
 
@@ -705,7 +715,7 @@ def full(opts):
     def frac(c, per_e6):   # the cost as a fraction of entry 6 (per_e6: units per entry 6)
         if c is None:
             return "not reached"
-        return ("<= " if c[0] == "<=" else "") + f"{per_e6 / c[1]:.3g} x entry 6"
+        return reach_prefix(c[0]) + f"{per_e6 / c[1]:.3g} x entry 6"
 
     col_e6 = ccf["tc"] / rec["e6_col"]       # contact duration in units of entry 6
     osc_e6 = ocf["P"] / rec["e6_osc"]        # period in units of entry 6
@@ -739,7 +749,8 @@ def full(opts):
       "the rows with at least 20 steps per contact, the others over all rows; errors below "
       "1e-9 are left out). Cost of 1% and 0.1%: the steps per unit, and the Loop time, where "
       "|error| falls below that level for good, interpolated linearly on the log-log curve "
-      "between the two sweep points around it.\n")
+      "between the two sweep points around it; \"by\" where the error changes sign between "
+      "those two points (no interpolation: the first point below the level).\n")
 
     # ---- collision
     w("## 1. Head-on collision (normal springs only)\n")
@@ -1004,7 +1015,7 @@ def full(opts):
         return [cost_to_reach([r["per"] for r in rows], [r["loop"] for r in rows],
                               [r[key] for r in rows], t) for t in (1e-2, 1e-3)]
     fr = lambda c: "not reached" if c is None else \
-        (("<= " if c[0] == "<=" else "") + f"{1 / c[1]:.3g} x entry 6, {c[2]:.3g} s")
+        (reach_prefix(c[0]) + f"{1 / c[1]:.3g} x entry 6, {c[2]:.3g} s")
     lo = lambda rows, key: ", ".join(f"{x:.2f}" for x in local_orders(rows, key))
     w("| quantity | local orders in dt, coarse to fine | largest error | 1% reached at | "
       "0.1% reached at |")
@@ -1139,7 +1150,7 @@ def fmt_reach(c, unit, fmt="{:.3g}"):
     if c is None:
         return "not reached"
     tag, s, t = c
-    return ("<= " if tag == "<=" else "") + fmt.format(s) + f" {unit}, {t:.3g} s"
+    return reach_prefix(tag) + fmt.format(s) + f" {unit}, {t:.3g} s"
 
 
 def beam_section(data):
@@ -1219,6 +1230,9 @@ def beam_section(data):
         res[key] = (c1, c2)
         ot = f"{o:.2f} (least squares, all rows)" if o is not None else \
             f"none: tends to the shear share {pct(c6['shear'], 3)}"
+        if key == "e_T":    # Timoshenko is not the limit: its error tends to the limit's offset
+            ot = f"{o:.2f}: an apparent slope (least squares, all rows; the error tends to " \
+                f"{pct(q_inf - 1, 3)}, not to 0)"
         fin = f" (finest: {pct(rows[-1][key], 3)} at {rows[-1]['ny']} rows)"
         w(f"| {name} | {ot} | {fmt_reach(c1, 'rows')}{'' if c1 else fin} | "
           f"{fmt_reach(c2, 'rows')}{'' if c2 else fin} |")
@@ -1282,7 +1296,7 @@ def beam_section(data):
     c1T, c2T = res["e_T"]
     c1i, c2i = res["e_inf"]
     row = (f"| elastic beam: midspan deflection | in dt none (static; at a quarter of the "
-           f"hold local orders {fmt_lo(lo_q)}); in 1/ny {o_T:.2f} (against w_T) | "
+           f"hold local orders {fmt_lo(lo_q)}); in 1/ny {o_inf:.2f} (against the extrapolated limit) | "
            f"{fmt_reach(c1T, 'rows')} (w_T), {fmt_reach(c1i, 'rows')} (limit); w_EB not "
            f"reached ({pct(rows[-1]['e_EB'], 3)} at {rows[-1]['ny']} rows) | "
            f"{fmt_reach(c2T, 'rows')} (w_T), {fmt_reach(c2i, 'rows')} (limit; "
@@ -1365,7 +1379,7 @@ def brazil_section(data):
                 return "undetermined (no converging sequence)"
             if c is None:
                 return "not reached"
-            return ("<= " if c[0] == "<=" else "") + f"{inv(c[1])}, {c[2]:.3g} s"
+            return reach_prefix(c[0]) + f"{inv(c[1])}, {c[2]:.3g} s"
         if p:
             w(f"Richardson through {', '.join(f'{x:g}' for x in finest)}: order p = {p:.3f}, "
               f"2P/(pi D) -> {q_inf:.8g} Pa; the finest point is {pct(fin[-1]['e_ref'], 3)} "
@@ -1407,7 +1421,7 @@ def brazil_section(data):
                   for t in (1e-2, 1e-3))
         rr = lambda c: "undetermined (no converging sequence)" if not p else \
             "not reached" if c is None else \
-            ("<= " if c[0] == "<=" else "") + f"D/d = {c[1]:.3g}, {c[2]:.3g} s"
+            reach_prefix(c[0]) + f"D/d = {c[1]:.3g}, {c[2]:.3g} s"
         if p:
             w(f"Richardson through the means: order p = {p:.3f}, 2P/(pi D) -> {q_inf:.8g} Pa. "
               f"1% reached at {rr(c1)}; 0.1% at {rr(c2)} (the cost of all seeds at that D).\n")
