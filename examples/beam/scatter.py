@@ -19,7 +19,7 @@ slower agrees within 5%; with --faster F it also runs the first seed with the in
 faster and exits 1 unless that run breaks the 1% bound or moves the first-crack load by more
 than 5% (the check can tell a dynamic loading from a quasi-static one).
 --plot PNG draws the first seed's load and energy ratio against the indenter travel.
-Runs one at a time, under nice; MPI runs oversubscribe (as root they need the OMPI_ALLOW_*
+Without options it runs 5 seeds and one 4-rank run (about 17 minutes on 2 cores). Runs one at a time, under nice; MPI runs oversubscribe (as root they need the OMPI_ALLOW_*
 variables, which this script sets).
 """
 import argparse
@@ -91,12 +91,18 @@ def plot(out, png):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5])
-    ap.add_argument("--ranks", type=int, default=4, help="rank count compared with 1")
-    ap.add_argument("--out", default="quasistatic_runs")
-    ap.add_argument("--check", action="store_true")
-    ap.add_argument("--mpiexec", default="mpirun")
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5],
+                    help="packing seeds, each run on one rank (default 1 2 3 4 5)")
+    ap.add_argument("--ranks", type=int, default=4,
+                    help="the first seed also on this many ranks, compared with 1 (default 4; "
+                    "1: none)")
+    ap.add_argument("--out", default="quasistatic_runs",
+                    help="folder of the runs, one subfolder each (default quasistatic_runs)")
+    ap.add_argument("--check", action="store_true",
+                    help="exit with status 1 unless every check passes (CTest)")
+    ap.add_argument("--mpiexec", default="mpirun", help="MPI launcher (default mpirun)")
     ap.add_argument("--plot", metavar="PNG", help="draw the first run's curve")
     ap.add_argument("--faster", type=float, default=0,
                     help="also run the first seed with the indenter this many times faster")

@@ -15,7 +15,7 @@ deck takes the peak among such samples) and at 0.4 to 0.6 of it (the loading), t
 agree, the peak loads and 2P/(pi D) agree between the rank counts within 5%, and (with
 --slower) the peak load with slower jaws agrees within 5%: the peak does not depend on the rate.
 --plot PNG draws the first seed's load, energy ratio and final damage.
-Runs one at a time, under nice; MPI runs oversubscribe (as root they need the OMPI_ALLOW_*
+Without options it runs 5 seeds and one 4-rank run (about 17 minutes on 2 cores). Runs one at a time, under nice; MPI runs oversubscribe (as root they need the OMPI_ALLOW_*
 variables, which this script sets).
 """
 import argparse
@@ -87,13 +87,20 @@ def plot(out, D, png):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--D", type=float, default=0.5)
-    ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5])
-    ap.add_argument("--ranks", type=int, default=4, help="rank count compared with 1")
-    ap.add_argument("--out", default="quasistatic_runs")
-    ap.add_argument("--check", action="store_true")
-    ap.add_argument("--mpiexec", default="mpirun")
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--D", type=float, default=0.5,
+                    help="specimen diameter in m (default 0.5)")
+    ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5],
+                    help="packing seeds, each run on one rank (default 1 2 3 4 5)")
+    ap.add_argument("--ranks", type=int, default=4,
+                    help="the first seed also on this many ranks, compared with 1 (default 4; "
+                    "1: none)")
+    ap.add_argument("--out", default="quasistatic_runs",
+                    help="folder of the runs, one subfolder each (default quasistatic_runs)")
+    ap.add_argument("--check", action="store_true",
+                    help="exit with status 1 unless every check passes (CTest)")
+    ap.add_argument("--mpiexec", default="mpirun", help="MPI launcher (default mpirun)")
     ap.add_argument("--plot", metavar="PNG", help="draw the first run's curve and damage")
     ap.add_argument("--slower", type=float, default=0,
                     help="also run the first seed with the jaws this many times slower")
