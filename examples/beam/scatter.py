@@ -19,8 +19,9 @@ slower agrees within 5%; with --faster F it also runs the first seed with the in
 faster and exits 1 unless that run breaks the 1% bound or moves the first-crack load by more
 than 5% (the check can tell a dynamic loading from a quasi-static one).
 --plot PNG draws the first seed's load and energy ratio against the indenter travel.
-Without options it runs 5 seeds and one 4-rank run (about 17 minutes on 2 cores). Runs one at a time, under nice; MPI runs oversubscribe (as root they need the OMPI_ALLOW_*
-variables, which this script sets).
+Without options it runs 5 seeds and one 4-rank run (about 17 minutes on 2 cores). Runs one
+at a time, under nice; MPI runs oversubscribe (as root they need the OMPI_ALLOW_* variables,
+which this script sets).
 """
 import argparse
 import os

@@ -15,8 +15,9 @@ deck takes the peak among such samples) and at 0.4 to 0.6 of it (the loading), t
 agree, the peak loads and 2P/(pi D) agree between the rank counts within 5%, and (with
 --slower) the peak load with slower jaws agrees within 5%: the peak does not depend on the rate.
 --plot PNG draws the first seed's load, energy ratio and final damage.
-Without options it runs 5 seeds and one 4-rank run (about 17 minutes on 2 cores). Runs one at a time, under nice; MPI runs oversubscribe (as root they need the OMPI_ALLOW_*
-variables, which this script sets).
+Without options it runs 5 seeds and one 4-rank run (about 17 minutes on 2 cores). Runs one
+at a time, under nice; MPI runs oversubscribe (as root they need the OMPI_ALLOW_* variables,
+which this script sets).
 """
 import argparse
 import os
