@@ -27,7 +27,7 @@ import sys
 
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(os.path.dirname(here), "common"))
-from deck_runs import packing, rel, run_deck  # noqa: E402
+from deck_runs import add_scatter_arguments, packing, rel, run_deck  # noqa: E402
 
 deck = os.path.join(here, "in.quasistatic")
 
@@ -92,21 +92,10 @@ def main():
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--D", type=float, default=0.5,
                     help="specimen diameter in m (default 0.5)")
-    ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5],
-                    help="packing seeds, each run on one rank (default 1 2 3 4 5)")
-    ap.add_argument("--ranks", type=int, default=4,
-                    help="the first seed also on this many ranks, compared with 1 (default 4; "
-                    "1: none)")
-    ap.add_argument("--out", default="quasistatic_runs",
-                    help="folder of the runs, one subfolder each (default quasistatic_runs)")
-    ap.add_argument("--check", action="store_true",
-                    help="exit with status 1 unless every check passes (CTest)")
-    ap.add_argument("--mpiexec", default="mpirun", help="MPI launcher (default mpirun)")
+    add_scatter_arguments(ap)
     ap.add_argument("--plot", metavar="PNG", help="draw the first run's curve and damage")
     ap.add_argument("--slower", type=float, default=0,
                     help="also run the first seed with the jaws this many times slower")
-    ap.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
-                    help="further deck variables")
     a = ap.parse_args()
     extra = [x for nv in a.var for x in ("-var", nv[0], nv[1])]
     rows = [run(a.D, s, 1, os.path.join(a.out, "seed%d_np1" % s), extra, a.mpiexec) for s in a.seeds]

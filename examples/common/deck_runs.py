@@ -35,3 +35,19 @@ def packing(out):
 
 def rel(a, b):
     return abs(a - b) / abs(b)
+
+
+def add_scatter_arguments(ap):
+    """The options the scatter scripts of the quasi-static decks share."""
+    ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5],
+                    help="packing seeds, each run on one rank (default 1 2 3 4 5)")
+    ap.add_argument("--ranks", type=int, default=4,
+                    help="the first seed also on this many ranks, compared with 1 (default 4; "
+                    "1: none)")
+    ap.add_argument("--out", default="quasistatic_runs",
+                    help="folder of the runs, one subfolder each (default quasistatic_runs)")
+    ap.add_argument("--check", action="store_true",
+                    help="exit with status 1 unless every check passes (CTest)")
+    ap.add_argument("--mpiexec", default="mpirun", help="MPI launcher (default mpirun)")
+    ap.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
+                    help="further deck variables")
