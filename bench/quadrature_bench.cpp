@@ -102,15 +102,22 @@ using Bonded = Features<false, true, true, true>;
 
 // The kernel along the path; every `reference_every`-th step (and the last) also against the
 // long-double point-wise reference with `per_piece` midpoints per piece of the region.
-template <class F>
-Trace run_exact(const Scenario &sc, int reference_every, int per_piece, bool energy = false)
+// the pair of a scenario: two equal discs of unit mean mass, dt 1e-6 s
+PairGeometry geometry_of(const Scenario &sc, bool energy)
 {
-  Trace tr;
   PairGeometry g;
   g.ri = g.rj = sc.r;
   g.mean_mass = 1.0;
   g.dt = 1e-6;
   g.energy = energy;
+  return g;
+}
+
+template <class F>
+Trace run_exact(const Scenario &sc, int reference_every, int per_piece, bool energy = false)
+{
+  Trace tr;
+  PairGeometry g = geometry_of(sc, energy);
   ContactState s;
   const int n = static_cast<int>(sc.path.size());
   for (int k = 0; k < n; ++k) {
@@ -180,11 +187,7 @@ using Pass = std::function<void()>;
 template <class F> Pass exact_pass(const Scenario &sc)
 {
   return [&sc] {
-    PairGeometry g;
-    g.ri = g.rj = sc.r;
-    g.mean_mass = 1.0;
-    g.dt = 1e-6;
-    g.energy = false;
+    PairGeometry g = geometry_of(sc, false);
     ContactState s;
     double acc = 0.0;
     const int n = static_cast<int>(sc.path.size());

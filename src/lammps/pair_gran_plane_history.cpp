@@ -44,6 +44,19 @@ double PairGranPlaneHistory::pair_key(tagint a, tagint b)
   return static_cast<double>(mixed >> 11) + 1.0;
 }
 
+// What the law takes of the pair (i, j) at approach delta this step.
+pd::PairGeometry PairGranPlaneHistory::geometry_of(int i, int j, double delta, bool energy) const
+{
+  pd::PairGeometry g;
+  g.ri = atom->radius[i];
+  g.rj = atom->radius[j];
+  g.delta = delta;
+  g.mean_mass = 0.5 * (atom->rmass[i] + atom->rmass[j]);
+  g.dt = update->dt;
+  g.energy = energy;
+  return g;
+}
+
 // A contact that starts now, from the pair's normal relative speed.
 static pd::ContactState new_contact(double **v, int i, int j, double nx, double ny, double delta,
                                     double dt)
@@ -659,13 +672,7 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
       }
       const int jtype = type[j];
       const bool was_bond = touch[jj] && !state.region.empty();
-      pd::PairGeometry g;
-      g.ri = radi;
-      g.rj = radius[j];
-      g.delta = radsum - r;
-      g.mean_mass = 0.5 * (rmass[i] + rmass[j]);
-      g.dt = dt;
-      g.energy = eflag != 0;
+      const pd::PairGeometry g = geometry_of(i, j, radsum - r, eflag != 0);
       // the modulus form takes kn and ks from this pair's radii
       const pd::ContactParams &ptype = kparams[itype * ntp1 + jtype];
       if (ptype.modulus > 0.0) pradii = pd::at_radii(ptype, radi, radius[j]);
@@ -849,14 +856,8 @@ template <class F> void PairGranPlaneHistory::settle_dropped_bonds(double *stat)
       const pd::ContactParams &ptype = kernel_params[type[i] * ntp1 + type[j]];
       pd::advance<F>(ptype, radius[i], radius[j], state, omega[i][2] * dt, omega[j][2] * dt, nx,
                      ny);
-      pd::PairGeometry g;
-      g.ri = radius[i];
-      g.rj = radius[j];
-      g.delta = radsum - r;
-      g.mean_mass = 0.5 * (atom->rmass[i] + atom->rmass[j]);
-      g.dt = dt;
-      const pd::ContactParams p =
-          ptype.modulus > 0.0 ? pd::at_radii(ptype, radius[i], radius[j]) : ptype;
+      const pd::PairGeometry g = geometry_of(i, j, radsum - r, true);
+      const pd::ContactParams p = pd::at_radii(ptype, radius[i], radius[j]);
       const pd::ContactResult res = pd::evaluate<F>(p, g, state);
       if (res.alive)
         error->one(FLERR,
@@ -1108,12 +1109,7 @@ double PairGranPlaneHistory::single(int i, int j, int itype, int jtype, double r
     state = new_contact(atom->v, i, j, nx, ny, radsum - r, update->dt);
   }
 
-  pd::PairGeometry g;
-  g.ri = atom->radius[i];
-  g.rj = atom->radius[j];
-  g.delta = g.ri + g.rj - r;
-  g.mean_mass = 0.5 * (atom->rmass[i] + atom->rmass[j]);
-  g.dt = update->dt;
+  const pd::PairGeometry g = geometry_of(i, j, atom->radius[i] + atom->radius[j] - r, true);
   const pd::ContactParams p = pd::at_radii(params[itype][jtype], g.ri, g.rj);
   // re-evaluate the last step (no advance): the forces of the last compute(); a switched-off
   // feature is the same as its parameters at zero

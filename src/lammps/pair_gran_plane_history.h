@@ -120,6 +120,7 @@ class PairGranPlaneHistory : public Pair {
 
   template <class F> void eval(int eflag, int vflag);
   template <class F> void settle_dropped_bonds(double *stat);
+  planedem::PairGeometry geometry_of(int i, int j, double delta, bool energy) const;
   std::vector<double> partner_buf;     // one atom's partners (FixNeighHistory::pack_exchange)
   std::vector<char> type_bonds_all;    // per type: every type pair with it has a tensile strength
   bigint natoms_last = 0;              // atoms at the last force computation
