@@ -40,6 +40,9 @@ peak_re = re.compile(
     r" of the estimate, broken bonds " + num + r"; largest load of all samples " + num)
 centre_re = re.compile(r"RESULT quasistatic centre: seed \S+, crack initiation at the centre at "
                        r"load " + num + r" N/m, 2P/\(pi D\) = " + num + r" Pa")
+end_re = re.compile(r"RESULT quasistatic centre: .*at the end \(step \d+\): broken bonds " + num +
+                    r", damaged discs " + num + r", near the loaded diameter " + num +
+                    r", near the centre " + num)
 setup_re = re.compile(r"QUASISTATIC setup: .* jaw speed " + num + r" m/s, timestep " + num)
 
 
@@ -47,7 +50,8 @@ def run(D, seed, ranks, out, extra, mpiexec):
     status, log, wall = run_deck(deck, ranks, out,
                                  ["-var", "D", str(D), "-var", "seed", str(seed)] + extra, mpiexec)
     p, c, s = peak_re.search(log), centre_re.search(log), setup_re.search(log)
-    if status != 0 or not (p and c and s):
+    e = end_re.search(log)
+    if status != 0 or not (p and c and s and e):
         sys.exit("scatter.py: the run in %s failed (exit %d); see its log.lammps"
                  % (out, status))
     g = [float(x) for x in p.groups()]
@@ -55,6 +59,7 @@ def run(D, seed, ranks, out, extra, mpiexec):
                 transits=g[5], ek=g[6], es=g[7], ratio=g[8], ratio_half=g[9], dtfrac=g[10],
                 broken=g[11], Pall=g[12], Pc=float(c.group(1)), sigmac=float(c.group(2)),
                 speed=float(s.group(1)), dt=float(s.group(2)), wall=wall,
+                damaged=float(e.group(2)), axial=float(e.group(3)), central=float(e.group(4)),
                 packing=packing(out))
 
 
@@ -127,6 +132,13 @@ def main():
                             slow["transits"], slow["ratio"], slow["ratio_half"], slow["Pc"],
                             slow["sigmac"], slow["wall"]))
     ok = all(0.0 <= r["ratio"] < 0.01 and 0.0 <= r["ratio_half"] < 0.01 for r in rows)
+    # the specimen splits along the loaded diameter, through the centre
+    split = all(r["damaged"] > 0 and r["axial"] >= 0.8 * r["damaged"] and r["central"] > 0
+                for r in rows)
+    for r in rows:
+        print("seed %d on %d rank(s): %d of %d damaged discs near the loaded diameter, %d near "
+              "the centre" % (r["seed"], r["ranks"], r["axial"], r["damaged"], r["central"]))
+    ok = ok and split
     one = [r for r in rows if r["ranks"] == 1]
     if len(one) > 1:
         for key, name in (("sigma", "2P/(pi D) at the peak"), ("sigmac", "2P/(pi D) at the "
@@ -151,7 +163,8 @@ def main():
               "centre crack load %.8g N/m, relative difference %.3e"
               % (r1["seed"], a.slower, slow["P"], dP, slow["Pc"], dPc))
         ok = ok and dP < 0.05 and slow["ratio"] < 0.01 and slow["ratio_half"] < 0.01
-    print("CHECK %s: kinetic energy below 1%% of the strain energy at every peak and at 0.4 to 0.6 of it%s"
+    print("CHECK %s: a split along the loaded diameter, kinetic energy below 1%% of the strain "
+          "energy at every peak and at 0.4 to 0.6 of it%s"
           % ("passed" if ok else "FAILED",
              ", same packing and peak within 5%% on 1 and %d ranks" % a.ranks
              if a.ranks > 1 else "") + (", peak within 5%% with the jaws %g times slower"

@@ -74,7 +74,7 @@ PairGranPlaneHistory::PairGranPlaneHistory(LAMMPS *lmp) : Pair(lmp)
   nondefault_history_transfer = 1;    // j's view: swap thetas, mirror x (swap_view)
   restartinfo = 1;
   writedata = 1;
-  comm_reverse = 3;
+  comm_reverse = pd::disc_rows_size + 1;    // timestep rows, contact count
 
   single_extra = 5;    // Fn, Fs, M, width, tension fraction
   svector = new double[single_extra];
@@ -111,8 +111,7 @@ PairGranPlaneHistory::~PairGranPlaneHistory()
     memory->sfree(params);
     delete[] maxrad;
   }
-  memory->destroy(stab_lambda);
-  memory->destroy(stab_zeta);
+  memory->destroy(stab_rows);
   memory->destroy(contact_count);
 }
 
@@ -568,11 +567,9 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
 
   if (atom->nmax > nmax_stab) {
     nmax_stab = atom->nmax;
-    memory->destroy(stab_lambda);
-    memory->destroy(stab_zeta);
+    memory->destroy(stab_rows);
     memory->destroy(contact_count);
-    memory->create(stab_lambda, nmax_stab, "pair:stab_lambda");
-    memory->create(stab_zeta, nmax_stab, "pair:stab_zeta");
+    memory->create(stab_rows, nmax_stab * pd::disc_rows_size, "pair:stab_rows");
     memory->create(contact_count, nmax_stab, "pair:contact_count");
   }
   // The statistics and the stable timestep estimate are reduced over ranks only on steps that
@@ -580,8 +577,8 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
   const bool report = reporting_step(eflag);
   if (report) stab_step = update->ntimestep;
   const int nclear = force->newton_pair ? nall : nlocal;
-  if (report || damage)
-    for (int i = 0; i < nclear; ++i) stab_lambda[i] = stab_zeta[i] = contact_count[i] = 0.0;
+  if (report) std::fill(stab_rows, stab_rows + nclear * pd::disc_rows_size, 0.0);
+  if (report || damage) std::fill(contact_count, contact_count + nclear, 0.0);
 
   double stat[NSTAT] = {};
   if (F::cohesion && advancing && neighbor->ago == 0) settle_dropped_bonds<F>(stat);
@@ -767,8 +764,11 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
                      -dx, -dy, 0.0);
 
       if (!report) continue;
-      // stable timestep: this contact's two-body bound, summed per atom (stable_timestep.h)
+      // stable timestep: this contact's rows of the assembly's matrices (stable_timestep.h),
+      // stiffened to the overlap its relative speed carries it to
       pd::ContactModes modes;
+      modes.nx = nx;
+      modes.ny = ny;
       modes.mi = rmass[i];
       modes.mj = rmass[j];
       modes.Ii = 0.5 * rmass[i] * radi * radi;
@@ -777,18 +777,20 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
       modes.Kn = res.stiff_n;
       modes.Ks = res.stiff_s;
       modes.Kr = res.stiff_r;
-      modes.zeta = F::damping ? std::max(p.zeta_n, p.zeta_s) : 0.0;
-      modes.mean_mass = g.mean_mass;
-      const double lam = pd::contact_eigenvalue(modes), zeta = pd::contact_damping_ratio(modes);
-      stab_lambda[i] += lam;
-      stab_zeta[i] = std::max(stab_zeta[i], zeta);
-      if (owns_j) {
-        stab_lambda[j] += lam;
-        stab_zeta[j] = std::max(stab_zeta[j], zeta);
-      }
+      modes.Cn = res.damp_n;
+      modes.Cs = res.damp_s;
+      modes.Cr = res.damp_r;
+      const double vn = (v[j][0] - v[i][0]) * nx + (v[j][1] - v[i][1]) * ny;
+      pd::stiffen_to_reach(modes, p.kn, radsum / (radi * radius[j]), g.delta, vn,
+                           std::min(radi, radius[j]));
+      pd::add_contact(modes, &stab_rows[i * pd::disc_rows_size],
+                      owns_j ? &stab_rows[j * pd::disc_rows_size] : nullptr);
     }
   }
-  if (force->newton_pair && (report || damage)) comm->reverse_comm(this);
+  if (force->newton_pair && (report || damage)) {
+    reverse_rows = report;    // the timestep rows travel only on steps that use them
+    comm->reverse_comm(this);
+  }
   if (damage) update_damage();
   for (int k = 0; k < NSTAT; ++k) pending[k] = is_cumulative(k) ? pending[k] + stat[k] : stat[k];
   if (report) reduce_statistics();
@@ -965,11 +967,14 @@ void PairGranPlaneHistory::reduce_statistics()
   if (stab_step == update->ntimestep) {
     // the estimate, and the shortest undamped contact period
     double local_min[2] = {HUGE_VAL, HUGE_VAL}, global_min[2];
-    for (int i = 0; i < atom->nlocal; ++i)
-      if (stab_lambda[i] > 0.0) {
-        local_min[0] = std::min(local_min[0], pd::stable_timestep(stab_lambda[i], stab_zeta[i]));
-        local_min[1] = std::min(local_min[1], pd::shortest_period(stab_lambda[i]));
+    for (int i = 0; i < atom->nlocal; ++i) {
+      const double *rows = &stab_rows[i * pd::disc_rows_size];
+      const double lambda = pd::stiffness_bound(rows), gamma = pd::damping_bound(rows);
+      if (lambda > 0.0 || gamma > 0.0) {
+        local_min[0] = std::min(local_min[0], pd::stable_timestep(lambda, gamma));
+        local_min[1] = std::min(local_min[1], pd::shortest_period(lambda));
       }
+    }
     MPI_Allreduce(local_min, global_min, 2, MPI_DOUBLE, MPI_MIN, world);
     dt_stable = global_min[0];
     if (std::isfinite(global_min[1]) && update->dt > 0.0) {
@@ -1041,8 +1046,8 @@ int PairGranPlaneHistory::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; ++i) {
-    buf[m++] = stab_lambda[i];
-    buf[m++] = stab_zeta[i];
+    if (reverse_rows)
+      for (int k = 0; k < pd::disc_rows_size; ++k) buf[m++] = stab_rows[i * pd::disc_rows_size + k];
     buf[m++] = contact_count[i];
   }
   return m;
@@ -1053,8 +1058,9 @@ void PairGranPlaneHistory::unpack_reverse_comm(int n, int *list, double *buf)
   int m = 0;
   for (int k = 0; k < n; ++k) {
     const int j = list[k];
-    stab_lambda[j] += buf[m++];
-    stab_zeta[j] = std::max(stab_zeta[j], buf[m++]);
+    if (reverse_rows)
+      for (int k = 0; k < pd::disc_rows_size; ++k)
+        stab_rows[j * pd::disc_rows_size + k] += buf[m++];
     contact_count[j] += buf[m++];
   }
 }
@@ -1284,5 +1290,5 @@ void PairGranPlaneHistory::write_data_all(FILE *fp)
 
 double PairGranPlaneHistory::memory_usage()
 {
-  return 3.0 * nmax_stab * sizeof(double);
+  return (pd::disc_rows_size + 1.0) * nmax_stab * sizeof(double);
 }

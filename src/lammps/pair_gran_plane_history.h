@@ -112,10 +112,10 @@ class PairGranPlaneHistory : public Pair {
   bigint stab_step = -1;    // step the per-atom timestep bounds were last computed on
   bool warned_dt = false, warned_wide = false;
 
-  // per-atom sums for the stable timestep estimate
+  // per-atom rows for the stable timestep estimate (stable_timestep.h: disc_rows_size each)
   int nmax_stab = 0;
-  double *stab_lambda = nullptr;      // sum over contacts of the contact's largest eigenvalue
-  double *stab_zeta = nullptr;        // largest pair damping ratio of the atom's contacts
+  double *stab_rows = nullptr;
+  bool reverse_rows = false;          // the reverse communication carries them (reporting steps)
   double *contact_count = nullptr;    // contacts with a non-empty region, per atom (damage)
 
   template <class F> void eval(int eflag, int vflag);

@@ -114,9 +114,13 @@ void add_contact_matrix(std::vector<std::vector<double>> &K, const std::vector<D
   add(Kr, gr);
 }
 
-ContactModes modes_of(const std::vector<Disc> &d, int i, int j, double Kn, double Ks, double Kr)
+ContactModes modes_of(const std::vector<Disc> &d, int i, int j, double Kn, double Ks, double Kr,
+                      double Cn = 0.0, double Cs = 0.0, double Cr = 0.0)
 {
   ContactModes c;
+  const double dx = d[j].x - d[i].x, dy = d[j].y - d[i].y;
+  c.nx = dx / std::hypot(dx, dy);
+  c.ny = dy / std::hypot(dx, dy);
   c.mi = d[i].m;
   c.mj = d[j].m;
   c.Ii = 0.5 * d[i].m * d[i].r * d[i].r;
@@ -126,7 +130,26 @@ ContactModes modes_of(const std::vector<Disc> &d, int i, int j, double Kn, doubl
   c.Kn = Kn;
   c.Ks = Ks;
   c.Kr = Kr;
+  c.Cn = Cn;
+  c.Cs = Cs;
+  c.Cr = Cr;
   return c;
+}
+
+// The largest timestep at which dt^2 K + 2 dt C has no eigenvalue above 4 (brute force).
+double matrix_timestep(const std::vector<std::vector<double>> &K,
+                       const std::vector<std::vector<double>> &C)
+{
+  double lo = 0.0, hi = 1.0;
+  auto ok = [&](double dt) {
+    std::vector<std::vector<double>> A = K;
+    for (size_t a = 0; a < A.size(); ++a)
+      for (size_t b = 0; b < A.size(); ++b) A[a][b] = dt * dt * K[a][b] + 2 * dt * C[a][b];
+    return largest_eigenvalue(A) <= 4.0;
+  };
+  while (ok(hi)) hi *= 2;
+  for (int k = 0; k < 60; ++k) (ok(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+  return lo;
 }
 
 }    // namespace
@@ -296,49 +319,180 @@ TEST(StableTimestep, PullOffStretchOfBothForms)
   EXPECT_EQ(pull_off_stretch(p, 0.01, 0.02), 0.0);
 }
 
-// One channel of one contact is a rank-one two-body problem: the bound is its eigenvalue; with
-// all three channels it bounds the brute-force one.
-TEST(StableTimestep, TheContactBoundIsTheTwoBodyEigenvalue)
-{
-  const std::vector<Disc> d = {{0, 0, 0.01, 0.8}, {0.0299, 0.004, 0.02, 3.1}};
-  const double K[3][3] = {{1e7, 0, 0}, {0, 4e6, 0}, {0, 0, 30.0}};
-  for (const auto &k : K) {
-    std::vector<std::vector<double>> M(6, std::vector<double>(6, 0.0));
-    add_contact_matrix(M, d, 0, 1, k[0], k[1], k[2]);
-    EXPECT_NEAR(largest_eigenvalue(M), contact_eigenvalue(modes_of(d, 0, 1, k[0], k[1], k[2])),
-                1e-9 * contact_eigenvalue(modes_of(d, 0, 1, k[0], k[1], k[2])));
-  }
-  std::vector<std::vector<double>> M(6, std::vector<double>(6, 0.0));
-  add_contact_matrix(M, d, 0, 1, 1e7, 4e6, 30.0);
-  EXPECT_LE(largest_eigenvalue(M), contact_eigenvalue(modes_of(d, 0, 1, 1e7, 4e6, 30.0)));
-}
-
-// Random clusters of discs: the largest eigenvalue of the assembly (brute force) never exceeds
-// the largest per-disc sum of contact bounds, so the timestep taken from it is stable.
-TEST(StableTimestep, TheSumOverContactsBoundsTheAssembly)
+// Random clusters of discs, springs and dashpots: Gershgorin's rows bound the largest
+// eigenvalues of the assembly's mass-scaled stiffness and dashpot matrices (brute force), and the
+// timestep taken from them never exceeds the one at which dt^2 K + 2 dt C reaches 4.
+TEST(StableTimestep, TheRowBoundsBoundTheAssembly)
 {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);
+  double loosest = 0.0;
   for (int trial = 0; trial < 300; ++trial) {
-    const int n = 3 + trial % 4;
+    const int n = 2 + trial % 5;
     std::vector<Disc> d;
     for (int k = 0; k < n; ++k)
       d.push_back(
           {0.03 * k + 0.004 * u(rng), 0.01 * u(rng), 0.01 + 0.01 * u(rng), 0.5 + 2.0 * u(rng)});
-    std::vector<std::vector<double>> M(3 * n, std::vector<double>(3 * n, 0.0));
-    std::vector<double> sum(n, 0.0);
+    using Matrix = std::vector<std::vector<double>>;
+    Matrix K(3 * n, std::vector<double>(3 * n, 0.0)), C = K;
+    std::vector<double> rows(n * disc_rows_size, 0.0);
+    const double damped = trial % 3 ? 1.0 : 0.0;
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j) {
-        if (u(rng) < 0.3) continue;
+        if (j > i + 1 && u(rng) < 0.3) continue;
         const double Kn = 1e7 * u(rng), Ks = 1e7 * u(rng), Kr = 10.0 * u(rng);
-        add_contact_matrix(M, d, i, j, Kn, Ks, Kr);
-        const double lam = contact_eigenvalue(modes_of(d, i, j, Kn, Ks, Kr));
-        sum[i] += lam;
-        sum[j] += lam;
+        const double Cn = damped * 1e3 * u(rng), Cs = damped * 1e3 * u(rng),
+                     Cr = damped * 1e-3 * u(rng);
+        add_contact_matrix(K, d, i, j, Kn, Ks, Kr);
+        add_contact_matrix(C, d, i, j, Cn, Cs, Cr);
+        add_contact(modes_of(d, i, j, Kn, Ks, Kr, Cn, Cs, Cr), &rows[i * disc_rows_size],
+                    &rows[j * disc_rows_size]);
       }
-    const double bound = *std::max_element(sum.begin(), sum.end());
-    EXPECT_LE(largest_eigenvalue(M), bound * (1 + 1e-12)) << trial;
+    double lambda = 0.0, gamma = 0.0, dt = HUGE_VAL;
+    for (int i = 0; i < n; ++i) {
+      const double *r = &rows[i * disc_rows_size];
+      lambda = std::max(lambda, stiffness_bound(r));
+      gamma = std::max(gamma, damping_bound(r));
+      dt = std::min(dt, stable_timestep(stiffness_bound(r), damping_bound(r)));
+    }
+    EXPECT_LE(largest_eigenvalue(K), lambda * (1 + 1e-12)) << trial;
+    EXPECT_LE(largest_eigenvalue(C), gamma * (1 + 1e-12) + 1e-300) << trial;
+    const double limit = matrix_timestep(K, C);
+    EXPECT_LE(dt, limit * (1 + 1e-9)) << trial;
+    loosest = std::max(loosest, limit / dt);
   }
+  EXPECT_LT(loosest, 3.0);    // a bound, not a guess far below
+}
+
+// A periodic hexagonal patch of bonded discs, as the stability suite's (ks = kn / 2.5, the
+// bonded width of a formation overlap of 1e-4 d, dashpots 2 zeta sqrt(m k b)): velocity Verlet
+// with the dashpots read from the half-step velocity, run on the linearised patch, stays
+// bounded at the estimate and diverges at 1.5 times it, for every damping ratio: the estimate is
+// safe and within 1.5 of the true limit.
+TEST(StableTimestep, OnAHexagonalPatchTheEstimateIsSafeAndWithinOneAndAHalf)
+{
+  const int n = 6, N = n * n;
+  const double r = 0.01, m = 2600 * M_PI * r * r, kn = 1e10, ks = kn / 2.5;
+  const double kappa = 2 / r, b = 2 * std::sqrt(2 * 2e-4 * r / kappa);
+  std::vector<Disc> d;
+  for (int row = 0; row < n; ++row)
+    for (int col = 0; col < n; ++col)
+      d.push_back({2 * r * (col + 0.5 * row), 2 * r * std::sqrt(3.0) / 2 * row, r, m});
+  // the neighbours across the periodic boundaries: an image at the lattice offset
+  struct Link {
+    int i, j;
+    double nx, ny;
+  };
+  std::vector<Link> links;
+  for (int row = 0; row < n; ++row)
+    for (int col = 0; col < n; ++col)
+      for (const auto &o : {std::pair<int, int>{1, 0}, {0, 1}, {-1, 1}}) {
+        const int j = ((row + o.second) % n) * n + (col + o.first + n) % n;
+        const double ex = o.first + 0.5 * o.second, ey = std::sqrt(3.0) / 2 * o.second;
+        links.push_back({row * n + col, j, ex / std::hypot(ex, ey), ey / std::hypot(ex, ey)});
+      }
+  for (double zeta : {0.0, 0.1, 1.0, 5.0}) {
+    const double Kn = kn * b, Ks = ks * b, Kr = kn * b * b * b / 12;
+    const double Cn = 2 * zeta * std::sqrt(m * kn * b), Cs = 2 * zeta * std::sqrt(m * ks * b),
+                 Cr = 2 * zeta * std::sqrt(m * kn / b) * b * b * b / 12;
+    using Matrix = std::vector<std::vector<double>>;
+    Matrix K(3 * N, std::vector<double>(3 * N, 0.0)), C = K;
+    std::vector<double> rows(N * disc_rows_size, 0.0);
+    for (const Link &l : links) {
+      // the matrices of the link, built with j moved next to i along the link's normal
+      std::vector<Disc> pair = {d[l.i], d[l.i]};
+      pair[1].x += 2 * r * l.nx;
+      pair[1].y += 2 * r * l.ny;
+      Matrix k2(6, std::vector<double>(6, 0.0)), c2 = k2;
+      add_contact_matrix(k2, pair, 0, 1, Kn, Ks, Kr);
+      add_contact_matrix(c2, pair, 0, 1, Cn, Cs, Cr);
+      const int at[2] = {l.i, l.j};
+      for (int a = 0; a < 6; ++a)
+        for (int c = 0; c < 6; ++c) {
+          K[3 * at[a / 3] + a % 3][3 * at[c / 3] + c % 3] += k2[a][c];
+          C[3 * at[a / 3] + a % 3][3 * at[c / 3] + c % 3] += c2[a][c];
+        }
+      add_contact(modes_of(pair, 0, 1, Kn, Ks, Kr, Cn, Cs, Cr), &rows[l.i * disc_rows_size],
+                  &rows[l.j * disc_rows_size]);
+    }
+    double estimate = HUGE_VAL;
+    for (int i = 0; i < N; ++i)
+      estimate = std::min(estimate, stable_timestep(stiffness_bound(&rows[i * disc_rows_size]),
+                                                    damping_bound(&rows[i * disc_rows_size])));
+    // x_{n+1} = x_n + dt u, u <- u - dt (K x_n + C u) (mass-scaled), from a random state
+    auto growth = [&](double dt) {
+      std::mt19937 rng(3);
+      std::normal_distribution<double> g(0.0, 1.0);
+      std::vector<double> x(3 * N), u(3 * N), f(3 * N);
+      for (auto &e : x) e = g(rng);
+      for (auto &e : u) e = 0.0;
+      double start = 0.0, peak = 0.0;
+      for (double e : x) start += e * e;
+      for (int step = 0; step < 4000; ++step) {
+        for (int a = 0; a < 3 * N; ++a) {
+          double acc = 0.0;
+          for (int c = 0; c < 3 * N; ++c) acc += K[a][c] * x[c] + C[a][c] * u[c];
+          f[a] = acc;
+        }
+        double norm = 0.0;
+        for (int a = 0; a < 3 * N; ++a) {
+          u[a] -= dt * f[a];
+          x[a] += dt * u[a];
+          norm += x[a] * x[a];
+        }
+        peak = std::max(peak, norm);
+      }
+      return std::sqrt(peak / start);
+    };
+    EXPECT_LT(growth(estimate), 10.0) << "zeta " << zeta;
+    EXPECT_GT(growth(1.5 * estimate), 1e3) << "zeta " << zeta;
+  }
+}
+
+// A contact at rest keeps its stiffness; one approaching stiffens to the chord of the overlap
+// it reaches. From nearly touching, that is the peak overlap of the bare chord's impact
+// (integrated here step by step), shortened by the dashpot as a damped oscillator's peak is.
+TEST(StableTimestep, ApproachingContactsStiffenToTheirPeakOverlap)
+{
+  const double kn = 1e10, r = 0.01, kappa = 2 / r, m = 2600 * M_PI * r * r;
+  auto chord_force = [&](double s) {
+    return s > 0 ? 4.0 / 3.0 * kn * std::sqrt(2 / kappa) * std::pow(s, 1.5) : 0.0;
+  };
+  ContactModes c;
+  c.mi = c.mj = m;
+  const double delta0 = 1e-12;
+  c.Kn = kn * 2 * std::sqrt(2 * delta0 / kappa);
+  c.Ks = c.Kn / 2.5;
+  ContactModes rest = c;
+  stiffen_to_reach(rest, kn, kappa, delta0, 0.0, r);
+  EXPECT_EQ(rest.Kn, c.Kn);
+  for (double v : {0.01, 1.0, 30.0}) {
+    // the impact of the reduced mass on the bare chord, from touching at speed v
+    const double mred = 0.5 * m;
+    double s = 0.0, w = v, peak = 0.0;
+    const double dt = 1e-4 * std::pow(mred * mred / (kn * kn * v * kappa), 0.2);
+    for (int step = 0; step < 100000000 && w > 0; ++step) {
+      w -= dt * chord_force(s) / mred;
+      s += dt * w;
+      peak = std::max(peak, s);
+    }
+    ContactModes fast = c;
+    stiffen_to_reach(fast, kn, kappa, delta0, -v, r);
+    EXPECT_NEAR(fast.Kn, kn * 2 * std::sqrt(2 * (delta0 + peak) / kappa), 1e-3 * fast.Kn) << v;
+    EXPECT_NEAR(fast.Ks / fast.Kn, 1 / 2.5, 1e-12);
+  }
+  // the damped oscillator's peak, brute force, against damped_overshoot
+  for (double zeta : {0.1, 0.5, 1.0, 2.0}) {
+    const double omega = 1.0, dt = 1e-5;
+    double x = 0.0, u = 1.0, peak = 0.0;
+    for (int step = 0; step < 2000000 && u > 0; ++step) {
+      u -= dt * (omega * omega * x + 2 * zeta * omega * u);
+      x += dt * u;
+      peak = std::max(peak, x);
+    }
+    EXPECT_NEAR(damped_overshoot(zeta), peak, 1e-4) << zeta;
+  }
+  EXPECT_EQ(damped_overshoot(0.0), 1.0);
 }
 
 // Velocity Verlet on a damped oscillator (damping force from the half-step velocity, as the
@@ -346,7 +500,7 @@ TEST(StableTimestep, TheSumOverContactsBoundsTheAssembly)
 TEST(StableTimestep, ADampedOscillatorDivergesAtTheStableTimestep)
 {
   for (double zeta : {0.0, 0.1, 0.5, 2.0}) {
-    const double omega = 3.0, dt_crit = stable_timestep(omega * omega, zeta);
+    const double omega = 3.0, dt_crit = stable_timestep(omega * omega, 2 * zeta * omega);
     EXPECT_NEAR(dt_crit * omega, 2 * (std::sqrt(1 + zeta * zeta) - zeta), 1e-14);
     for (double f : {0.99, 1.01}) {
       const double dt = f * dt_crit;

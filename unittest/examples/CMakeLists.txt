@@ -78,7 +78,7 @@ add_test(NAME example_collision_outputs
 set_tests_properties(example_collision_outputs PROPERTIES LABELS "examples"
   FIXTURES_REQUIRED collision_dumps)
 
-# brazilian: the specimen splits along the loaded diameter, through the centre; its dumps
+# brazilian, the quick demo: a crack through the centre (its pattern is chaotic); its dumps
 add_test(NAME example_brazilian_run
   COMMAND timeout 600 ${lmp} -in ${ex}/brazilian/in.brazilian -log ${work}/brazilian.log
     -screen none -var out ${work} -var images no)
@@ -90,9 +90,10 @@ set_tests_properties(example_brazilian_outputs PROPERTIES FIXTURES_REQUIRED exam
 set_tests_properties(example_brazilian_run example_brazilian_outputs PROPERTIES LABELS "examples")
 
 # brazilian, quasi-static (in.quasistatic, a 313-disc specimen of D = 0.2 m instead of the
-# README's 2000-disc one): the kinetic energy at the peak load is below 1% of the strain energy
-# put in, 1 and 2 ranks build the same packing and agree on the peak load within 5%, and jaws
-# twice as slow give the same peak within 5% (a rate-dependent, dynamic peak would not)
+# README's 2000-disc one): it splits along the loaded diameter through the centre, the kinetic
+# energy at the peak load is below 1% of the strain energy put in, 1 and 2 ranks build the same
+# packing and agree on the peak load within 5%, and jaws twice as slow give the same peak within
+# 5% (a rate-dependent, dynamic peak would not)
 add_test(NAME example_brazilian_quasistatic
   COMMAND /usr/bin/python3 ${ex}/brazilian/scatter.py --check --D 0.2 --seeds 1 --ranks 2
     --slower 2 --mpiexec ${MPIEXEC_EXECUTABLE} --out ${work}/quasistatic)

@@ -79,7 +79,7 @@ def main_pair():
 
 
 def main_brazilian():
-    """check_dumps.py --brazilian OUTDIR LOGFILE: split along the loaded diameter, and dumps."""
+    """check_dumps.py --brazilian OUTDIR LOGFILE: a crack through the centre, and dumps."""
     out, log = sys.argv[2], sys.argv[3]
     num = r"([-+0-9.eE]+)"
     m = re.search(rf"^RESULT brazilian: peak load {num} N/m, tensile strength 2P/\(pi D\) = {num} "
@@ -87,8 +87,10 @@ def main_brazilian():
                   rf"diameter {num} and near the centre {num}", open(log).read(), re.M)
     assert m, "no RESULT line"
     peak, sigma, broken, damaged, axial, central = (float(g) for g in m.groups())
+    # The quick demo's crack pattern is chaotic (timestep fractions 0.26 to 0.36 of the estimate
+    # put 25% to 100% of its damage along the diameter): the split along the loaded diameter is
+    # checked on the quasi-static deck (scatter.py --check, CTest example_brazilian_quasistatic).
     assert peak > 0 and sigma > 0 and broken > 10, m.group(0)
-    assert axial >= 0.8 * damaged, f"only {axial} of {damaged} damaged discs near the diameter"
     assert central > 0, "the crack does not pass the centre"
     discs, bonds = check_dump_pair(f"{out}/brazilian.discs.dump", f"{out}/brazilian.bonds.dump")
     print(f"brazilian: peak {peak:.4g} N/m, strength {sigma:.4g} Pa, {axial:.0f} of {damaged:.0f} "

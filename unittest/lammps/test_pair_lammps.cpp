@@ -1767,9 +1767,11 @@ TEST(RunReport, TheEnergyBalanceFallsAsDtSquaredAndTheResolutionFlagsLargeSteps)
   EXPECT_GT(order, 1.7) << b1 << " " << b2;
   EXPECT_LT(order, 2.3) << b1 << " " << b2;
   EXPECT_NEAR(s2 / s1, 2.0, 0.2);    // half the step: twice the steps per period
-  // twice the stable estimate: fewer than pi steps per period (velocity Verlet needs pi)
+  // twice the stable estimate without dashpots: fewer than pi steps per period (velocity Verlet
+  // needs pi; dashpots lower the estimate below 2 / omega)
   LammpsSession s;
   load_cluster(s, 0);
+  s.cmd("pair_coeff 1 1 1e10 5e9 0 0 0.5 1e5");
   s.cmd("run 0");
   s.cmd(fmt::format("timestep {}", 2.0 * s.compute_vector("cp", 5)));
   try {
