@@ -55,6 +55,18 @@ CASES = {
 
 WARNING = "exceeds the stable timestep estimate"
 
+# the packings of the timestep validation (docs/stability.md): the issue's three (a bonded
+# monodisperse hexagonal packing, an unbonded one with a large disc, a bonded one with radius
+# ratio 1:10) and the dashpots' extremes
+THRESHOLD_PACKINGS = [
+    ("bonded monodisperse hexagonal patch (zeta 0.1)", {}),
+    ("bonded, one disc 10 times larger (zeta 0.1)", {"ratio": "10"}),
+    ("unbonded (T = 0), one disc 4 times larger, undamped", {"T": "0", "ratio": "4", "zeta": "0"}),
+    ("unbonded (T = 0), one disc 4 times larger (zeta 0.1)", {"T": "0", "ratio": "4"}),
+    ("bonded monodisperse, undamped", {"zeta": "0"}),
+    ("bonded monodisperse, critical dashpots (zeta 1)", {"zeta": "1"}),
+]
+
 
 def run_case(name):
     """Runs one case; returns (passed, outcome text, energy drift or None, wall seconds)."""
@@ -94,8 +106,11 @@ def run_case(name):
         ", warned" if warned else ""), drift, wall
 
 
-def threshold(variables, lo=0.5, hi=8.0, steps="3000"):
-    """The fraction of the estimate at which the patch's energy first grows tenfold (bisection)."""
+def threshold(variables, lo=0.2, hi=8.0, steps="3000"):
+    """The fraction of the estimate at which the patch diverges (bisection in log dt): its energy
+    grows within 3000 steps by more than ten times the vibration's kinetic energy at the start.
+    (The stored energy of the bonds' formation is far larger than that of small vibrations; a
+    growth measured against it would take an unstable mode many more steps to show.)"""
     def diverges(frac):
         v = dict(variables, frac=repr(frac), steps=steps)
         args = [LMP, "-in", PATCH, "-log", "none", "-nocite", "-echo", "none"]
@@ -103,11 +118,19 @@ def threshold(variables, lo=0.5, hi=8.0, steps="3000"):
             args += ["-var", k, x]
         with tempfile.TemporaryDirectory() as tmp:
             p = subprocess.run(args, cwd=tmp, capture_output=True, text=True, timeout=600)
-        m = re.search(r"RESULT e0 (\S+) e1 (\S+)", p.stdout + p.stderr)
-        if not m:
+        text = p.stdout + p.stderr
+        m = re.search(r"RESULT e0 (\S+) e1 (\S+)", text)
+        first = None    # the first thermo row of the run: step ke pe c_rot v_etot ...
+        for line in text.split("Step ")[-1].splitlines()[1:]:
+            w = line.split()
+            if len(w) >= 5 and w[0].isdigit():
+                first = [float(x) for x in w[:5]]
+                break
+        if not m or first is None:
             return True
         e0, e1 = float(m.group(1)), float(m.group(2))
-        return not (math.isfinite(e1) and e1 < 10 * e0)
+        vibration = first[1] + 1.25 * first[3]
+        return not (math.isfinite(e1) and e1 - e0 <= 10 * vibration)
     if diverges(lo):
         return None
     if not diverges(hi):
@@ -132,19 +155,28 @@ def report(path):
         rows.append(f"| `{name}` | {what} | {expect} | {'PASS' if ok else 'FAIL'}: {outcome} | "
                     f"{d} | {wall:.1f} |")
         print(rows[-1], flush=True)
-    th = ["| packing | diverges at (x the estimate), vibrations 0.005 m/s | 5e-5 m/s |",
-          "| --- | --- | --- |"]
-    for label, v in [("bonded monodisperse hexagonal patch", {}),
-                     ("bonded, one disc 10 times larger", {"ratio": "10"}),
-                     ("unbonded (T = 0), one disc 4 times larger, undamped",
-                      {"T": "0", "ratio": "4", "zeta": "0"}),
-                     ("bonded monodisperse, undamped", {"zeta": "0"})]:
+    speeds = ("0.05", "0.005", "0.00005")
+    th = ["| packing | diverges at (x the estimate), vibrations 0.05 m/s | 0.005 m/s | 5e-5 m/s |",
+          "| --- | --- | --- | --- |"]
+    for label, v in THRESHOLD_PACKINGS:
         cells = []
-        for speed in ("0.005", "0.00005"):
+        for speed in speeds:
             t = threshold(dict(v, speed=speed))
-            cells.append("below 0.5" if t is None else ("above 8" if t == math.inf else f"{t:.2f}"))
-        th.append(f"| {label} | {cells[0]} | {cells[1]} |")
+            cells.append("below 0.2" if t is None else ("above 8" if t == math.inf else f"{t:.2f}"))
+        th.append(f"| {label} | " + " | ".join(cells) + " |")
         print(th[-1], flush=True)
+    values = [float(c) for row in th[2:] for c in row.strip("| ").split(" | ")[1:]
+              if c.replace(".", "").isdigit()]
+    cells = [(row.split(" | ")[0].strip("| "), sp, c) for row in th[2:]
+             for sp, c in zip(speeds, row.strip("| ").split(" | ")[1:])]
+    loose = [f"{p} at {sp} m/s ({c})" for p, sp, c in cells
+             if c.replace(".", "").isdigit() and float(c) > 1.5]
+    summary = (f"Reading it: the lowest threshold is {min(values):.2f}, so the estimate is safe on "
+               f"every packing and vibration here"
+               if values and min(values) >= 1 else "Reading it: the estimate is NOT safe everywhere") + (
+        "; it is within 1.5 everywhere." if not loose else
+        f"; it is within 1.5 except for {len(loose)} of the {len(cells)} cells: " +
+        "; ".join(loose) + ".")
     text = f"""# Stability on stiff and extreme cases
 
 Generated by `unittest/stability/stability.py --report docs/stability.md` ({time.strftime('%Y-%m-%d')});
@@ -162,34 +194,48 @@ by dashpots, slip, the region rule or the rolling moment).
 
 ## The timestep estimate, validated
 
-The fraction of `compute pair` entry 6 (taken after setup) at which the patch's energy first
-grows tenfold within 3000 steps (bisection in log dt), with small vibrations (random velocities
-up to 0.005 m/s, an amplitude about that of the formation overlap, and 5e-5 m/s, a hundredth of
-it) so that the contacts stay near those the estimate was taken from: the estimate describes the
-current contacts, and a packing that compresses further needs a smaller timestep (LAMMPS warns
-when the timestep exceeds the current estimate; several cases above show it). The estimate is
-safe where the threshold is at least 1, and useful where it is at most about 1.5.
+The fraction of `compute pair` entry 6 (taken after setup) at which the patch diverges: its energy
+grows within 3000 steps by more than ten times the kinetic energy of the vibration it started
+with (bisection in log dt). The vibrations are random velocities up to 0.05 m/s (the suite's own,
+about ten formation overlaps), 0.005 m/s (about one) and 5e-5 m/s (a hundredth: the contacts
+as at rest). The estimate is safe where the threshold is at least 1, and useful where it is at
+most 1.5.
 
 {chr(10).join(th)}
 
-Reading it: the estimate is safe on every packing. It is within 20% of the threshold on damped
-bonded packings, and up to 1.9 times too cautious without dashpots or without bonds, above the
-1.5 that would make it "useful" there.
+{summary}
 
-Where the caution comes from: the estimate sums, per disc, each contact's two-body eigenvalue
-(docs/model.md). On a hexagonal lattice with ks = kn / 2.5 that sum is 2.75 times the largest
-eigenvalue of the mass-scaled stiffness matrix (26.4 against 9.6 kn / m, from a dense eigenvalue
-computation), so an undamped run diverges only at sqrt(2.75) = 1.66 times the estimate, as
-measured (1.65 at 5e-5 m/s). Gershgorin's bound on the rows of the same matrix is 13.8 kn / m
-(1.20 times). We built it, with a bound of the dashpots' rows (branch `tight-timestep`), and
-measured, at 5e-5 m/s: 1.19 bonded undamped, 1.38 unbonded with one disc 4 times larger (both
-within 1.5), but 1.31 bonded with dashpots and with one disc 10 times larger, and 1.86
-overdamped (zeta 1), looser than the present estimate with dashpots. We did not adopt
-it: contacts stiffen when pressed further (their regions widen), and under the suite's own
-vibrations (0.05 m/s, about ten formation overlaps) the bonded packing without dashpots diverges
-at 0.82 of the tighter bound, where the present estimate holds it up to 1.07 (its case
-`damping_0`, run at 0.8, would have failed). The looseness on small vibrations is the margin that
-large ones need.
+How the estimate is built (docs/model.md, `src/core/stable_timestep.h`): Gershgorin's bound on
+the rows of the assembly's mass-scaled stiffness matrix K and dashpot matrix C, disc by disc,
+with velocity Verlet's condition dt^2 K + 2 dt C <= 4 (the dashpots read from the half-step
+velocity); every contact's stiffness is that of the overlap its present relative normal speed
+would carry it to if it ran into that contact alone, shortened as a damped oscillator's peak is.
+
+Against the exact limit: on the linearised periodic hexagonal patch, the largest dt at which the
+scheme's amplification matrix has no eigenvalue beyond 1 is 1.200 (undamped), 1.308 (zeta 0.1),
+1.435 (zeta 1) and 1.440 (zeta 5) times the estimate (`bench/timestep_patch.py`, a dense
+computation; unit test `StableTimestep.OnAHexagonalPatchTheEstimateIsSafeAndWithinOneAndAHalf`
+runs the scheme on it: bounded at the estimate, diverging at 1.5 times it, for zeta 0, 0.1, 1
+and 5). The bonded packings' column at 5e-5 m/s measures the same ratios through LAMMPS.
+
+Where it is above 1.5:
+- **Under vibrations** (the 0.05 and 0.005 m/s columns, with dashpots or without bonds): the
+  reach of each contact assumes it takes the whole relative kinetic energy of its two discs; in
+  a packing that energy is shared, so the bound is cautious there. Without the reach (Gershgorin's
+  rows alone, session 6, branch `tight-timestep`) the undamped bonded patch diverged at 0.82 of
+  the bound under 0.05 m/s vibrations, because contacts stiffen when pressed further (their
+  regions widen): the reach is what makes it safe there.
+- **Unbonded with dashpots, at rest**: the linearised patch with these dashpots predicts 1.31, and
+  1.98 with no tangential dashpot. The measured ratio lies between: the tangential dashpot of an
+  unbonded contact does less than the bound counts (its traction is capped by mu f_n, which
+  vanishes at both ends of the region). We have not traced it further; the bound is safe there.
+
+Before this estimate (the per-disc sum of each contact's two-body eigenvalue, with the largest
+pair damping ratio), the thresholds at 5e-5 m/s, measured with a tenfold growth of the whole
+energy as the criterion, were 1.19 (bonded), 1.19 (one disc 10 times larger), 1.91 (unbonded,
+undamped), 1.66 (unbonded, zeta 0.1) and 1.65 (bonded, undamped), and 0.68 with critical
+dashpots: unsafe, because a disc's dashpots add up over its contacts as its springs do, and that
+estimate took only the largest pair damping ratio.
 """
     open(path, "w").write(text)
     print(f"wrote {path}; {failed} case(s) failed")
