@@ -63,6 +63,7 @@ THRESHOLD_PACKINGS = [
     ("bonded, one disc 10 times larger (zeta 0.1)", {"ratio": "10"}),
     ("unbonded (T = 0), one disc 4 times larger, undamped", {"T": "0", "ratio": "4", "zeta": "0"}),
     ("unbonded (T = 0), one disc 4 times larger (zeta 0.1)", {"T": "0", "ratio": "4"}),
+    ("unbonded (T = 0) monodisperse (zeta 0.1)", {"T": "0"}),
     ("bonded monodisperse, undamped", {"zeta": "0"}),
     ("bonded monodisperse, critical dashpots (zeta 1)", {"zeta": "1"}),
 ]
@@ -225,10 +226,12 @@ Where it is above 1.5:
   rows alone, session 6, branch `tight-timestep`) the undamped bonded patch diverged at 0.82 of
   the bound under 0.05 m/s vibrations, because contacts stiffen when pressed further (their
   regions widen): the reach is what makes it safe there.
-- **Unbonded with dashpots, at rest**: the linearised patch with these dashpots predicts 1.31, and
-  1.98 with no tangential dashpot. The measured ratio lies between: the tangential dashpot of an
-  unbonded contact does less than the bound counts (its traction is capped by mu f_n, which
-  vanishes at both ends of the region). We have not traced it further; the bound is safe there.
+- **Unbonded with dashpots and a disc 4 times larger, at rest**: the monodisperse unbonded patch
+  gives the bonded ratios (the row above it), so it is the large disc, not the lack of bonds. The
+  law's dashpots take the mean mass of the pair, so the contacts of a small disc with the large
+  one are damped as if the small disc were 8.5 times heavier; Gershgorin's row of such a disc
+  combines that damping with the lattice's highest stiffness, which no single mode has. It is
+  safe, and cautious there.
 
 Before this estimate (the per-disc sum of each contact's two-body eigenvalue, with the largest
 pair damping ratio), the thresholds at 5e-5 m/s, measured with a tenfold growth of the whole
