@@ -4,8 +4,8 @@
   /usr/bin/python3 bench/accuracy.py              # writes docs/accuracy.md and docs/accuracy/*.png
   /usr/bin/python3 bench/accuracy.py --check      # short subset, exit status 1 if a check fails
   /usr/bin/python3 bench/accuracy.py --check order        # or: recommended, beam (CTest)
-  /usr/bin/python3 bench/accuracy.py --sections beam,brazil [--data FILE]
-                                                  # only sections 5 and 6, spliced into the doc
+  /usr/bin/python3 bench/accuracy.py --sections beam,brazil,crack [--data FILE]
+                                                  # only sections 5, 6 and/or 6b, spliced in
   /usr/bin/python3 bench/accuracy.py --lmp PATH   # another lmp wrapper (default tools/lmp)
 
 Problems (decks in bench/accuracy/), each against a closed form derived from docs/model.md,
@@ -26,6 +26,9 @@ never from the code's own output:
               ratio), and against its Richardson extrapolation in 1/ny
   brazil      examples/brazilian/in.quasistatic (its deck, unchanged): the strength 2P/(pi D)
               against dt, the jaw speed and D/d, each against its Richardson extrapolation
+  crack       examples/beam/in.quasistatic with equal discs at a fixed physical height and
+              span, 4 to 20 rows, frictionless supports: the first-crack strength 3PS/(2h^2)
+              against its Richardson extrapolation in d/h (section 6b)
 For each: the error against the timestep (steps per contact / per period / per pull-off
 stretch) and against LAMMPS's Loop time, the observed order in dt, the cost of 1% and 0.1%.
 
@@ -37,8 +40,9 @@ fixed) and each problem at the recommended timestep (`recommended`: error below 
 lattice at 6 rows also the gauge modulus within 0.1% of E times the closed-form height factor
 and the Poisson ratio within 1% of 1/3), without timing runs: a few seconds. The lattice runs
 take their Loop time from the run itself (it has no per-step output), and so do the beam and
-the Brazilian runs. --check beam: the beam at 4 rows (about 20 s). --sections runs only
-sections 5 and 6 (404 and 514 s here) and replaces them, and their summary rows, in
+the Brazilian runs. --check beam: the beam at 4 rows (about 20 s). --check crack: the
+first-crack sequence at 4, 6 and 8 rows (about 40 s). --sections runs only sections 5, 6
+and/or 6b (404, 514 and about 900 s here) and replaces them, and their summary rows, in
 docs/accuracy.md; the full report runs them as well.
 """
 import argparse
@@ -492,6 +496,100 @@ def richardson(h, q):
     C = (q2 - q3) / (h2 ** p - h3 ** p)
     return p, q3 - C * h3 ** p
 
+
+# The beam's first-crack load against the resolution (section 6b): examples/beam/in.quasistatic
+# with equal discs at the physical height h and span S of its 10-row beam, ny rows of discs of
+# diameter d(ny) (h = (ny - 1) a sqrt(3)/2 + d, a = d - overlap), so that refining changes only
+# d/h. What the deck must scale with d (its other variables at their defaults: indenter radius
+# 0.03 m, travelcrack 2e-4 m, periods 7, dtfrac 0.5, all physical):
+# - overlap = 2e-4 d: T/kn of the modulus form kn = E / (r_i + r_j) (sandstone.plane), so that
+#   every bond is the 10-row bond scaled by d (its width, strength and stiffness per unit area);
+# - nx = 10 ny (the beam's length), ks = the bottom disc nearest to the 10-row span S0 (the
+#   supports sit under bottom-row discs: S = (2 ks - 1) a is within 1.1% of S0; the observable
+#   is the flexural strength 3PS/(2h^2), which takes the span out to first order, and the
+#   section measures what is left);
+# - gamma (fix viscous, per disc) ~ d^2: the same damping per unit area; window and sample
+#   (steps) ~ 1/d ~ 1/dt: the same stretch of time;
+# - start scaled: the relaxed lattice exactly (positions scaled to the force-free overlap);
+#   postcrack no: the run stops at the first crack.
+# The supports are frictionless (a material steel0: steel with mu = 0, added to a copy of
+# sandstone.plane; -var supports steel0) and no contact carries a rolling moment (`rolling
+# no`, which before the first crack concerns only the supports and the indenter: every beam
+# contact is a bond): on the deck's own supports (mu 0.3, rolling moments) the beam sticks and
+# slips, the load rings by a few % all along the loading and the first-crack strength moves by
+# 0.5% with a support shifted by one disc, not smoothly. The indenter keeps steel's friction:
+# it holds the beam in x at midspan (where the symmetric solution does not slide); with
+# frictionless supports and indenter nothing does, and the beam slid off the indenter once.
+CR = dict(d0=0.01, ov0=2e-6, ny0=10, nx_per_row=10, ks0=43, gamma0=5.0, window0=50)
+CR_DECK = os.path.join(REPO, "examples", "beam", "in.quasistatic")
+S3 = 0.8660254037844386
+
+
+def crack_geometry(ny):
+    """Disc size, overlap, span index of the ny-row beam of the 10-row beam's h and S."""
+    d0, ov0 = CR["d0"], CR["ov0"]
+    ovr = ov0 / d0
+    h0 = (d0 - ov0) * S3 * (CR["ny0"] - 1) + d0
+    S0 = (2 * CR["ks0"] - 1) * (d0 - ov0)
+    d = h0 / ((1 - ovr) * S3 * (ny - 1) + 1)
+    a = d * (1 - ovr)
+    ks = int(round((S0 / a + 1) / 2))
+    return dict(ny=ny, nx=CR["nx_per_row"] * ny, d=d, a=a, overlap=ovr * d, ks=ks, h=h0,
+                S=(2 * ks - 1) * a, S0=S0)
+
+
+def crack_plane(tmp):
+    """sandstone.plane and a material steel0 for the supports: steel without friction
+    (mu = 0, c = 0; its lines copied from the steel lines)."""
+    path = os.path.join(tmp, "crack_steel0.plane")
+    text = open(os.path.join(REPO, "potentials", "sandstone.plane")).read()
+    extra = []
+    for line in text.split("\n"):
+        f = line.split()
+        if len(f) >= 8 and not f[0].startswith("#") and "steel" in f[:2]:
+            names = [f[:2]] if f[:2] != ["steel", "steel"] else [["steel", "steel"],
+                                                                     ["steel0", "steel0"]]
+            for a, b in names:
+                b = "steel0" if b == "steel" else b
+                extra.append(" ".join([a, b] + f[2:6] + ["0", "0"] + f[8:]))
+    open(path, "w").write(text.rstrip("\n") + "\n# the supports of bench/accuracy.py section "
+                          "6b: steel without friction\n" + "\n".join(extra) + "\n")
+    return path
+
+
+def crack(ny, opts, tmp, ks=None, periods=None, smooth=True):
+    """One run of the ny-row beam to its first crack (smooth: frictionless supports, no
+    rolling moments; else the deck's own supports)."""
+    g = crack_geometry(ny)
+    s = g["d"] / CR["d0"]
+    window = int(round(CR["window0"] / s))
+    v = {"nx": g["nx"], "ny": ny, "d": repr(g["d"]), "overlap": repr(g["overlap"]),
+         "spread": 0, "start": "scaled", "ks": ks or g["ks"], "gamma": repr(CR["gamma0"] * s * s),
+         "window": window, "sample": window, "postcrack": "no", "out": tmp}
+    if smooth:
+        v.update(plane=crack_plane(tmp), supports="steel0", pairopts="rolling no")
+    if periods:
+        v["periods"] = repr(periods)
+    loop, text = lammps(CR_DECK, v, opts.lmp, tmp)
+    steps = sum(int(x) for x in re.findall(r"^Loop time of \S+ on \d+ procs for (\d+) steps",
+                                           text, re.M))
+    T1, speed, dt = result(text, r"QUASISTATIC beam setup: .* lowest bending period (\S+) s, "
+                           r"indenter speed (\S+) m/s, timestep (\S+) s")
+    n, S, h, P, Pnow, sig, tr, per, ek, es, ratio, rhalf, dtr, br, xc, yc = result(
+        text, r"RESULT beam quasistatic: seed \S+, discs (\S+), span (\S+) m, height (\S+) m, "
+        r"first crack at load (\S+) N/m \(mean over \d+ steps; that step (\S+)\), flexural "
+        r"strength 3PS/\(2h\^2\) = (\S+) Pa, at travel (\S+) m \((\S+) bending periods\), "
+        r"kinetic energy (\S+) J/m, strain energy (\S+) J/m, ratio (\S+) \(at 0.4 to 0.6 of "
+        r"the load (\S+)\), timestep (\S+) of the estimate, broken bonds (\S+) at x (\S+) m, "
+        r"lowest y (\S+) m")
+    # the first broken bond: the bottom-row bond at midspan (its two discs at +-a/2, y ~ 0)
+    bottom_mid = int(br) == 1 and abs(xc) < 0.1 * g["a"] and abs(yc) < 0.3 * g["a"]
+    return dict(g, ks=ks or g["ks"], n=int(n), Sprint=S, hprint=h, P=P, Pnow=Pnow, sigma=sig,
+                travel=tr, periods_to=per, ek=ek, es=es, ratio=ratio, rhalf=rhalf, dtr=dtr,
+                broken=int(br), xc=xc, yc=yc, bottom_mid=bottom_mid, steps=steps, loop=loop,
+                T1=T1, speed=speed, dt=dt, window=window, smooth=smooth,
+                periods=periods or 7)
+
 # the sweeps of sections 5 and 6
 BNY = (4, 6, 8, 10, 12, 16)                  # rows, at BEAM["frac"] x entry 6
 BFRAC = (1.0, 0.7, 0.5, 0.35, 0.25, 0.125)   # dt / entry 6, at 6 rows
@@ -500,6 +598,9 @@ BZ_DT = (0.625, 0.5, 0.3125, 0.25, 0.125)    # dtfrac, halvings 0.5 0.25 0.125
 BZ_TR = (100, 200, 400, 800)                 # transits, doublings 200 400 800
 BZ_D = (0.2, 0.3, 0.4, 0.5)                  # specimen diameter (m), discs of 10 mm
 BZ_SEEDS = (2, 3)                            # more packings at the three smaller D
+CR_NY = (4, 6, 8, 10, 12, 16, 20)            # rows of the beam's resolution sequence (even:
+                                             # a top disc at midspan under the indenter)
+CR_BASE = 10                                 # the deck's own beam: span and rate checks there
 
 
 def new_runs(opts, tmp, which):
@@ -521,6 +622,17 @@ def new_runs(opts, tmp, which):
         data["bz_D"] = [base if D == BZ["D"] else brazil(opts, tmp, D=D) for D in BZ_D]
         data["bz_seeds"] = [brazil(opts, tmp, D=D, seed=sd) for D in BZ_D[:3] for sd in BZ_SEEDS]
         data["elapsed_brazil"] = (datetime.datetime.now() - t0).total_seconds()
+        t0 = datetime.datetime.now()
+    if "crack" in which:
+        data["crack_ny"] = [crack(n, opts, tmp) for n in CR_NY]
+        # the span (ks -+ 1) and the loading rate (periods 14) at 10 rows, and the deck's own
+        # supports (friction, rolling moments) at the three spans
+        k0 = crack_geometry(CR_BASE)["ks"]
+        data["crack_ks"] = [crack(CR_BASE, opts, tmp, ks=k) for k in (k0 - 1, k0 + 1)]
+        data["crack_rate"] = [crack(CR_BASE, opts, tmp, periods=14)]
+        data["crack_rough"] = [crack(CR_BASE, opts, tmp, ks=k, smooth=False)
+                               for k in (k0 - 1, k0, k0 + 1)]
+        data["elapsed_crack"] = (datetime.datetime.now() - t0).total_seconds()
     return data
 
 
@@ -634,7 +746,7 @@ def full(opts):
         lat_load = [lattice(6, LAT_FRAC, opts, tmp, gamma=g, tload=tl, thold=th)
                     for g, tl, th in ((20, 0.01, 0.0194), (20, 0.01, 0.08), (300, 0.0025, 0.02),
                                       (300, 0.04, 0.02))]
-        new = new_runs(opts, tmp, ("beam", "brazil"))
+        new = new_runs(opts, tmp, ("beam", "brazil", "crack"))
     elapsed = (datetime.datetime.now() - start).total_seconds()
     stamp1 = plugin_stamp()
 
@@ -724,9 +836,7 @@ def full(opts):
     w("# Accuracy: error against run time\n")
     w("Generated by `/usr/bin/python3 bench/accuracy.py` (decks in `bench/accuracy/`); "
       "`/usr/bin/python3 bench/accuracy.py --check` runs the subset that CTest runs "
-      "(CTest: `accuracy_order`, `accuracy_recommended` and `accuracy_beam`, label "
-      "`examples`); `--sections beam,brazil` runs only sections 5 and 6 and splices them "
-      "in.\n")
+      + HEAD_CTEST + "\n")
     w(f"- date: {start.strftime('%Y-%m-%d %H:%M')}, {elapsed:.0f} s for the whole report")
     w(f"- machine: {machine()}; one LAMMPS process at a time, 1 MPI rank")
     note = ""
@@ -1067,7 +1177,7 @@ def full(opts):
       "an unsettled value. Settled, the modulus does not depend on the loading rate (tload "
       "0.0025 and 0.04 s above); the overshoot at the end of the pull does.\n")
     new_lines, new_rows = new_sections(new)
-    for key in ("beam", "brazil"):
+    for key in ("beam", "brazil", "crack"):
         for line in new_lines[key]:
             w(line)
 
@@ -1119,6 +1229,7 @@ def full(opts):
       f"{pct(rl['e_corr'])} |")
     w(new_rows["beam"])
     w(new_rows["brazil"])
+    w(new_rows["crack"])
     w("")
     e03 = -math.pi ** 2 / (6 * (osc_e6 / 0.3) ** 2)
     w(f"The collision and the bonded oscillator are second order in dt, as velocity Verlet "
@@ -1435,6 +1546,155 @@ def brazil_section(data):
     return out, summary, refs
 
 
+def crack_section(data):
+    """Section 6b: the beam's first-crack strength against the resolution (lines, summary
+    row, the figure's series)."""
+    out = []
+    w = out.append
+    rows = [dict(r) for r in data["crack_ny"]]
+    base = next(r for r in rows if r["ny"] == CR_BASE)
+    hs = [r["d"] / r["h"] for r in rows]
+    qs = [r["sigma"] for r in rows]
+    trip = [richardson(hs[i:i + 3], qs[i:i + 3]) for i in range(len(rows) - 2)]
+    p_fin, q_inf = trip[-1]
+    ref = q_inf if q_inf else qs[-1]
+    for r in rows:
+        r["e_ref"] = r["sigma"] / ref - 1
+    g0 = crack_geometry(CR_BASE)
+    w("### 6b. The beam's first-crack strength against the resolution\n")
+    w("Section 6's resolution sequence cuts another random packing at each D, and the seed "
+      "scatter hides the trend. Here the specimen is deterministic: the quasi-static "
+      "three-point bending test of `examples/beam/in.quasistatic` (README, section "
+      "\"Quasi-static test: the first-crack load\") with equal discs (`-var spread 0`), at the "
+      f"physical height h = {g0['h']:.7g} m and span S0 = {g0['S0']:.6g} m (S0/h = "
+      f"{g0['S0'] / g0['h']:.4f}) of its 10-row beam, built from ny rows of discs of "
+      "diameter d(ny) = h / ((ny - 1) (1 - 2e-4) sqrt(3)/2 + 1), so that refining changes only "
+      "d/h. The material is the deck's (sandstone.plane's modulus form kn = E / (r_i + r_j): "
+      "the lattice modulus does not depend on d), and so are the indenter (radius 0.03 m), "
+      "its speed (travelcrack 2e-4 m in 7 lowest bending periods, from the beam theory: the "
+      "same physical rate at every ny) and dt = 0.5 x entry 6. Scaled with d: the bonding "
+      "overlap 2e-4 d (= T/kn: every bond is the 10-row bond scaled by d), nx = 10 ny, the "
+      "background damping gamma ~ d^2 (the same per unit area), the load's running mean "
+      "`window` ~ 1/d (the same time: dt ~ d). The supports sit under the bottom-row disc "
+      "nearest to S0 (`-var ks`), within 1.1% of it; the observable is the flexural strength "
+      "3PS/(2h^2) at the first crack (the load averaged over `window` steps up to the step "
+      "the first bond breaks), which takes the span out to first order (what is left is "
+      "measured below). New deck variables, all with defaults that leave the deck as it was: "
+      "`start scaled` starts from the relaxed lattice exactly (every position scaled to the "
+      "force-free overlap, equal discs only) instead of 7000 damped steps, `postcrack no` "
+      "stops at the first crack, `ks` sets the span, `supports` the supports' material, "
+      "`pairopts` adds pair_style keywords. The supports are frictionless rollers (`-var "
+      "supports steel0`: steel with mu = 0, added to a copy of sandstone.plane) and no "
+      "contact carries a rolling moment (`-var pairopts \"rolling no\"`; before the first "
+      "crack every beam contact is a bond, so this concerns the supports and the indenter "
+      "only): on the deck's own supports (mu = 0.3, rolling moments) the beam sticks and "
+      "slips on them, the load rings by a few % all along the loading and the strength does "
+      "not vary smoothly (below). The indenter keeps steel's friction (mu = 0.3): at midspan "
+      "the symmetric solution does not slide, and it holds the beam in x (frictionless "
+      "everywhere, nothing does: the beam slid off the indenter in a trial run). The reference is the Richardson extrapolation in d/h through the three finest "
+      "resolutions, q(d/h) = q_inf + C (d/h)^p (p solved from the differences). Cost: the "
+      "Loop time of one run (loading to the first crack; no relaxation), growing as ny^3 "
+      "(ny^2 discs, dt ~ 1/ny).\n")
+    w("| rows ny | discs nx | d (mm) | d/h | ks | S/S0 - 1 | discs | steps | Loop time (s) | "
+      "first-crack load P (N/m) | 3PS/(2h^2) (Pa) | against the reference | E_kin/E_strain "
+      "at the crack | at 0.4-0.6 of the load | bending periods to the crack | first broken "
+      "bond |")
+    w("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | "
+      "--- | --- |")
+    for r, h in zip(rows, hs):
+        w(f"| {r['ny']} | {r['nx']} | {r['d'] * 1e3:.4f} | {h:.5f} | {r['ks']} | "
+          f"{pct(r['S'] / r['S0'] - 1, 2)} | {r['n']} | {r['steps']} | {r['loop']:.2f} | "
+          f"{r['P']:.8g} | {r['sigma']:.8g} | {pct(r['e_ref'], 3)} | {r['ratio']:.3e} | "
+          f"{r['rhalf']:.3e} | {r['periods_to']:.4g} | "
+          + ("bottom row, midspan" if r["bottom_mid"] else
+             f"{r['broken']} at x {r['xc']:.3g} m, y {r['yc']:.3g} m") + " |")
+    w("")
+    fo = lambda v, f: ("none" if v is None else f.format(v))
+    w("Richardson in d/h per triple of successive resolutions (coarse to fine, "
+      + ", ".join(f"{rows[i]['ny']}-{rows[i + 2]['ny']}" for i in range(len(trip))) +
+      " rows): orders " + ", ".join(fo(p, "{:.3f}") for p, _ in trip) + "; limits " +
+      ", ".join(fo(q, "{:.6g}") for _, q in trip) + " Pa. " +
+      (f"The finest triple ({rows[-3]['ny']}, {rows[-2]['ny']}, {rows[-1]['ny']} rows) gives "
+       f"order p = {p_fin:.3f} and the reference 3PS/(2h^2) -> {q_inf:.8g} Pa; the finest run "
+       f"is {pct(rows[-1]['e_ref'], 3)} from it." if p_fin else
+       f"The finest triple admits no order ({no_order(qs[-3:])}): the errors are against the "
+       "finest run.") + "\n")
+    ny = [r["ny"] for r in rows]
+    lt = [r["loop"] for r in rows]
+    c1, c2 = (cost_to_reach(ny, lt, [r["e_ref"] for r in rows], t) for t in (1e-2, 1e-3))
+    o_ls = fit_order(hs, [r["e_ref"] for r in rows])
+
+    def beyond(thr):
+        """Rows and Loop time where |error| = thr by the finest triple's C (d/h)^p and the
+        ny^3 cost (None without an order)."""
+        if not p_fin or abs(rows[-1]["e_ref"]) <= thr:
+            return None
+        n = rows[-1]["ny"] * (abs(rows[-1]["e_ref"]) / thr) ** (1 / p_fin)
+        return n, rows[-1]["loop"] * (n / rows[-1]["ny"]) ** 3
+    x1, x2 = beyond(1e-2), beyond(1e-3)
+    fx = lambda x: f"about {x[0]:.0f} rows, {x[1]:.2g} s by extrapolation" if x else ""
+    reach = lambda c, x: fmt_reach(c, "rows") if c else \
+        f"not reached (finest: {pct(rows[-1]['e_ref'], 3)} at {rows[-1]['ny']} rows)" + \
+        (f"; {fx(x)}" if x else "")
+    w("| observable | observed order in d/h | 1% reached at | 0.1% reached at |")
+    w("| --- | --- | --- | --- |")
+    w(f"| first-crack strength 3PS/(2h^2), against the extrapolation | "
+      f"{fo(p_fin, '{:.2f}')} (Richardson, finest triple); {o_ls:.2f} (least squares, all "
+      f"rows) | {reach(c1, x1)} | {reach(c2, x2)} |")
+    w("")
+    # the span, the loading rate and the deck's own supports, at 10 rows
+    ksr = sorted(data["crack_ks"] + [base], key=lambda r: r["ks"])
+    dS = [r["S"] / base["S"] - 1 for r in ksr]
+    ds = [r["sigma"] / base["sigma"] - 1 for r in ksr]
+    slope = (ds[-1] - ds[0]) / (dS[-1] - dS[0])
+    smis = max(abs(r["S"] / r["S0"] - 1) for r in rows)
+    rate = data["crack_rate"][0]
+    rough = sorted(data["crack_rough"], key=lambda r: r["ks"])
+    w(f"**Checks at {CR_BASE} rows.** The span (ks = "
+      + ", ".join(str(r["ks"]) for r in ksr) + ", S = "
+      + ", ".join(f"{r['S']:.6g}" for r in ksr) + " m): 3PS/(2h^2) = "
+      + ", ".join(f"{r['sigma']:.8g}" for r in ksr) + f" Pa, smooth, d ln(3PS/(2h^2)) / d ln S "
+      f"= {slope:.3g}: the span mismatch of the sequence (at most {smis * 100:.2g}%) moves "
+      f"the strength by at most {abs(slope) * smis:.1e}. The loading rate: twice as slow "
+      f"(periods 14) {rate['sigma']:.8g} Pa, {pct(rate['sigma'] / base['sigma'] - 1, 3)} "
+      f"(E_kin/E_strain at the crack {rate['ratio']:.3e}); the sequence runs at one physical "
+      "rate, so this is a common offset of all its points, not a share of the resolution "
+      "error. The deck's own supports (mu = 0.3, rolling moments), same three spans: "
+      + ", ".join(f"{r['sigma']:.8g}" for r in rough) + " Pa, "
+      + ("not monotonic in the span" if (rough[1]["sigma"] - rough[0]["sigma"]) *
+         (rough[2]["sigma"] - rough[1]["sigma"]) < 0 else "monotonic in the span") +
+      f" and {pct(rough[1]['sigma'] / base['sigma'] - 1, 3)} from the frictionless supports "
+      "at the same span: the supports' friction holds the beam's ends (an arch's thrust), "
+      "and its stick-slip sets a load that rings by a few % during the loading; a sequence "
+      "with them does not converge smoothly.\n")
+    w("![beam first crack: resolution](accuracy/crack.png)\n")
+    w(f"**What it means.** With equal discs the first crack is a deterministic event: the "
+      "bottom-row bond at midspan (every run above) breaks when the lattice's own bond "
+      "strength is reached, and its flexural strength converges to the limit of this lattice "
+      f"({fo(q_inf, '{:.6g}')} Pa), "
+      + (f"at order {p_fin:.2f} in d/h" if p_fin else "with no clear order") +
+      f". The convergence is slow: {pct(rows[0]['e_ref'], 3)} at {rows[0]['ny']} rows, "
+      f"{pct(base['e_ref'], 3)} at the deck's {CR_BASE}, {pct(rows[-1]['e_ref'], 3)} at "
+      f"{rows[-1]['ny']}; the bottom row's bonds sit d/2 inside the fibre that 3PS/(2h^2) "
+      "takes, an error of order d/h. The seeded packings (the deck's default spread of 1 "
+      "um; README, seed table: 19.3% scatter at 10 rows) scatter around a limit of their "
+      "own: their first crack is a weakest-link event among bonds of random widths, and "
+      "its mean and scatter, not one packing, are what converge with the resolution; the "
+      "equal-disc limit here is the strength of one lattice, an upper bound above the "
+      "five seeds (README). A strength to 1% by direct simulation needs "
+      + (fx(x1) if x1 else (fmt_reach(c1, "rows") if c1 else "more rows than the sequence")) +
+      "; the extrapolation is the practical reference.\n")
+    series = [("first-crack strength, against the Richardson limit", ny, lt,
+               [r["e_ref"] for r in rows])]
+    row = (f"| beam first-crack strength 3PS/(2h^2) (in.quasistatic, equal discs, fixed h, "
+           f"rollers) | in d/h {fo(p_fin, '{:.2f}')} (Richardson, "
+           f"{rows[-3]['ny']}/{rows[-2]['ny']}/{rows[-1]['ny']} rows; limit "
+           f"{fo(q_inf, '{:.6g}')} Pa) | {reach(c1, x1)} | {reach(c2, x2)} | the deck's 0.5 x "
+           f"entry 6, periods 7 | {CR_BASE} rows: {base['sigma']:.8g} Pa, "
+           f"{pct(base['e_ref'], 3)} from the limit, {base['loop']:.3g} s |")
+    return out, row, series
+
+
 def new_sections(data):
     """Sections 5 and 6 from the runs of new_runs (those present), their figures and their
     rows of the summary table: (lines by section, summary rows by section)."""
@@ -1537,58 +1797,81 @@ def new_sections(data):
             f"transits | {base['sigma']:.8g} Pa: {pct(e_dt, 3)} from {ref_of(p_dt)} in dt, "
             f"{pct(e_tr, 3)} from {ref_of(p_tr)} in the jaw speed; in D/d no reference "
             f"(the seed scatter: {sdm_all * 100:.3g}% at one D), {base['loop']:.3g} s |")
+    if "crack_ny" in data:
+        lines["crack"], rows["crack"], series = crack_section(data)
+        plot(os.path.join(FIGS, "crack.png"), "Beam, equal discs: first-crack strength against "
+             "the resolution (h fixed)", series, "rows ny (d/h ~ 1/ny)", [])
     return lines, rows
 
 
-SECTION_HEADS = {"beam": "## 5. Elastic beam", "brazil": "## 6. A failure observable"}
+SECTION_HEADS = {"beam": "## 5. Elastic beam", "brazil": "## 6. A failure observable",
+                 "crack": "### 6b. The beam's first-crack strength"}
+SECTION_NUMS = {"beam": "5", "brazil": "6", "crack": "6b"}
+# the header's sentence on CTest and --sections (full() writes it, splice() updates it)
+HEAD_CTEST = ("(CTest: `accuracy_order`, `accuracy_recommended`, `accuracy_beam` and "
+              "`accuracy_crack`, label `examples`); `--sections beam,brazil,crack` (any of them) "
+              "runs only sections 5, 6 and 6b and splices them in.")
+SUMMARY_TAGS = {"beam": "| elastic beam:", "brazil": "| Brazilian strength",
+                "crack": "| beam first-crack strength"}
 
 
 def splice(lines, rows, notes):
-    """Replaces (or inserts) sections 5 and 6 and their summary rows in docs/accuracy.md,
+    """Replaces (or inserts) sections 5, 6 and 6b and their summary rows in docs/accuracy.md,
     keeping the other sections' generated text."""
     doc = open(DOC).read().split("\n")
     doc = [l for l in doc if not l.startswith("Not done: the beam's deflection")]
-    for key in ("beam", "brazil"):
+    for key in ("beam", "brazil", "crack"):
         if key not in lines:
             continue
         new = "\n".join(lines[key]).split("\n")
         start = next((i for i, l in enumerate(doc) if l.startswith(SECTION_HEADS[key])), None)
-        if start is None:
+        if start is None:       # a new section: before section 7
             start = end = next(i for i, l in enumerate(doc)
                                if re.match(r"## \d\. The law's integration", l))
-        else:
-            end = next(i for i in range(start + 1, len(doc)) if doc[i].startswith("## "))
+        else:                   # to the next section or sub-section
+            end = next(i for i in range(start + 1, len(doc))
+                       if doc[i].startswith("## ") or doc[i].startswith("### "))
         doc[start:end] = new
-        tag = "| elastic beam:" if key == "beam" else "| Brazilian strength"
-        at = next((i for i, l in enumerate(doc) if l.startswith(tag)), None)
+        at = next((i for i, l in enumerate(doc) if l.startswith(SUMMARY_TAGS[key])), None)
         if at is not None:
             doc[at] = rows[key]
-        else:
-            after = "| elastic beam:" if key == "brazil" and any(
-                l.startswith("| elastic beam:") for l in doc) else "| elastic strip:"
+        else:                   # after the row of the section before it
+            before = {"beam": ("| elastic strip:",),
+                      "brazil": ("| elastic beam:", "| elastic strip:"),
+                      "crack": ("| Brazilian strength", "| elastic beam:", "| elastic strip:")}
+            after = next(t for t in before[key] if any(l.startswith(t) for l in doc))
             at = next(i for i, l in enumerate(doc) if l.startswith(after))
             doc.insert(at + 1, rows[key])
     doc = [re.sub(r"^## 5\. The law's integration", "## 7. The law's integration", l)
            for l in doc]
     doc = [l for l in doc if not l.startswith("- sections 5 and 6:") and
            not any(l.startswith(n.split(":")[0] + ":") for n in notes.values())]
-    doc = [l.replace("(CTest: `accuracy_order` and `accuracy_recommended`, label `examples`).",
-                     "(CTest: `accuracy_order`, `accuracy_recommended` and `accuracy_beam`, "
-                     "label `examples`); `--sections beam,brazil` runs only sections 5 and 6 "
-                     "and splices them in.") for l in doc]
+    for old in ("(CTest: `accuracy_order` and `accuracy_recommended`, label `examples`).",
+                "(CTest: `accuracy_order`, `accuracy_recommended` and `accuracy_beam`, label "
+                "`examples`); `--sections beam,brazil` runs only sections 5 and 6 and splices "
+                "them in."):
+        doc = [l.replace(old, HEAD_CTEST) for l in doc]
     at = next(i for i, l in enumerate(doc) if l.startswith("- date:"))
-    for key in ("brazil", "beam"):       # section 5's line first
+    # the notes of sections 5, 6 and 6b, in that order, after the date (those not
+    # regenerated now stay where they are)
+    for key in ("crack", "brazil", "beam"):
         if key in notes:
-            doc.insert(at + 1, notes[key])
+            prev = [k for k in ("beam", "brazil") if SECTION_NUMS[k] < SECTION_NUMS[key]]
+            at2 = at
+            for i, l in enumerate(doc):
+                if any(l.startswith(f"- section {SECTION_NUMS[k]} ({k}):") for k in prev):
+                    at2 = max(at2, i)
+            doc.insert(at2 + 1, notes[key])
     open(DOC, "w").write("\n".join(doc))
 
 
 def sections(opts, which):
-    """--sections: runs sections 5 (beam) and/or 6 (brazil) and splices them into DOC."""
+    """--sections: runs sections 5 (beam), 6 (brazil) and/or 6b (crack) and splices them into
+    DOC."""
     import json
-    bad = [x for x in which if x not in ("beam", "brazil")]
+    bad = [x for x in which if x not in ("beam", "brazil", "crack")]
     if bad:
-        sys.exit(f"--sections: unknown {bad} (beam, brazil)")
+        sys.exit(f"--sections: unknown {bad} (beam, brazil, crack)")
     start = datetime.datetime.now()
     if opts.data and os.path.exists(opts.data):
         data = json.load(open(opts.data))
@@ -1602,8 +1885,9 @@ def sections(opts, which):
             json.dump(data, open(opts.data, "w"))
     lines, rows = new_sections({k: v for k, v in data.items()
                                 if ("beam" in which and k.startswith("beam")) or
-                                ("brazil" in which and k.startswith("bz"))})
-    notes = {k: f"- section {SECTION_HEADS[k][3]} ({k}): generated by `bench/accuracy.py "
+                                ("brazil" in which and k.startswith("bz")) or
+                                ("crack" in which and k.startswith("crack"))})
+    notes = {k: f"- section {SECTION_NUMS[k]} ({k}): generated by `bench/accuracy.py "
                 f"--sections {','.join(which)}`, {when.strftime('%Y-%m-%d %H:%M')}, "
                 f"{data['elapsed_' + k]:.0f} s of runs (each run once: its Loop time is its "
                 f"cost), commit `{data['commit']}`" for k in which}
@@ -1626,7 +1910,8 @@ def check(opts, which="all"):
 
     with tempfile.TemporaryDirectory() as tmp:
         pers = (20, 40, 80, 160) if which in ("all", "order") else (40,)
-        osc = [oscillator(p, opts, tmp) for p in pers] if which != "beam" else []
+        osc = [oscillator(p, opts, tmp) for p in pers] if which not in ("beam", "crack") \
+            else []
         if which in ("all", "order"):
             order = fit_order([o["dt"] for o in osc], [o["e_P"] for o in osc])
             say(1.8 <= order <= 2.2,
@@ -1681,6 +1966,28 @@ def check(opts, which="all"):
                 f"deflection {b1['defl']:.6e} m, w / w_EB {b1['ratio']:.5f} (Euler-Bernoulli "
                 f"{cf['dEB']:.6e} m with E = 2 K / sqrt(3), h = ny a sqrt(3)/2), w / w_T {q:.5f} "
                 f"(Timoshenko, shear share {pct(cf['shear'], 4)}; expected 1 to 1.1)")
+        if which == "crack":
+            # the beam's first-crack sequence at its three coarsest resolutions (4, 6, 8 rows,
+            # docs/accuracy.md section 6b): each first crack is the bottom-row bond at midspan
+            # under a quasi-static load; the strength rises with the rows and its differences
+            # shrink, with a Richardson order in d/h between 0.5 and 2 (the bottom bonds sit
+            # d/2 inside the fibre 3PS/(2h^2) takes: an error of order d/h) and a limit within
+            # 15% above the finest (section 6b: +12.4% at 8 rows against the finest triple's
+            # limit at 12-16 rows, +10.2% against this triple's)
+            cr = [crack(n, opts, tmp) for n in CR_NY[:3]]
+            for r in cr:
+                say(r["bottom_mid"] and r["ratio"] < 0.01,
+                    f"beam first crack, {r['ny']} rows: 3PS/(2h^2) = {r['sigma']:.8g} Pa, first "
+                    f"broken bond at x {r['xc']:.2g} m, y {r['yc']:.2g} m, E_kin/E_strain "
+                    f"{r['ratio']:.3e} (expected: the bottom-row bond at midspan, below 1e-2)")
+            q = [r["sigma"] for r in cr]
+            say(q[1] - q[0] > q[2] - q[1] > 0, "beam first crack: differences "
+                f"{q[1] - q[0]:.6g}, {q[2] - q[1]:.6g} Pa (expected positive and shrinking)")
+            p, qi = richardson([r["d"] / r["h"] for r in cr], q)
+            say(p is not None and 0.5 <= p <= 2.0 and 0 < qi / q[2] - 1 < 0.15,
+                f"beam first crack: Richardson order in d/h {p if p is None else round(p, 3)}, "
+                f"limit {qi if qi is None else round(qi, 1)} Pa (expected order 0.5 to 2, "
+                "limit 0 to 15% above the finest)")
     print("accuracy checks: " + ("passed" if ok else "FAILED"))
     return 0 if ok else 1
 
@@ -1688,10 +1995,10 @@ def check(opts, which="all"):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--check", nargs="?", const="all",
-                    choices=("all", "order", "recommended", "beam"),
+                    choices=("all", "order", "recommended", "beam", "crack"),
                     help="short subset for CTest (default all): exit status 1 if a check fails")
-    ap.add_argument("--sections", help="only the sections 'beam' and/or 'brazil' (comma "
-                    "separated), spliced into docs/accuracy.md, the other sections kept")
+    ap.add_argument("--sections", help="only the sections 'beam', 'brazil' and/or 'crack' "
+                    "(comma separated), spliced into docs/accuracy.md, the other sections kept")
     ap.add_argument("--data", help="with --sections: a JSON file of their runs; read if it "
                     "exists (no runs), written otherwise")
     ap.add_argument("--lmp", default=LMP, help="lmp wrapper (default tools/lmp)")
