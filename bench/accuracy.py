@@ -584,7 +584,8 @@ def crack(ny, opts, tmp, ks=None, periods=None, smooth=True):
         r"lowest y (\S+) m")
     # the first broken bond: the bottom-row bond at midspan (its two discs at +-a/2, y ~ 0)
     bottom_mid = int(br) == 1 and abs(xc) < 0.1 * g["a"] and abs(yc) < 0.3 * g["a"]
-    return dict(g, ks=ks or g["ks"], n=int(n), Sprint=S, hprint=h, P=P, Pnow=Pnow, sigma=sig,
+    ks = ks or g["ks"]
+    return dict(g, ks=ks, S=(2 * ks - 1) * g["a"], n=int(n), Sprint=S, hprint=h, P=P, Pnow=Pnow, sigma=sig,
                 travel=tr, periods_to=per, ek=ek, es=es, ratio=ratio, rhalf=rhalf, dtr=dtr,
                 broken=int(br), xc=xc, yc=yc, bottom_mid=bottom_mid, steps=steps, loop=loop,
                 T1=T1, speed=speed, dt=dt, window=window, smooth=smooth,
@@ -1552,6 +1553,8 @@ def crack_section(data):
     out = []
     w = out.append
     rows = [dict(r) for r in data["crack_ny"]]
+    for r in rows + data["crack_ks"] + data["crack_rate"] + data["crack_rough"]:
+        r["S"] = (2 * r["ks"] - 1) * r["a"]      # the span of the run's own ks
     base = next(r for r in rows if r["ny"] == CR_BASE)
     hs = [r["d"] / r["h"] for r in rows]
     qs = [r["sigma"] for r in rows]
@@ -1603,7 +1606,7 @@ def crack_section(data):
       "--- | --- |")
     for r, h in zip(rows, hs):
         w(f"| {r['ny']} | {r['nx']} | {r['d'] * 1e3:.4f} | {h:.5f} | {r['ks']} | "
-          f"{pct(r['S'] / r['S0'] - 1, 2)} | {r['n']} | {r['steps']} | {r['loop']:.2f} | "
+          f"{pct(r['S'] / r['S0'] - 1, 2) if abs(r['S'] / r['S0'] - 1) > 1e-9 else 0} | {r['n']} | {r['steps']} | {r['loop']:.2f} | "
           f"{r['P']:.8g} | {r['sigma']:.8g} | {pct(r['e_ref'], 3)} | {r['ratio']:.3e} | "
           f"{r['rhalf']:.3e} | {r['periods_to']:.4g} | "
           + ("bottom row, midspan" if r["bottom_mid"] else
@@ -1619,6 +1622,33 @@ def crack_section(data):
        f"is {pct(rows[-1]['e_ref'], 3)} from it." if p_fin else
        f"The finest triple admits no order ({no_order(qs[-3:])}): the errors are against the "
        "finest run.") + "\n")
+    # a cross-check of the reference: q_inf + C (d/h)^p by least squares over the rows from 8
+    # on (p on a grid, q_inf and C linear), and the scatter of all rows about it
+    fit = [(r["ny"] >= 8, h, q) for r, h, q in zip(rows, hs, qs)]
+    best = None
+    for k in range(200, 3001):
+        pp = k / 1000
+        xs = [h ** pp for use, h, _ in fit if use]
+        ys = [q for use, _, q in fit if use]
+        n = len(xs)
+        mx, my = sum(xs) / n, sum(ys) / n
+        C = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
+        q0 = my - C * mx
+        ss = sum((y - q0 - C * x) ** 2 for x, y in zip(xs, ys))
+        if best is None or ss < best[0]:
+            best = (ss, pp, q0, C)
+    _, p_ls, q_ls, C_ls = best
+    res_ls = [q - q_ls - C_ls * h ** p_ls for use, h, q in fit if use]
+    rms_ls = math.sqrt(sum(x * x for x in res_ls) / len(res_ls))
+    w(f"Least squares q_inf + C (d/h)^p over the rows from 8 on: p = {p_ls:.3f}, q_inf = "
+      f"{q_ls:.6g} Pa ({pct(q_ls / ref - 1, 3)} from the reference), residuals rms "
+      f"{rms_ls:.3g} Pa ({rms_ls / q_ls * 100:.2g}%): the sequence is smooth to about that, "
+      "and the differences that the extrapolation uses are "
+      + ", ".join(f"{abs(qs[i + 1] - qs[i]):.4g}" for i in range(len(qs) - 3, len(qs) - 1)) +
+      f" Pa (the coarser triples' orders and limits, above, move with that scatter and with "
+      "the terms of higher order). The two estimates of the limit differ by "
+      f"{abs(q_ls / ref - 1) * 100:.2g}%: the limit is known to about that, not to the digits "
+      "printed, and a cost of 0.1% against it is an estimate.\n")
     ny = [r["ny"] for r in rows]
     lt = [r["loop"] for r in rows]
     c1, c2 = (cost_to_reach(ny, lt, [r["e_ref"] for r in rows], t) for t in (1e-2, 1e-3))
@@ -1639,8 +1669,9 @@ def crack_section(data):
     w("| observable | observed order in d/h | 1% reached at | 0.1% reached at |")
     w("| --- | --- | --- | --- |")
     w(f"| first-crack strength 3PS/(2h^2), against the extrapolation | "
-      f"{fo(p_fin, '{:.2f}')} (Richardson, finest triple); {o_ls:.2f} (least squares, all "
-      f"rows) | {reach(c1, x1)} | {reach(c2, x2)} |")
+      f"{fo(p_fin, '{:.2f}')} (Richardson, finest triple); {p_ls:.2f} (least-squares power "
+      f"law, rows from 8 on); {o_ls:.2f} (slope of log|error| against log d/h, all rows) | "
+      f"{reach(c1, x1)} | {reach(c2, x2)} |")
     w("")
     # the span, the loading rate and the deck's own supports, at 10 rows
     ksr = sorted(data["crack_ks"] + [base], key=lambda r: r["ks"])
@@ -1664,9 +1695,13 @@ def crack_section(data):
       + ("not monotonic in the span" if (rough[1]["sigma"] - rough[0]["sigma"]) *
          (rough[2]["sigma"] - rough[1]["sigma"]) < 0 else "monotonic in the span") +
       f" and {pct(rough[1]['sigma'] / base['sigma'] - 1, 3)} from the frictionless supports "
-      "at the same span: the supports' friction holds the beam's ends (an arch's thrust), "
-      "and its stick-slip sets a load that rings by a few % during the loading; a sequence "
-      "with them does not converge smoothly.\n")
+      "at the same span: the supports' friction holds the beam's ends back (an arch's "
+      "thrust), and the load rings by a few % all along the loading (its load curve; with the "
+      "frictionless supports it rises smoothly), so that the first crack comes at a load "
+      "that depends on details; a sequence with them does not converge smoothly (an earlier "
+      "trial at 4, 6, 8, 10, 12, 14 and 16 rows, not rerun by this script, 4 and 6 rows "
+      "from the damped relaxation: 36981.142, 39850.626, 44438.146, 42177.424, 42581.58, "
+      "42952.983, 43118.077 Pa; CTest accuracy_crack fails on them).\n")
     w("![beam first crack: resolution](accuracy/crack.png)\n")
     w(f"**What it means.** With equal discs the first crack is a deterministic event: the "
       "bottom-row bond at midspan (every run above) breaks when the lattice's own bond "
@@ -1675,13 +1710,18 @@ def crack_section(data):
       + (f"at order {p_fin:.2f} in d/h" if p_fin else "with no clear order") +
       f". The convergence is slow: {pct(rows[0]['e_ref'], 3)} at {rows[0]['ny']} rows, "
       f"{pct(base['e_ref'], 3)} at the deck's {CR_BASE}, {pct(rows[-1]['e_ref'], 3)} at "
-      f"{rows[-1]['ny']}; the bottom row's bonds sit d/2 inside the fibre that 3PS/(2h^2) "
-      "takes, an error of order d/h. The seeded packings (the deck's default spread of 1 "
+      f"{rows[-1]['ny']}. The bottom row's bonds sit d/2 inside the fibre that 3PS/(2h^2) "
+      "takes (an error of order d/h) and the lattice adds terms of higher order; the "
+      "observed orders lie between 1 and 2. The loading rate is part of the limit: twice as "
+      f"slow moves the strength by {pct(rate['sigma'] / base['sigma'] - 1, 3)} at "
+      f"{CR_BASE} rows (above), so the quasi-static limit of this lattice lies a little "
+      "below the reference. The seeded packings (the deck's default spread of 1 "
       "um; README, seed table: 19.3% scatter at 10 rows) scatter around a limit of their "
       "own: their first crack is a weakest-link event among bonds of random widths, and "
-      "its mean and scatter, not one packing, are what converge with the resolution; the "
-      "equal-disc limit here is the strength of one lattice, an upper bound above the "
-      "five seeds (README). A strength to 1% by direct simulation needs "
+      "its mean and scatter, not one packing, are what converge with the resolution (on the "
+      "deck's own supports the equal-disc beam of 10 rows lies above all five seeds, "
+      "README); the equal-disc limit here is the strength of one lattice, the upper end of "
+      "that scatter, not the mean of the packings. A strength to 1% by direct simulation needs "
       + (fx(x1) if x1 else (fmt_reach(c1, "rows") if c1 else "more rows than the sequence")) +
       "; the extrapolation is the practical reference.\n")
     series = [("first-crack strength, against the Richardson limit", ny, lt,
@@ -1880,6 +1920,7 @@ def sections(opts, which):
         with tempfile.TemporaryDirectory() as tmp:
             data = new_runs(opts, tmp, which)
         data["commit"] = git("rev-parse", "--short", "HEAD") or "unknown"
+        data["src"] = git("log", "-1", "--format=%h", "--", "src")
         when = start
         if opts.data:
             json.dump(data, open(opts.data, "w"))
@@ -1890,7 +1931,10 @@ def sections(opts, which):
     notes = {k: f"- section {SECTION_NUMS[k]} ({k}): generated by `bench/accuracy.py "
                 f"--sections {','.join(which)}`, {when.strftime('%Y-%m-%d %H:%M')}, "
                 f"{data['elapsed_' + k]:.0f} s of runs (each run once: its Loop time is its "
-                f"cost), commit `{data['commit']}`" for k in which}
+                f"cost), commit `{data['commit']}`" + (f", the kernel of `{data['src']}` (the "
+                                                        "last commit to src/)"
+                                                        if data.get("src") else "")
+             for k in which}
     splice(lines, rows, notes)
     print(f"spliced sections {', '.join(which)} into {DOC}")
 
@@ -1971,9 +2015,10 @@ def check(opts, which="all"):
             # docs/accuracy.md section 6b): each first crack is the bottom-row bond at midspan
             # under a quasi-static load; the strength rises with the rows and its differences
             # shrink, with a Richardson order in d/h between 0.5 and 2 (the bottom bonds sit
-            # d/2 inside the fibre 3PS/(2h^2) takes: an error of order d/h) and a limit within
-            # 15% above the finest (section 6b: +12.4% at 8 rows against the finest triple's
-            # limit at 12-16 rows, +10.2% against this triple's)
+            # d/2 inside the fibre 3PS/(2h^2) takes: an error of order d/h) and a limit 0 to
+            # 15% above the finest (measured: order 0.978, limit 44079.1 Pa, 11.5% above the
+            # 8 rows' 39533.651 Pa). On the deck's own supports (friction, rolling moments:
+            # crack(..., smooth=False)) the differences grow and the check fails.
             cr = [crack(n, opts, tmp) for n in CR_NY[:3]]
             for r in cr:
                 say(r["bottom_mid"] and r["ratio"] < 0.01,
