@@ -585,7 +585,8 @@ def crack(ny, opts, tmp, ks=None, periods=None, smooth=True):
     # the first broken bond: the bottom-row bond at midspan (its two discs at +-a/2, y ~ 0)
     bottom_mid = int(br) == 1 and abs(xc) < 0.1 * g["a"] and abs(yc) < 0.3 * g["a"]
     ks = ks or g["ks"]
-    return dict(g, ks=ks, S=(2 * ks - 1) * g["a"], n=int(n), Sprint=S, hprint=h, P=P, Pnow=Pnow, sigma=sig,
+    return dict(g, ks=ks, S=(2 * ks - 1) * g["a"], n=int(n), Sprint=S, hprint=h, P=P,
+                Pnow=Pnow, sigma=sig,
                 travel=tr, periods_to=per, ek=ek, es=es, ratio=ratio, rhalf=rhalf, dtr=dtr,
                 broken=int(br), xc=xc, yc=yc, bottom_mid=bottom_mid, steps=steps, loop=loop,
                 T1=T1, speed=speed, dt=dt, window=window, smooth=smooth,
@@ -1594,7 +1595,8 @@ def crack_section(data):
       "slips on them, the load rings by a few % all along the loading and the strength does "
       "not vary smoothly (below). The indenter keeps steel's friction (mu = 0.3): at midspan "
       "the symmetric solution does not slide, and it holds the beam in x (frictionless "
-      "everywhere, nothing does: the beam slid off the indenter in a trial run). The reference is the Richardson extrapolation in d/h through the three finest "
+      "everywhere, nothing does: the beam slid off the indenter in a trial run). The "
+      "reference is the Richardson extrapolation in d/h through the three finest "
       "resolutions, q(d/h) = q_inf + C (d/h)^p (p solved from the differences). Cost: the "
       "Loop time of one run (loading to the first crack; no relaxation), growing as ny^3 "
       "(ny^2 discs, dt ~ 1/ny).\n")
@@ -1606,7 +1608,8 @@ def crack_section(data):
       "--- | --- |")
     for r, h in zip(rows, hs):
         w(f"| {r['ny']} | {r['nx']} | {r['d'] * 1e3:.4f} | {h:.5f} | {r['ks']} | "
-          f"{pct(r['S'] / r['S0'] - 1, 2) if abs(r['S'] / r['S0'] - 1) > 1e-9 else 0} | {r['n']} | {r['steps']} | {r['loop']:.2f} | "
+          f"{pct(r['S'] / r['S0'] - 1, 2) if abs(r['S'] / r['S0'] - 1) > 1e-9 else 0} | "
+          f"{r['n']} | {r['steps']} | {r['loop']:.2f} | "
           f"{r['P']:.8g} | {r['sigma']:.8g} | {pct(r['e_ref'], 3)} | {r['ratio']:.3e} | "
           f"{r['rhalf']:.3e} | {r['periods_to']:.4g} | "
           + ("bottom row, midspan" if r["bottom_mid"] else
