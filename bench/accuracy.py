@@ -80,7 +80,7 @@ def lammps(deck, variables, lmp, tmp):
     args = [lmp, "-in", os.path.join(DECKS, deck), "-log", log, "-screen", "none", "-nocite"]
     for k, v in variables.items():
         args += ["-var", k, str(v)]
-    res = subprocess.run(args, cwd=tmp, timeout=600, capture_output=True, text=True)
+    res = subprocess.run(args, cwd=tmp, timeout=3600, capture_output=True, text=True)
     text = open(log).read() if os.path.exists(log) else ""
     if res.returncode != 0 or re.search(r"^ERROR", text, re.M):
         sys.exit("LAMMPS failed: %s\n%s\n%s" % (" ".join(args), text[-2000:], res.stderr[-2000:]))
@@ -593,7 +593,7 @@ def crack(ny, opts, tmp, ks=None, periods=None, smooth=True):
                 periods=periods or 7)
 
 # the sweeps of sections 5 and 6
-BNY = (4, 6, 8, 10, 12, 16)                  # rows, at BEAM["frac"] x entry 6
+BNY = (4, 6, 8, 10, 12, 16, 24, 32)          # rows, at BEAM["frac"] x entry 6
 BFRAC = (1.0, 0.7, 0.5, 0.35, 0.25, 0.125)   # dt / entry 6, at 6 rows
 BHALF = (1.0, 0.5, 0.25, 0.125)              # the halvings among BFRAC
 BZ_DT = (0.625, 0.5, 0.3125, 0.25, 0.125)    # dtfrac, halvings 0.5 0.25 0.125

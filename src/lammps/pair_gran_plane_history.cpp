@@ -1059,8 +1059,8 @@ void PairGranPlaneHistory::unpack_reverse_comm(int n, int *list, double *buf)
   for (int k = 0; k < n; ++k) {
     const int j = list[k];
     if (reverse_rows)
-      for (int k = 0; k < pd::disc_rows_size; ++k)
-        stab_rows[j * pd::disc_rows_size + k] += buf[m++];
+      for (int c = 0; c < pd::disc_rows_size; ++c)
+        stab_rows[j * pd::disc_rows_size + c] += buf[m++];
     contact_count[j] += buf[m++];
   }
 }
