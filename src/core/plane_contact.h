@@ -89,7 +89,6 @@ struct ContactResult {
   // the first evaluation of a step (re-evaluating starts the trapezoid from itself).
   double work = 0.0;
   double stiff_n = 0.0, stiff_s = 0.0, stiff_r = 0.0;    // kn*b, ks*b, kn*int x^2: timestep
-  double damp_n = 0.0, damp_s = 0.0, damp_r = 0.0;       // eta_n*b, eta_s*b, eta_n*int x^2
   bool alive = false;     // the contact goes on (region not empty, or overlapping)
   bool broken = false;    // its region emptied now: the last piece torn off by the tensile limit
   int flags = 0;          // ContactFlag bits
@@ -857,8 +856,6 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   out.dissipated_damping = nr.dissipated;
   out.stiff_n = p.kn * nr.width;
   out.stiff_r = p.kn * nr.X2;
-  out.damp_n = n.eta_n_dt * g.dt * nr.width;
-  out.damp_r = n.eta_n_dt * g.dt * nr.X2;
 
   bool gross_sliding = false;
   if constexpr (F::tangential) {
@@ -871,7 +868,6 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
       out.dissipated_damping += tr.dissipated_damping;
       out.dissipated_slip = tr.dissipated_slip;
       out.stiff_s = p.ks * nr.width;
-      out.damp_s = n.eta_s_dt * g.dt * nr.width;
       gross_sliding = tr.gross_sliding;
       detail::slip_after<F>(R, s.slip_prev, tr, s.slip);
     }

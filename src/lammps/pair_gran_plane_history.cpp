@@ -554,7 +554,6 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
   double **omega = atom->omega;
   double **v = atom->v;
   double *radius = atom->radius;
-  double *rmass = atom->rmass;
   int *type = atom->type;
   tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
@@ -764,27 +763,7 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
                      -dx, -dy, 0.0);
 
       if (!report) continue;
-      // stable timestep: this contact's rows of the assembly's matrices (stable_timestep.h),
-      // stiffened to the overlap its relative speed carries it to
-      pd::ContactModes modes;
-      modes.nx = nx;
-      modes.ny = ny;
-      modes.mi = rmass[i];
-      modes.mj = rmass[j];
-      modes.Ii = 0.5 * rmass[i] * radi * radi;
-      modes.Ij = 0.5 * rmass[j] * radius[j] * radius[j];
-      modes.arm = pd::lever_arms(radi, radius[j], g.delta);
-      modes.Kn = res.stiff_n;
-      modes.Ks = res.stiff_s;
-      modes.Kr = res.stiff_r;
-      modes.Cn = res.damp_n;
-      modes.Cs = res.damp_s;
-      modes.Cr = res.damp_r;
-      const double vn = (v[j][0] - v[i][0]) * nx + (v[j][1] - v[i][1]) * ny;
-      pd::stiffen_to_reach(modes, p.kn, radsum / (radi * radius[j]), g.delta, vn,
-                           std::min(radi, radius[j]));
-      pd::add_contact(modes, &stab_rows[i * pd::disc_rows_size],
-                      owns_j ? &stab_rows[j * pd::disc_rows_size] : nullptr);
+      add_timestep_rows(i, j, nx, ny, g.delta, g.mean_mass, p, res, owns_j);
     }
   }
   if (force->newton_pair && (report || damage)) {
@@ -875,6 +854,45 @@ template <class F> void PairGranPlaneHistory::settle_dropped_bonds(double *stat)
       stat[WORK] += 0.5 * res.work;
     }
   }
+}
+
+// The stable timestep: contact (i, j)'s rows of the assembly's matrices (stable_timestep.h),
+// stiffened to the overlap its relative speed carries it to. Only reporting steps call it; out of
+// line, so that the per-step loop stays as compact as without it.
+[[gnu::noinline]] void PairGranPlaneHistory::add_timestep_rows(int i, int j, double nx, double ny,
+                                                               double delta, double mean_mass,
+                                                               const pd::ContactParams &p,
+                                                               const pd::ContactResult &res,
+                                                               bool owns_j)
+{
+  const double *rmass = atom->rmass, *radius = atom->radius;
+  double **v = atom->v;
+  pd::ContactModes modes;
+  modes.nx = nx;
+  modes.ny = ny;
+  modes.mi = rmass[i];
+  modes.mj = rmass[j];
+  modes.Ii = 0.5 * rmass[i] * radius[i] * radius[i];
+  modes.Ij = 0.5 * rmass[j] * radius[j] * radius[j];
+  modes.arm = pd::lever_arms(radius[i], radius[j], delta);
+  modes.Kn = res.stiff_n;
+  modes.Ks = res.stiff_s;
+  modes.Kr = res.stiff_r;
+  // the law's dashpots eta = 2 zeta sqrt(m k / b*) per unit length (plane_contact.h), over the
+  // region: C = eta b for the normal and tangential channels, eta_n int x^2 for the rolling one
+  if (res.damping_width > 0.0) {
+    const double root = 2.0 * std::sqrt(mean_mass / res.damping_width);
+    const double eta_n = p.zeta_n * root * std::sqrt(p.kn),
+                 eta_s = p.zeta_s * root * std::sqrt(p.ks);
+    modes.Cn = eta_n * res.width;
+    modes.Cr = p.kn > 0.0 ? eta_n * res.stiff_r / p.kn : 0.0;
+    modes.Cs = res.stiff_s > 0.0 ? eta_s * res.width : 0.0;
+  }
+  const double vn = (v[j][0] - v[i][0]) * nx + (v[j][1] - v[i][1]) * ny;
+  pd::stiffen_to_reach(modes, p.kn, (radius[i] + radius[j]) / (radius[i] * radius[j]), delta, vn,
+                       std::min(radius[i], radius[j]));
+  pd::add_contact(modes, &stab_rows[i * pd::disc_rows_size],
+                  owns_j ? &stab_rows[j * pd::disc_rows_size] : nullptr);
 }
 
 // Steps on which the statistics are reduced: those on which LAMMPS tallies energy (thermo

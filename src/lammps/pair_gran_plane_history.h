@@ -120,6 +120,9 @@ class PairGranPlaneHistory : public Pair {
 
   template <class F> void eval(int eflag, int vflag);
   template <class F> void settle_dropped_bonds(double *stat);
+  void add_timestep_rows(int i, int j, double nx, double ny, double delta, double mean_mass,
+                         const planedem::ContactParams &p, const planedem::ContactResult &res,
+                         bool owns_j);
   planedem::PairGeometry geometry_of(int i, int j, double delta, bool energy) const;
   std::vector<double> partner_buf;     // one atom's partners (FixNeighHistory::pack_exchange)
   std::vector<char> type_bonds_all;    // per type: every type pair with it has a tensile strength
