@@ -225,7 +225,8 @@ def collision_closed_form():
     tc = 2 * c * dmax / V
     bmax = 2 * math.sqrt(2 * dmax / KAPPA)
     I = M * R * R / 2
-    lam = kn * bmax * (2 / M) + kn * (bmax ** 3 / 12) * (2 / I)     # docs/model.md, entry 6
+    # docs/model.md, entry 6: Gershgorin's rows of a pair along x, normal and rolling springs
+    lam = max(kn * bmax * (2 / M), kn * (bmax ** 3 / 12) * (2 / I))
     return dict(kn=kn, v=v, V=V, K=K, dmax=dmax, c=c, tc=tc, dt_stable=2 / math.sqrt(lam))
 
 
@@ -260,7 +261,7 @@ def oscillator_closed_form():
     mred = M / 2
     omega = math.sqrt(kn * b / mred)
     I = M * R * R / 2
-    lam = kn * b * (2 / M) + kn * (b ** 3 / 12) * (2 / I)
+    lam = max(kn * b * (2 / M), kn * (b ** 3 / 12) * (2 / I))    # as collision_closed_form
     return dict(b=b, omega=omega, P=2 * math.pi / omega, dt_stable=2 / math.sqrt(lam),
                 A=0.1 * d0)
 
@@ -963,7 +964,8 @@ def full(opts):
           f"{pct(o['verlet'], 4)} | {o['loop'] * 1e3:.3f} |")
     w("")
     w(f"Entry 6 reported by LAMMPS for this contact: {rec['e6_osc']:.6e} s (its formula in "
-      f"docs/model.md: {ocf['dt_stable']:.6e} s, 2/omega less the disc rotations' share): "
+      f"docs/model.md at rest: {ocf['dt_stable']:.6e} s, 2/omega; LAMMPS's takes the stiffness "
+      f"at the overlap the contact's speed carries it to): "
       f"P = {osc_e6:.4f} x entry 6, so f x entry 6 is {osc_e6:.3f} / f steps per period.\n")
     c1, c2 = costs(osc, "e_P")
     w("| quantity | observed order | 1% reached at | 0.1% reached at |")
