@@ -94,6 +94,13 @@ struct ContactResult {
   int flags = 0;          // ContactFlag bits
 };
 
+// The law's dashpot per unit length, eta = zeta 2 sqrt(m k / b), for the damping ratio zeta, the
+// stiffness k per unit length, the width b it is taken from and the mean mass m of the pair.
+inline double dashpot_per_length(double zeta, double kk, double b, double mean_mass)
+{
+  return zeta * 2.0 * std::sqrt(mean_mass * kk / b);
+}
+
 // Compile-time feature set: a switched-off feature costs nothing.
 template <bool Damping, bool Cohesion, bool Tangential, bool Plastic> struct Features {
   static constexpr bool damping = Damping;
@@ -276,10 +283,10 @@ namespace detail {
     Interval compressed;    // {f_n >= 0} with the dashpot of bstar, where have_compressed
   };
 
-  // eta / dt of a damping ratio zeta and stiffness kk for the width b: zeta 2 sqrt(m kk / b) / dt
+  // eta / dt of a damping ratio zeta and stiffness kk for the width b
   inline double eta_over_dt(double zeta, double kk, double b, const PairGeometry &g)
   {
-    return zeta * 2.0 * std::sqrt(g.mean_mass * kk / b) / g.dt;
+    return dashpot_per_length(zeta, kk, b, g.mean_mass) / g.dt;
   }
 
   template <class F>

@@ -878,15 +878,15 @@ template <class F> void PairGranPlaneHistory::settle_dropped_bonds(double *stat)
   modes.Kn = res.stiff_n;
   modes.Ks = res.stiff_s;
   modes.Kr = res.stiff_r;
-  // the law's dashpots eta = 2 zeta sqrt(m k / b*) per unit length (plane_contact.h), over the
-  // region: C = eta b for the normal and tangential channels, eta_n int x^2 for the rolling one
+  // the law's dashpots over the region: eta b for the normal and tangential channels, eta_n
+  // int x^2 for the rolling one (b* the width they are taken from)
   if (res.damping_width > 0.0) {
-    const double root = 2.0 * std::sqrt(mean_mass / res.damping_width);
-    const double eta_n = p.zeta_n * root * std::sqrt(p.kn),
-                 eta_s = p.zeta_s * root * std::sqrt(p.ks);
+    const double b = res.damping_width;
+    const double eta_n = pd::dashpot_per_length(p.zeta_n, p.kn, b, mean_mass);
     modes.Cn = eta_n * res.width;
     modes.Cr = p.kn > 0.0 ? eta_n * res.stiff_r / p.kn : 0.0;
-    modes.Cs = res.stiff_s > 0.0 ? eta_s * res.width : 0.0;
+    if (res.stiff_s > 0.0)
+      modes.Cs = pd::dashpot_per_length(p.zeta_s, p.ks, b, mean_mass) * res.width;
   }
   const double vn = (v[j][0] - v[i][0]) * nx + (v[j][1] - v[i][1]) * ny;
   pd::stiffen_to_reach(modes, p.kn, (radius[i] + radius[j]) / (radius[i] * radius[j]), delta, vn,

@@ -159,24 +159,24 @@ def report(path):
     speeds = ("0.05", "0.005", "0.00005")
     th = ["| packing | diverges at (x the estimate), vibrations 0.05 m/s | 0.005 m/s | 5e-5 m/s |",
           "| --- | --- | --- | --- |"]
+    measured = []    # (packing, speed, threshold or None below 0.2 or inf above 8)
     for label, v in THRESHOLD_PACKINGS:
         cells = []
         for speed in speeds:
             t = threshold(dict(v, speed=speed))
+            measured.append((label, speed, t))
             cells.append("below 0.2" if t is None else ("above 8" if t == math.inf else f"{t:.2f}"))
         th.append(f"| {label} | " + " | ".join(cells) + " |")
         print(th[-1], flush=True)
-    values = [float(c) for row in th[2:] for c in row.strip("| ").split(" | ")[1:]
-              if c.replace(".", "").isdigit()]
-    cells = [(row.split(" | ")[0].strip("| "), sp, c) for row in th[2:]
-             for sp, c in zip(speeds, row.strip("| ").split(" | ")[1:])]
-    loose = [f"{p} at {sp} m/s ({c})" for p, sp, c in cells
-             if c.replace(".", "").isdigit() and float(c) > 1.5]
-    summary = (f"Reading it: the lowest threshold is {min(values):.2f}, so the estimate is safe on "
-               f"every packing and vibration here"
-               if values and min(values) >= 1 else "Reading it: the estimate is NOT safe everywhere") + (
+    safe = all(t is not None for _, _, t in measured)
+    lowest = min((t for _, _, t in measured if t is not None), default=math.nan)
+    loose = [f"{p} at {sp} m/s ({t:.2f})" for p, sp, t in measured
+             if t is not None and round(t, 2) > 1.5]
+    summary = (f"Reading it: the lowest threshold is {lowest:.2f}, so the estimate is safe on "
+               f"every packing and vibration here" if safe and lowest >= 1 else
+               "Reading it: the estimate is NOT safe everywhere") + (
         "; it is within 1.5 everywhere." if not loose else
-        f"; it is within 1.5 except for {len(loose)} of the {len(cells)} cells: " +
+        f"; it is within 1.5 except for {len(loose)} of the {len(measured)} cells: " +
         "; ".join(loose) + ".")
     text = f"""# Stability on stiff and extreme cases
 
