@@ -11,7 +11,9 @@
 // long-double point-wise reference (pointwise_reference.h) to 1e-6 of the force scale.
 //
 //   fuzz_contact [--evaluations N] [--seed S] [--reference-every K]
-// prints a summary and "N passed, M failed" (trajectories); exit status 1 on any failure.
+// prints a summary, a digest of every result and state (FNV-1a over their bits: two builds of
+// the law that print the same digest computed the same numbers, which guards a refactoring
+// bitwise) and "N passed, M failed" (trajectories); exit status 1 on any failure.
 #include "driver.h"
 #include "plane_contact.h"
 #include "pointwise_reference.h"
@@ -39,6 +41,13 @@ struct Tally {
   long overflow = 0, too_wide = 0;
   double worst_fn = 0, worst_fs = 0, worst_m = 0;    // reference errors / scale
   int reported = 0;
+  std::uint64_t digest = 14695981039346656037ULL;    // FNV-1a offset basis
+
+  void hash(const void *data, std::size_t n)
+  {
+    const auto *b = static_cast<const unsigned char *>(data);
+    for (std::size_t k = 0; k < n; ++k) digest = (digest ^ b[k]) * 1099511628211ULL;
+  }
 };
 
 struct Trajectory {
@@ -127,6 +136,13 @@ void check_evaluation(const Trajectory &t, const PairGeometry &g, const ContactS
   for (double v : outs)
     if (!std::isfinite(v)) c.fail("non-finite output", v, 0);
   if (!finite_state(s)) c.fail("non-finite state", 0, 0);
+  {
+    double h[full_state_size];
+    pack<true, true>(s, h);
+    c.tally.hash(outs, sizeof(outs));
+    c.tally.hash(&r.flags, sizeof(r.flags));
+    c.tally.hash(h, sizeof(h));
+  }
   if (r.flags & too_deep) return;
   if (r.flags & region_overflow) ++c.tally.overflow;
   if (r.flags & too_wide) ++c.tally.too_wide;
@@ -284,6 +300,7 @@ int main(int argc, char **argv)
               tally.worst_fs, tally.worst_m);
   std::printf("region overflow in %ld evaluations, region clipped at r_min in %ld\n",
               tally.overflow, tally.too_wide);
+  std::printf("digest of the results: %016" PRIx64 "\n", tally.digest);
   std::printf("%ld passed, %ld failed\n", tally.trajectories - tally.failed_trajectories,
               tally.failed_trajectories);
   return tally.failed_trajectories == 0 ? 0 : 1;
