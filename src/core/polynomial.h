@@ -1,7 +1,9 @@
 // Quadratics in the local plane coordinate t: every profile of the contact law (u_n, f_n, u_s,
-// the caps, the offsets) is one. Products of them are integrated point-wise (gauss3 in
-// plane_contact.h), never expanded.
+// the caps, the offsets) is one. Products of them are integrated point-wise (quadrature.h),
+// never expanded. Their roots and superlevel sets give the break points of the law.
 #pragma once
+
+#include "interval_set.h"
 
 #include <cmath>
 
@@ -62,5 +64,31 @@ inline int real_roots(double c2, double c1, double c0, double roots[2])
   roots[1] = r2;
   return 2;
 }
+
+namespace detail {
+
+  // {t : p(t) >= level} for a concave quadratic p (c[2] < 0): one interval or empty.
+  inline Interval superlevel(const Poly &p, double level)
+  {
+    double r[2];
+    if (real_roots(p.c[2], p.c[1], p.c[0] - level, r) != 2) return {};
+    return {r[0], r[1]};
+  }
+
+  inline Poly linear(double c0, double c1)
+  {
+    return Poly::quadratic(c0, c1, 0.0);
+  }
+
+  // Adds the roots of the quadratic p lying strictly inside (a, b) to pts.
+  inline void add_roots(const Poly &p, double a, double b, double *pts, int &n)
+  {
+    double r[2];
+    const int k = real_roots(p.c[2], p.c[1], p.c[0], r);
+    for (int m = 0; m < k; ++m)
+      if (r[m] > a && r[m] < b) pts[n++] = r[m];
+  }
+
+}    // namespace detail
 
 }    // namespace planedem

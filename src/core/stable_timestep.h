@@ -7,7 +7,9 @@
 // relative speed can carry it to (docs/model.md; docs/stability.md for how close it is).
 #pragma once
 
-#include "plane_contact.h"
+#include "contact_params.h"
+#include "contact_result.h"
+#include "damping_width.h"
 
 #include <algorithm>
 #include <cmath>
@@ -90,6 +92,41 @@ inline void stiffen_to_reach(ContactModes &c, double kn, double kappa, double de
   c.Cn = eta_n * w;
   c.Cs = eta_s * w;
   c.Cr = eta_n * X2;
+}
+
+// A disc's moment of inertia about its centre, per unit thickness.
+inline double disc_inertia(double m, double r)
+{
+  return 0.5 * m * r * r;
+}
+
+// The modes of a contact of discs i and j (masses m, radii r, approach delta, unit normal n from
+// i to j) from the law's last evaluation `res` with the coefficients `p` it ran with: the
+// region's springs, and the law's dashpots over it: eta b for the normal and tangential channels,
+// eta_n int x^2 for the rolling one (b* the width they are taken from).
+inline ContactModes contact_modes(const ContactParams &p, const ContactResult &res, double mi,
+                                  double mj, double ri, double rj, double delta, double nx,
+                                  double ny)
+{
+  ContactModes modes;
+  modes.nx = nx;
+  modes.ny = ny;
+  modes.mi = mi;
+  modes.mj = mj;
+  modes.Ii = disc_inertia(mi, ri);
+  modes.Ij = disc_inertia(mj, rj);
+  modes.arm = lever_arms(ri, rj, delta);
+  modes.Kn = res.stiff_n;
+  modes.Ks = res.stiff_s;
+  modes.Kr = res.stiff_r;
+  if (res.damping_width > 0.0) {
+    const double b = res.damping_width, mean_mass = 0.5 * (mi + mj);
+    const double eta_n = dashpot_per_length(p.zeta_n, p.kn, b, mean_mass);
+    modes.Cn = eta_n * res.width;
+    modes.Cr = p.kn > 0.0 ? eta_n * res.stiff_r / p.kn : 0.0;
+    if (res.stiff_s > 0.0) modes.Cs = dashpot_per_length(p.zeta_s, p.ks, b, mean_mass) * res.width;
+  }
+  return modes;
 }
 
 // Per disc, what Gershgorin's bound on the rows of the mass-scaled stiffness and dashpot

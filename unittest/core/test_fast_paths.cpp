@@ -247,9 +247,9 @@ template <class F> void stuck_path_agrees(unsigned seed)
     const Poly spring = random_poly(size), dashpot = random_poly(0.3 * size);
     const Poly dus = Poly::quadratic(1e-7 * U(rng), 1e-5 * U(rng), 0.0);
     const detail::TangentialResult fast =
-        detail::tangential<F>(p, R, fn, compressed, spring, dashpot, dus, true, true);
+        detail::tangential<F>(p, R, fn, compressed, spring, dashpot, dus, true);
     const detail::TangentialResult general =
-        detail::tangential<F>(p, R, fn, compressed, spring, dashpot, dus, true, false);
+        detail::tangential_general<F>(p, R, fn, compressed, spring, dashpot, dus, true);
     if (detail::within(spring, p.cohesion, R.lo(), R.hi()) &&
         detail::within(spring + dashpot, p.cohesion, R.lo(), R.hi()))
       ++taken;

@@ -1,0 +1,203 @@
+// Stage 9 of the law, re-anchoring (docs/model.md): the next step starts from a new reference that
+// keeps the displacements of the contact's material points. What is kept is decided from the
+// state the last evaluation left (the region, the turns, whether it slid); the offsets that keep
+// the displacements follow from that by algebra; advance() applies them with the step's
+// increments.
+//
+// The rotation terms describe the faces turning with the elements; kept over large turns they
+// part the faces by r'(1 - cos theta) while the circles still overlap, and measure the moment
+// with the material's old position on the plane.
+// - Every contact with a region drops each step the common turn that only slides its faces
+//   past each other: theta - c with c such that the kept turns carry no tangential
+//   displacement (r'_i theta_i + r'_j theta_j = 0). c is added to `common`, the angle at
+//   which u_s is still taken, until the whole face slides (then it moves into the offset).
+// - It keeps its relative turn, which bends bonds and resists rolling (the paper's moment),
+//   unless it cannot hold tension and rolling is off: then its plane restarts every step.
+// - Once its faces have rolled (kept turn times r') past the width of its region, a contact
+//   that cannot hold tension restarts its plane (fresh material rolls in); a bond moves its
+//   reference to where its material is now: rotations restart at zero, the normal
+//   displacement they carried goes into N, and region, N and slip move along the plane with
+//   the material (in t they stay put and the origin moves).
+// - Without a region nothing is kept: no rotation, no offsets.
+// The tangential displacement of every dropped turn moves into the slip offset.
+#pragma once
+
+#include "contact_params.h"
+#include "contact_state.h"
+#include "kinematics.h"
+#include "polynomial.h"
+#include "trig.h"
+
+#include <cmath>
+
+namespace planedem {
+
+// The new reference a contact's plane restarts from at the start of a step: rotations and
+// offsets (in t), and the move of the material along the plane, that keep the displacements of
+// the contact's material points.
+struct Reanchor {
+  bool active = false;
+  double theta_i = 0.0, theta_j = 0.0, common = 0.0, shift = 0.0;
+  double slip[3] = {0.0, 0.0, 0.0}, normal[3] = {0.0, 0.0, 0.0};
+};
+
+namespace detail {
+
+  // What the new reference keeps of a contact with arms r'_i, r'_j.
+  struct ReanchorChoice {
+    bool bond = false;          // can hold tension and has a region: keeps its normal offset
+    bool turns = false;         // keeps its relative turn (within the roll window)
+    bool rolled_off = false;    // its faces rolled past the width of its region
+    double bent_i = 0.0, bent_j = 0.0;                       // the turns without the common one
+    double keep_i = 0.0, keep_j = 0.0, keep_common = 0.0;    // the turns kept
+  };
+
+  template <class F>
+  inline ReanchorChoice reanchor_choice(const ContactParams &p, double rpi, double rpj,
+                                        const ContactState &s)
+  {
+    ReanchorChoice c;
+    const double ti = s.theta_i, tj = s.theta_j;
+    const bool has_region = !s.region.empty();
+    const double width = s.region.width();
+    const bool gross_sliding = s.sliding != 0.0;
+    // a bond: a pair that can hold tension and has a region, compressed or not (a bond that is
+    // fully compressed for a moment keeps its bending)
+    c.bond = F::cohesion && can_bond(p) && has_region;
+    // every contact with a region keeps its relative turn within the roll window: the paper's
+    // moment of the distributed normal force, which bends bonds and resists rolling (unless the
+    // rolling moment is switched off for contacts that cannot hold tension)
+    c.turns = has_region && (c.bond || p.rolling);
+    // the turns without the common one: the relative turn that bends (and rolls) the contact
+    const double common = (rpi * ti + rpj * tj) / (rpi + rpj);
+    c.bent_i = ti - common;
+    c.bent_j = tj - common;
+    // how far the faces rolled: r'_i bent_i = -r'_j bent_j. Past the region's width, a bond
+    // moves its reference with its material; a contact that cannot hold tension restarts its
+    // plane (the material rolling in arrives undeformed, not carrying the offset, whose normal
+    // force would otherwise grow without bound as the disc rolls on)
+    c.rolled_off = c.turns && std::fabs(rpi * c.bent_i) > width;
+    c.keep_i = c.turns && !c.rolled_off ? c.bent_i : 0.0;
+    c.keep_j = c.turns && !c.rolled_off ? c.bent_j : 0.0;
+    // the common turn goes on as an angle while some point sticks; under gross sliding (and
+    // without a tangential spring or a region) it moves into the offset
+    c.keep_common = F::tangential && has_region && !gross_sliding ? s.common + common : 0.0;
+    return c;
+  }
+
+  // The slip offset less the tangential displacement that the new reference no longer carries:
+  // u_s at the total turns (ti + common, tj + common) less u_s at the new ones, with
+  // u_s = a + b x = (a + b xo) + b t. Zero while the relative and the common turn are both kept
+  // (the totals are the same); nothing to keep without tangential springs or a region.
+  template <class F>
+  inline Poly reanchored_slip(const ReanchorChoice &c, double rpi, double rpj,
+                              const ContactState &s)
+  {
+    if (s.region.empty()) return Poly();
+    double ca = 0.0, cb = 0.0;
+    if (F::tangential && !(c.turns && !c.rolled_off && c.keep_common != 0.0)) {
+      const SinOmc ai = sin_omc(s.theta_i + s.common), aj = sin_omc(s.theta_j + s.common);
+      const SinOmc ni = sin_omc(c.keep_i + c.keep_common), nj = sin_omc(c.keep_j + c.keep_common);
+      ca = s0_of(rpi, rpj, ai.sin, aj.sin) - s0_of(rpi, rpj, ni.sin, nj.sin);
+      cb = (ai.omc - aj.omc) - (ni.omc - nj.omc);
+    }
+    return Poly::quadratic(s.slip[0], s.slip[1], s.slip[2]) - linear(ca + cb * s.origin, cb);
+  }
+
+  // A bond that rolled off moves its reference to where its material is now: material at old x
+  // is at x + shift, the mean tangential move of the two faces, and the normal displacement the
+  // dropped (bent) turns carried goes into the normal offset.
+  inline Poly rolled_off_normal(const ReanchorChoice &c, double ri, double rj, double rpi,
+                                double rpj, const ContactState &s, double &shift)
+  {
+    const SinOmc bi = sin_omc(c.bent_i), bj = sin_omc(c.bent_j);
+    const double xo = s.origin;
+    shift = 0.5 * (rpi * bi.sin - rpj * bj.sin);
+    // N_new(x) = q(x - shift) + kappa x^2 / 2, q = u_n - delta in the old labels (kept turns
+    // only: the common turn's parting of the faces is not carried), written in the new local
+    // coordinate t' = x - (xo + shift): the kappa terms leave a linear part
+    const double A = -rpi * bi.omc - rpj * bj.omc;
+    const double B = bj.sin - bi.sin;
+    const double kappa = (ri + rj) / (ri * rj);
+    return Poly::quadratic(A + B * xo + kappa * (xo + 0.5 * shift) * shift + s.normal[0],
+                           B + kappa * shift + s.normal[1], s.normal[2]);
+  }
+
+}    // namespace detail
+
+// The re-anchoring of the state the contact's last evaluation left.
+template <class F>
+inline Reanchor reanchor_of(const ContactParams &p, double ri, double rj, const ContactState &s)
+{
+  Reanchor r;
+  const double ti = s.theta_i, tj = s.theta_j, sum = ri + rj, inv = 1.0 / sum;
+  const double rpi = ri - s.delta * rj * inv, rpj = rj - s.delta * ri * inv;
+  const bool has_normal = s.normal[0] != 0.0 || s.normal[1] != 0.0 || s.normal[2] != 0.0;
+  if (!(ti != 0.0 || tj != 0.0 || has_normal || s.common != 0.0)) return r;
+  if (!(rpi > 0.0 && rpj > 0.0)) return r;    // too deep: nothing was evaluated
+  const detail::ReanchorChoice c = detail::reanchor_choice<F>(p, rpi, rpj, s);
+  if (!(c.keep_i != ti || c.keep_j != tj || c.keep_common != s.common || (!c.bond && has_normal)))
+    return r;
+  r.active = true;
+  r.theta_i = c.keep_i;
+  r.theta_j = c.keep_j;
+  r.common = c.keep_common;
+  const Poly slip = detail::reanchored_slip<F>(c, rpi, rpj, s);
+  // a bond keeps its normal offset, other contacts drop it
+  Poly normal = c.bond ? Poly::quadratic(s.normal[0], s.normal[1], s.normal[2]) : Poly();
+  if (c.rolled_off && c.bond) normal = detail::rolled_off_normal(c, ri, rj, rpi, rpj, s, r.shift);
+  for (int m = 0; m < 3; ++m) {
+    r.slip[m] = slip.c[m];
+    r.normal[m] = normal.c[m];
+  }
+  return r;
+}
+
+// Moves "now" to "before" and adds one step's increments: the re-anchoring r, rot_i, rot_j
+// the rotations of the elements over the step, (nx, ny) the new n direction.
+inline void advance(ContactState &s, const Reanchor &r, double rot_i, double rot_j, double nx,
+                    double ny)
+{
+  if (r.active) {
+    // the material (region and offsets, kept in t) moves along the plane with the origin
+    s.theta_i = r.theta_i;
+    s.theta_j = r.theta_j;
+    for (int k = 0; k < 3; ++k) {
+      s.slip[k] = r.slip[k];
+      s.normal[k] = r.normal[k];
+    }
+    s.origin += r.shift;
+    s.common = r.common;
+  }
+  // keep the frame on the region: once its centre drifted past its own half-width, re-expand
+  // region and offsets about the centre (exact for quadratics)
+  if (!s.region.empty()) {
+    const double c = 0.5 * (s.region.lo() + s.region.hi());
+    if (std::fabs(c) > 0.5 * (s.region.hi() - s.region.lo())) {
+      s.origin += c;
+      s.region.shift(-c);
+      recentre(s.slip, c);
+      recentre(s.normal, c);
+    }
+  }
+  const double dphi = n_axis_increment(s.nx, s.ny, nx, ny);
+  s.theta_i_prev = s.theta_i;
+  s.theta_j_prev = s.theta_j;
+  s.theta_i += rot_i - dphi;
+  s.theta_j += rot_j - dphi;
+  s.delta_prev = s.delta;
+  for (int k = 0; k < 3; ++k) s.slip_prev[k] = s.slip[k];
+  s.width_prev = s.region.width();
+  s.nx = nx;
+  s.ny = ny;
+}
+
+// advance() with the re-anchoring of the contact's last evaluation.
+template <class F>
+inline void advance(const ContactParams &p, double ri, double rj, ContactState &s, double rot_i,
+                    double rot_j, double nx, double ny)
+{
+  advance(s, reanchor_of<F>(p, ri, rj, s), rot_i, rot_j, nx, ny);
+}
+
+}    // namespace planedem
