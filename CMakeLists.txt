@@ -67,7 +67,12 @@ if(LAMMPS_SOURCE_DIR AND LAMMPS_BINARY_DIR)
   add_library(planedemplugin MODULE
     src/lammps/planedem_plugin.cpp
     src/lammps/pair_gran_plane_history.cpp
-    src/lammps/pair_gran_plane_history_contacts.cpp)
+    src/lammps/pair_gran_plane_history_coefficients.cpp
+    src/lammps/pair_gran_plane_history_compute.cpp
+    src/lammps/pair_gran_plane_history_contacts.cpp
+    src/lammps/pair_gran_plane_history_damage.cpp
+    src/lammps/pair_gran_plane_history_statistics.cpp
+    src/lammps/pair_gran_plane_history_timestep.cpp)
   target_link_libraries(planedemplugin PRIVATE planedem_core lammps_interface)
   set_target_properties(planedemplugin PROPERTIES PREFIX "" SUFFIX ".so"
     LINK_FLAGS "-rdynamic" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

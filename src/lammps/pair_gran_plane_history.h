@@ -1,13 +1,26 @@
-// pair_style gran/plane/history: the LAMMPS adaptor of the planedem contact law
-// (src/core/plane_contact.h). Per-contact history lives in FixNeighHistory.
+// pair_style gran/plane/history: the LAMMPS adaptor of the planedem contact law (src/core: the
+// physics, contact_step.h the step of one contact). Per-contact history lives in
+// FixNeighHistory. One class, its members defined by concept:
+//   pair_gran_plane_history.cpp               settings, init, the kernel that runs
+//   pair_gran_plane_history_compute.cpp       the force computation: gather, step, scatter, tally
+//   pair_gran_plane_history_coefficients.cpp  pair_coeff, mixing, potential files, restart and
+//                                             data-file I/O of the coefficients
+//   pair_gran_plane_history_contacts.cpp      the per-contact history outside the force loop:
+//                                             contacts files, dropped bonds, the state of a pair
+//   pair_gran_plane_history_statistics.cpp    compute pair's entries and the run's ledger
+//   pair_gran_plane_history_timestep.cpp      the stable timestep's rows and their communication
+//   pair_gran_plane_history_damage.cpp        per-atom damage
+// No two of these files call each other's functions.
 #ifndef LMP_PAIR_GRAN_PLANE_HISTORY_H
 #define LMP_PAIR_GRAN_PLANE_HISTORY_H
 
 #include "pair.h"
 
-#include "plane_contact.h"
+#include "contact_step.h"
 
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -17,6 +30,8 @@ class FixNeighHistory;
 
 class PairGranPlaneHistory : public Pair {
  public:
+  static constexpr const char *STYLE = "gran/plane/history";
+
   PairGranPlaneHistory(class LAMMPS *);
   ~PairGranPlaneHistory() override;
 
@@ -25,7 +40,6 @@ class PairGranPlaneHistory : public Pair {
   void coeff(int, char **) override;
   void init_style() override;
   void setup() override;
-  void features_in_use(bool &damping_used, bool &cohesion_used, bool &tangential_used) const;
   void finish() override;
   double init_one(int, int) override;
   double single(int, int, int, int, double, double, double, double &) override;
@@ -67,34 +81,88 @@ class PairGranPlaneHistory : public Pair {
   };
 
  protected:
-  // settings
-  bool damping = true, cohesion = true, tangential = true, plastic = true;
+  // ---- settings and the kernel (pair_gran_plane_history.cpp)
+  planedem::FeatureSet keywords;    // switched on by pair_style's keywords
+  // switched on and used by some coefficient (setup(): a feature no type pair uses is compiled
+  // away)
+  planedem::FeatureSet running;
+  // what the per-contact history stores (its tangential and cohesion fields; the other two are
+  // unused); fixed by the first force computation (or a restart file)
+  planedem::FeatureSet stored;
+  bool history_started = false;
+  int size_history = planedem::full_state_size;    // doubles per contact in FixNeighHistory
   bool damage = false;    // keep per-atom d_damage and d_bonds_max (fix property/atom)
   bool rolling = true;    // unbonded contacts keep their rolling moment (ContactParams::rolling)
-  // the kernel that runs: a feature switched on by its keyword and used by some coefficient
-  // (setup(): a feature no type pair uses is compiled away)
-  bool run_damping = true, run_cohesion = true, run_tangential = true;
   bool kernel_logged = false;
   // the coefficients the kernel runs with, per type pair (index itype * (ntypes + 1) + jtype):
-  // those of pair_coeff, with the features a keyword switched off set to zero where the
-  // history layout keeps them compiled in
+  // those of pair_coeff, with the features that do not run set to zero where the history layout
+  // keeps them compiled in
   std::vector<planedem::ContactParams> kernel_params;
-  int index_damage = -1, index_bonds_max = -1;
-  // per type pair
-  planedem::ContactParams **params = nullptr;
-  int **explicit_flag = nullptr;    // 1 if set by pair_coeff (not mixed)
-  double *maxrad = nullptr;         // largest radius per type
-  double max_stretch = 0.0;         // largest pull-off stretch T / kn over type pairs
-  // what the per-contact history stores: tangential fields, the normal offset and a region of
-  // several pieces; fixed by the first force computation (or a restart file)
-  bool hist_tangential = true, hist_cohesion = true, history_started = false;
-  int size_history = planedem::full_state_size;    // doubles per contact in FixNeighHistory
+  std::vector<char> type_bonds_all;    // per type: every type pair with it has a tensile strength
+  double max_stretch = 0.0;            // largest pull-off stretch T / kn over type pairs
 
   std::string history_id;    // NEIGH_HISTORY_PLANE<k>, k counted within this LAMMPS instance
   std::string dummy_id() const { return "NEIGH_HISTORY_PLANE_DUMMY" + history_id.substr(19); }
   FixDummy *fix_dummy = nullptr;
   FixNeighHistory *fix_history = nullptr;
 
+  planedem::FeatureSet features_in_use() const;
+  planedem::FeatureSet kernel_features() const;
+  void choose_history_layout();
+  void check_neighbor_skin();
+
+  // ---- coefficients (pair_gran_plane_history_coefficients.cpp)
+  planedem::ContactParams **params = nullptr;    // per type pair
+  int **explicit_flag = nullptr;                 // 1 if set by pair_coeff (not mixed)
+  double *maxrad = nullptr;                      // largest radius per type
+  void allocate();
+  void parse_coeffs(int ilo, int ihi, int jlo, int jhi, int narg, char **arg, int first);
+  void read_potential_file(const std::string &file, const std::vector<std::string> &names);
+  planedem::ContactParams mixed(const planedem::ContactParams &a, const planedem::ContactParams &b,
+                                const std::string &why) const;
+
+  // ---- the force computation (pair_gran_plane_history_compute.cpp)
+  template <class F> void eval(int eflag, int vflag);
+  template <class F> double single_with(int i, int j, double rsq);
+  bool begin_force_computation(int eflag);
+  void end_force_computation(bool report, bool advancing, const double *stat);
+  void gather_pair(int i, int j, double rsq, double dx, double dy, bool touching,
+                   planedem::StepInput &in);
+  void stop_on_bad_geometry(int i, int j);
+  void tally(const planedem::StepOutcome &out, bool advancing, int i, int j, bool owns_j,
+             double *stat);
+  void stop_on(planedem::StepProblem problem, int i, int j, const planedem::ContactState &state,
+               const planedem::StepInput &in);
+  void warn_clipped(int i, int j);
+  planedem::PairGeometry geometry_of(int i, int j, double delta, bool energy) const;
+
+  // ---- the per-contact history outside the force loop (pair_gran_plane_history_contacts.cpp)
+  std::vector<double> partner_buf;    // one atom's partners (FixNeighHistory::pack_exchange)
+  bigint natoms_last = 0;             // atoms at the last force computation
+  std::string contacts_to_load;       // pair_coeff ... contacts FILE, read at the next init
+  tagint contacts_offset = 0;         // added to its atom IDs (read_data ... add append / N)
+  std::string contacts_written;       // FILE.contacts of the write_data now running
+  void settle_dropped_bonds(double *stat);
+  template <class F> void settle_dropped_bonds_with(double *stat);
+  bool history_of_pair(int i, int j, double *history);
+  void write_contacts_for_data_file();
+  void write_contacts_file(const std::string &path, const std::vector<double> &all);
+  std::vector<double> gather_contacts();
+  void request_contacts(const std::string &file);
+  void load_contacts();
+  // per local atom: its loaded contacts, each the partner's ID and the history in the run's layout
+  using ContactsByAtom = std::map<int, std::vector<std::pair<tagint, std::vector<double>>>>;
+  std::string read_contacts_header(const std::string &path, FILE *&fp, int *head, double *totals);
+  std::string read_contact_rows(FILE *fp, const std::string &path, int first, int rows,
+                                int ncontacts, int row, int &line, std::vector<double> &chunk);
+  void stop_if_unreadable(std::string &message, FILE *fp);
+  void keep_local_contacts(const std::vector<double> &chunk, int rows, const int *head,
+                           ContactsByAtom &add, bigint *with);
+  void merge_contacts(ContactsByAtom &add);
+  void warn_if_contacts_not_written();
+  bool command_option(const char *word) const;
+
+  // ---- compute pair's entries and the run's ledger (pair_gran_plane_history_statistics.cpp)
   // cumulative, global over ranks (identical on every rank)
   double broken_total = 0.0, diss_damping_total = 0.0, diss_slip_total = 0.0;
   double released_total = 0.0;
@@ -103,61 +171,44 @@ class PairGranPlaneHistory : public Pair {
   double lost_total = 0.0;        // bonds that vanished without breaking (not in restart files)
   double clipped_total = 0.0;     // contact-steps clipped at the smaller radius (not in restart)
   double bonds_last = 0.0;        // live bonds after the last force computation
-  bool warned_lost = false;
-  bool warned_overflow = false;
+  bool warned_lost = false, warned_overflow = false, warned_dt = false, warned_wide = false;
   double dt_stable = 0.0;
   // this rank's statistics: cumulative entries since the last reduction, the others of the
   // last step
   double pending[NSTAT] = {};
   bigint stab_step = -1;    // step the per-atom timestep bounds were last computed on
-  bool warned_dt = false, warned_wide = false;
+  // the run's ledger (entries 12, 13, and the line finish() prints)
+  double ke_run_start = 0.0, work_run_start = 0.0, fewest_steps = HUGE_VAL, dt_ratio_max = 0.0;
+  double fix_energy_run_start = 0.0;    // fix_energy() at the run's first step
+  bool fix_energy_recorded = false;
+  static constexpr int NTOTALS = 5;    // broken, damping, slip, released, work
+  void totals_to_array(double *t) const;
+  void totals_from_array(const double *t);
+  bool reporting_step(int eflag) const;
+  static bool is_cumulative(int k);
+  void record_statistics(const double *stat, bool report, bool advancing);
+  void reduce_statistics();
+  void reduce_timestep();
+  void count_lost_bonds(double formed, double broken, double bonds);
+  void warn_of_statistics();
+  double kinetic_energy() const;    // translational + rotational (discs), all ranks
+  double fix_energy() const;
 
+  // ---- the stable timestep's rows (pair_gran_plane_history_timestep.cpp)
   // per-atom rows for the stable timestep estimate (stable_timestep.h: disc_rows_size each)
   int nmax_stab = 0;
   double *stab_rows = nullptr;
   bool reverse_rows = false;          // the reverse communication carries them (reporting steps)
   double *contact_count = nullptr;    // contacts with a non-empty region, per atom (damage)
-
-  template <class F> void eval(int eflag, int vflag);
-  template <class F> void settle_dropped_bonds(double *stat);
-  void add_timestep_rows(int i, int j, double nx, double ny, double delta, double mean_mass,
-                         const planedem::ContactParams &p, const planedem::ContactResult &res,
+  void add_timestep_rows(int i, int j, double nx, double ny, double delta,
+                         const planedem::ContactParams &ptype, const planedem::ContactResult &res,
                          bool owns_j);
-  planedem::PairGeometry geometry_of(int i, int j, double delta, bool energy) const;
-  std::vector<double> partner_buf;     // one atom's partners (FixNeighHistory::pack_exchange)
-  std::vector<char> type_bonds_all;    // per type: every type pair with it has a tensile strength
-  bigint natoms_last = 0;              // atoms at the last force computation
-  template <bool D, bool C, bool T> void dispatch_slip(int eflag, int vflag);
-  template <bool D, bool C> void dispatch_tangential(int eflag, int vflag);
-  template <bool D> void dispatch_cohesion(int eflag, int vflag);
 
-  void allocate();
-  void parse_coeffs(int ilo, int ihi, int jlo, int jhi, int narg, char **arg, int first);
-  void read_potential_file(const std::string &file, const std::vector<std::string> &names);
-  void reduce_statistics();
-  double kinetic_energy() const;    // translational + rotational (discs), all ranks
-  // the run's ledger (entries 12, 13, and the line finish() prints)
-  double ke_run_start = 0.0, work_run_start = 0.0, fewest_steps = HUGE_VAL, dt_ratio_max = 0.0;
-  double fix_energy_run_start = 0.0;    // fix_energy() at the run's first step
-  bool fix_energy_recorded = false;
-  double fix_energy() const;
-  bool reporting_step(int eflag) const;
-  static bool is_cumulative(int k);
-  // the per-contact history beside data files (pair_gran_plane_history_contacts.cpp)
-  std::string contacts_to_load;    // pair_coeff ... contacts FILE, read at the next init
-  tagint contacts_offset = 0;      // added to its atom IDs (read_data ... add append / N)
-  std::string contacts_written;    // FILE.contacts of the write_data now running
-  void write_contacts_for_data_file();
-  void request_contacts(const std::string &file);
-  void load_contacts();
-  void warn_if_contacts_not_written();
-  bool command_option(const char *word) const;
-  static constexpr int NTOTALS = 5;    // broken, damping, slip, released, work
-  void totals_to_array(double *t) const;
-  void totals_from_array(const double *t);
-  void update_damage();
+  // ---- damage (pair_gran_plane_history_damage.cpp)
+  int index_damage = -1, index_bonds_max = -1;
   void ensure_damage_properties();
-  void state_of_pair(int i, int j, planedem::ContactState &state, bool &found);
+  void find_damage_properties();
+  void update_damage();
 };
 
 }    // namespace LAMMPS_NS

@@ -1,29 +1,153 @@
-// The per-contact history in data files. A data file has no place for it that a pair style can
-// fill (read_data takes sections only from fixes that exist before the box, which ours cannot),
-// so write_data writes it beside the data file, FILE.contacts, and names that file in the data
-// file's pair coefficients (`contacts FILE.contacts`); read_data hands the name back through
-// pair_coeff and the first run loads it. docs/pair_gran_plane_history.md, "Data files".
+// pair_style gran/plane/history: the per-contact history outside the force loop. Its key and its
+// transfer between the two atoms' views, the state of one pair, the bonds the neighbour list has
+// just dropped, and the history in data files.
+//
+// A data file has no place for the history that a pair style can fill (read_data takes sections
+// only from fixes that exist before the box, which ours cannot), so write_data writes it beside the
+// data file, FILE.contacts, and names that file in the data file's pair coefficients (`contacts
+// FILE.contacts`); read_data hands the name back through pair_coeff and the first run loads it.
+// docs/pair_gran_plane_history.md, "Data files".
 
 #include "pair_gran_plane_history.h"
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_neigh_history.h"
 #include "input.h"
 #include "memory.h"
+#include "neigh_list.h"
+#include "neighbor.h"
 #include "platform.h"
 #include "update.h"
 #include "utils.h"
 
+#include <cmath>
 #include <cstring>
 #include <map>
 
 using namespace LAMMPS_NS;
 namespace pd = planedem;
 
-static const char *const STYLE = "gran/plane/history";
 static const char *const HEADER = "# planedem per-contact history (pair_style gran/plane/history)";
+
+// The pair's key in its history: a hash of the two atom IDs, the same from both sides, that a
+// double holds exactly (53 bits of a 64-bit mix of the IDs; 0 is left for "no key").
+double PairGranPlaneHistory::pair_key(tagint a, tagint b)
+{
+  const uint64_t lo = static_cast<uint64_t>(std::min(a, b));
+  const uint64_t hi = static_cast<uint64_t>(std::max(a, b));
+  const uint64_t mixed = (lo * 0x9E3779B97F4A7C15ULL) ^ (hi * 0xBF58476D1CE4E5B9ULL + (lo << 7));
+  return static_cast<double>(mixed >> 11) + 1.0;
+}
+
+void PairGranPlaneHistory::transfer_history(double *source, double *target, int, int)
+{
+  pd::ContactState s = pd::unpack(stored.tangential, stored.cohesion, source);
+  pd::swap_view(s);
+  pd::pack(stored.tangential, stored.cohesion, s, target);
+}
+
+// The history of pair (i, j) in i's frame, from whichever neighbor list holds it; false where
+// none does (or the pair does not touch).
+bool PairGranPlaneHistory::history_of_pair(int i, int j, double *history)
+{
+  for (int pass = 0; pass < 2; ++pass) {
+    const int a = pass == 0 ? i : j, b = pass == 0 ? j : i;
+    if (a >= atom->nlocal) continue;
+    const int jnum = list->numneigh[a];
+    const int *jlist = list->firstneigh[a];
+    for (int jj = 0; jj < jnum; ++jj) {
+      if ((jlist[jj] & NEIGHMASK) != b) continue;
+      if (!fix_history->firstflag[a][jj]) return false;
+      const double *h = &fix_history->firstvalue[a][size_history * jj];
+      if (pass == 0) {
+        std::copy(h, h + size_history, history);
+      } else {
+        pd::ContactState state = pd::unpack(stored.tangential, stored.cohesion, h);
+        pd::swap_view(state);
+        pd::pack(stored.tangential, stored.cohesion, state, history);
+      }
+      return true;
+    }
+  }
+  return false;
+}
+
+// A rebuild keeps the pairs closer than their radius sum plus the skin, so a bond pulled further
+// apart within the last step left the list with its history. Each such bond is stepped here as
+// the list would have: torn off, it counts as broken; still holding (bent open like a hinge, with
+// one side in compression), it would be lost, and the run stops. FixNeighHistory keeps every
+// contact on both its atoms until the next rebuild, so each side counts half.
+void PairGranPlaneHistory::settle_dropped_bonds(double *stat)
+{
+  pd::with_features(kernel_features(),
+                    [&](auto features) { settle_dropped_bonds_with<decltype(features)>(stat); });
+}
+
+template <class F> void PairGranPlaneHistory::settle_dropped_bonds_with(double *stat)
+{
+  double **x = atom->x, **omega = atom->omega;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  const double skin = neighbor->skin, dt = update->dt;
+  const int dnum = size_history, ntypes1 = atom->ntypes + 1;
+  // A partner that is not even a ghost moved out of reach within the step (and broke, as no
+  // rotation holds a bond open that far), unless atoms were deleted: then the bookkeeping
+  // counts its bond as lost. Its type is unknown here: the bond broke if every type pair of
+  // this atom's type has a tensile strength; if some have none, it may not have been a bond.
+  const bool none_deleted = atom->natoms == natoms_last;
+  partner_buf.resize(1 + static_cast<size_t>(fix_history->get_maxpartner()) * (dnum + 1));
+  pd::StepInput in;
+  in.check_history = false;    // each partner's entry is its own
+  in.max_gap = -HUGE_VAL;      // a dropped bond that still holds is lost
+  pd::ContactState state;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    fix_history->pack_exchange(i, partner_buf.data());
+    const int npartner = static_cast<int>(partner_buf[0]);
+    for (int k = 0; k < npartner; ++k) {
+      double *entry = &partner_buf[1 + k * (dnum + 1)];
+      int j = atom->map(static_cast<tagint>(ubuf(entry[0]).i));
+      const bool bonded = !pd::unpack<F::tangential, F::cohesion>(entry + 1).region.empty();
+      if (j < 0) {
+        if (none_deleted && type_bonds_all[type[i]] && bonded) stat[BROKEN] += 0.5;
+        continue;
+      }
+      j = domain->closest_image(i, j);
+      // the list's own test (npair_bin.cpp), in its arithmetic
+      const double delx = x[i][0] - x[j][0], dely = x[i][1] - x[j][1], delz = x[i][2] - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const double radsum = radius[i] + radius[j], cut = radsum + skin;
+      if (rsq < cut * cut || !bonded) continue;    // listed: compute() steps it
+      const double r = std::sqrt(rsq);
+      in.geometry.ri = radius[i];
+      in.geometry.rj = radius[j];
+      in.geometry.delta = radsum - r;
+      in.geometry.mean_mass = 0.5 * (atom->rmass[i] + atom->rmass[j]);
+      in.geometry.dt = dt;
+      in.nx = -delx / r;
+      in.ny = -dely / r;
+      in.rot_i = omega[i][2] * dt;
+      in.rot_j = omega[j][2] * dt;
+      in.touching = true;
+      const pd::ContactResult res =
+          pd::step<F>(kernel_params[type[i] * ntypes1 + type[j]], in, state, entry + 1).result;
+      if (res.alive)
+        error->one(FLERR,
+                   "Pair {}: bonded atoms {} and {} are {:.10g} apart beyond touching (the "
+                   "neighbor skin is {:.10g}) and their bond still holds (bent open like a "
+                   "hinge): the neighbor list just dropped the pair and the bond would be lost; "
+                   "use a skin above {:.3g} (neighbor command)",
+                   STYLE, atom->tag[i], atom->tag[j], r - radsum, skin, 2.0 * (r - radsum));
+      stat[BROKEN] += 0.5 * res.broken;
+      stat[DISS_DAMPING] += 0.5 * res.dissipated_damping;
+      stat[DISS_SLIP] += 0.5 * res.dissipated_slip;
+      stat[RELEASED] += 0.5 * res.released;
+      stat[WORK] += 0.5 * res.work;
+    }
+  }
+}
 
 // write_data FILE [options] calls init() on every rank before rank 0 writes the coefficients:
 // the one collective moment of write_data. The contacts go to FILE.contacts now; write_data()
@@ -40,7 +164,25 @@ void PairGranPlaneHistory::write_contacts_for_data_file()
   if (star != std::string::npos) path.replace(star, 1, std::to_string(update->ntimestep));
   path += ".contacts";
 
-  // each contact once, from the atom with the smaller ID: i j values (in i's view)
+  const std::vector<double> all = gather_contacts();
+  const int row = size_history + 2;
+  if (nocoeff) {
+    if (comm->me == 0 && !all.empty())
+      error->warning(FLERR,
+                     "Pair {}: write_data nocoeff: the per-contact history of {} contacts is not "
+                     "written (it is named in the coefficients); read_data will start fresh "
+                     "contacts",
+                     STYLE, all.size() / row);
+    return;
+  }
+  write_contacts_file(path, all);
+  contacts_written = path;
+}
+
+// Every contact once, from the atom with the smaller ID, on rank 0: rows of i, j and the values
+// (in i's view).
+std::vector<double> PairGranPlaneHistory::gather_contacts()
+{
   const int dnum = size_history;
   std::vector<double> mine,
       entry(1 + static_cast<size_t>(fix_history->get_maxpartner()) * (dnum + 1));
@@ -57,7 +199,6 @@ void PairGranPlaneHistory::write_contacts_for_data_file()
       mine.insert(mine.end(), e + 1, e + 1 + dnum);
     }
   }
-  const int row = dnum + 2;
   int count = static_cast<int>(mine.size());
   std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
   MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
@@ -68,15 +209,14 @@ void PairGranPlaneHistory::write_contacts_for_data_file()
   }
   MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
               0, world);
-  if (nocoeff) {
-    if (comm->me == 0 && !all.empty())
-      error->warning(FLERR,
-                     "Pair {}: write_data nocoeff: the per-contact history of {} contacts is not "
-                     "written (it is named in the coefficients); read_data will start fresh "
-                     "contacts",
-                     STYLE, all.size() / row);
-    return;
-  }
+  return all;
+}
+
+// Rank 0 writes the rows of gather_contacts() to path, after the header load_contacts() reads.
+void PairGranPlaneHistory::write_contacts_file(const std::string &path,
+                                               const std::vector<double> &all)
+{
+  const int dnum = size_history, row = dnum + 2;
   int ok = 1;
   if (comm->me == 0) {
     FILE *fp = fopen(path.c_str(), "w");
@@ -88,7 +228,7 @@ void PairGranPlaneHistory::write_contacts_for_data_file()
                  "back through its pair coefficients (contacts {})\n",
                  HEADER, update->ntimestep, platform::path_basename(path));
       fmt::print(fp, "layout {} tangential {} cohesion {} contacts {}\n", dnum,
-                 hist_tangential ? 1 : 0, hist_cohesion ? 1 : 0, all.size() / row);
+                 stored.tangential ? 1 : 0, stored.cohesion ? 1 : 0, all.size() / row);
       fmt::print(fp,
                  "totals broken {:.17g} damping {:.17g} slip {:.17g} released {:.17g} work "
                  "{:.17g}\n",
@@ -107,7 +247,6 @@ void PairGranPlaneHistory::write_contacts_for_data_file()
   if (!ok)
     error->all(FLERR, "Pair {}: cannot write the per-contact history to {}: {}", STYLE, path,
                utils::getsyserror());
-  contacts_written = path;
 }
 
 // write_data noinit skips init(), which writes the contacts: say what the file lacks
@@ -164,122 +303,149 @@ void PairGranPlaneHistory::request_contacts(const std::string &file)
 void PairGranPlaneHistory::load_contacts()
 {
   const std::string path = contacts_to_load;
-  const tagint offset = contacts_offset;
   contacts_to_load.clear();
   FILE *fp = nullptr;
   int head[4] = {0, 0, 0, 0};     // layout, tangential, cohesion, number of contacts
   double totals[NTOTALS] = {};    // the cumulative counters (restart files hold them too)
   std::string why;
-  int line = 0;
-  char buf[16384];
-  if (comm->me == 0) {
-    fp = fopen(path.c_str(), "r");
-    if (!fp) {
-      why = fmt::format("cannot open {}: {}", path, utils::getsyserror());
-    } else {
-      const bool h1 = fgets(buf, sizeof(buf), fp) && strncmp(buf, HEADER, strlen(HEADER)) == 0;
-      const bool h2 = h1 && fgets(buf, sizeof(buf), fp) &&
-                      sscanf(buf, "layout %d tangential %d cohesion %d contacts %d", &head[0],
-                             &head[1], &head[2], &head[3]) == 4 &&
-                      head[0] == pd::state_size(head[1], head[2]) && head[3] >= 0;
-      const bool h3 = h2 && fgets(buf, sizeof(buf), fp) &&
-                      sscanf(buf, "totals broken %lg damping %lg slip %lg released %lg work %lg",
-                             &totals[0], &totals[1], &totals[2], &totals[3], &totals[4]) == 5;
-      line = 3;
-      if (!h1)
-        why = fmt::format("{} line 1: not a planedem contacts file", path);
-      else if (!h2)
-        why = fmt::format("{} line 2: expected \"layout N tangential 0|1 cohesion 0|1 contacts "
-                          "M\" of a known layout",
-                          path);
-      else if (!h3)
-        why = fmt::format("{} line 3: expected \"totals broken B damping D slip S released R "
-                          "work W\"",
-                          path);
-    }
-  }
-  auto check = [&](std::string &message) {
-    int len = static_cast<int>(message.size());
-    MPI_Bcast(&len, 1, MPI_INT, 0, world);
-    if (len == 0) return;
-    if (fp) fclose(fp);
-    message.resize(len);
-    MPI_Bcast(&message[0], len, MPI_CHAR, 0, world);
-    error->all(FLERR,
-               "Pair {}: the per-contact history named by pair_coeff ... contacts: {} (write_data "
-               "writes it beside the data file; keep the two together)",
-               STYLE, message);
-  };
-  check(why);
+  if (comm->me == 0) why = read_contacts_header(path, fp, head, totals);
+  stop_if_unreadable(why, fp);
   MPI_Bcast(head, 4, MPI_INT, 0, world);
   MPI_Bcast(totals, NTOTALS, MPI_DOUBLE, 0, world);
   totals_from_array(totals);
   const int dnum_file = head[0], row = dnum_file + 2, ncontacts = head[3];
-  const bool tang_file = head[1], coh_file = head[2];
 
-  // per local atom: partner tag and history in the run's layout
-  const int dnum = size_history;
-  std::map<int, std::vector<std::pair<tagint, std::vector<double>>>> add;
-  std::vector<double> out(dnum), chunk;
-  bigint with_i = 0, with_j = 0;    // contacts whose atom i (j) is here
+  ContactsByAtom add;         // per local atom: partner tag and history in the run's layout
+  bigint with[2] = {0, 0};    // contacts whose atom i (j) is here
+  std::vector<double> chunk;
+  int line = 3;
   const int chunk_rows = 65536;
   for (int first = 0; first < ncontacts; first += chunk_rows) {
     const int rows = std::min(chunk_rows, ncontacts - first);
     chunk.assign(static_cast<size_t>(rows) * row, 0.0);
-    if (comm->me == 0) {
-      for (int r = 0; r < rows && why.empty(); ++r) {
-        ++line;
-        if (!fgets(buf, sizeof(buf), fp)) {
-          why = fmt::format("{} ends after {} of {} contacts", path, first + r, ncontacts);
-          break;
-        }
-        const char *q = buf;
-        char *end;
-        for (int k = 0; k < row && why.empty(); ++k) {
-          chunk[static_cast<size_t>(r) * row + k] = k < 2 ? strtoll(q, &end, 10) : strtod(q, &end);
-          if (end == q)
-            why =
-                fmt::format("{} line {}: expected 2 atom IDs and {} values", path, line, dnum_file);
-          q = end;
-        }
-      }
-    }
-    check(why);
+    if (comm->me == 0) why = read_contact_rows(fp, path, first, rows, ncontacts, row, line, chunk);
+    stop_if_unreadable(why, fp);
     MPI_Bcast(chunk.data(), rows * row, MPI_DOUBLE, 0, world);
-    for (int r = 0; r < rows; ++r) {
-      const double *e = &chunk[static_cast<size_t>(r) * row];
-      const tagint ti = static_cast<tagint>(e[0]) + offset, tj = static_cast<tagint>(e[1]) + offset;
-      const int i = atom->map(ti), j = atom->map(tj);
-      const bool i_here = i >= 0 && i < atom->nlocal, j_here = j >= 0 && j < atom->nlocal;
-      with_i += i_here;
-      with_j += j_here;
-      if (!i_here && !j_here) continue;
-      pd::ContactState st = pd::unpack(tang_file, coh_file, e + 2);
-      if (offset != 0) st.pair_key = pair_key(ti, tj);    // the key of the IDs they have now
-      if (i_here) {
-        pd::pack(hist_tangential, hist_cohesion, st, out.data());
-        add[i].emplace_back(tj, out);
-      }
-      if (j_here) {
-        pd::swap_view(st);
-        pd::pack(hist_tangential, hist_cohesion, st, out.data());
-        add[j].emplace_back(ti, out);
-      }
-    }
+    keep_local_contacts(chunk, rows, head, add, with);
   }
   if (fp) fclose(fp);
 
   // contacts of atoms that do not exist (deleted since, or the file of another system)
-  bigint local[2] = {with_i, with_j}, found[2];
-  MPI_Allreduce(local, found, 2, MPI_LMP_BIGINT, MPI_SUM, world);
+  bigint found[2];
+  MPI_Allreduce(with, found, 2, MPI_LMP_BIGINT, MPI_SUM, world);
   const bigint left_out = ncontacts - std::min(found[0], found[1]);
   if (left_out > 0 && comm->me == 0)
     error->warning(FLERR,
                    "Pair {}: at least {} of the {} contacts in {} name atoms that do not exist: "
                    "they are left out",
                    STYLE, left_out, ncontacts, path);
+  merge_contacts(add);
+  history_started = true;    // the layout now holds contacts
+  if (comm->me == 0)
+    utils::logmesg(lmp, "Pair {}: {} contacts read from {}\n", STYLE, ncontacts - left_out, path);
+}
 
-  // merge into the partner lists (a contact already stored for the pair is replaced)
+// Rank 0: opens path and reads its three header lines into head (layout, tangential, cohesion,
+// contacts) and totals; returns why it cannot be read, or nothing.
+std::string PairGranPlaneHistory::read_contacts_header(const std::string &path, FILE *&fp,
+                                                       int *head, double *totals)
+{
+  char buf[16384];
+  fp = fopen(path.c_str(), "r");
+  if (!fp) return fmt::format("cannot open {}: {}", path, utils::getsyserror());
+  const bool h1 = fgets(buf, sizeof(buf), fp) && strncmp(buf, HEADER, strlen(HEADER)) == 0;
+  const bool h2 = h1 && fgets(buf, sizeof(buf), fp) &&
+                  sscanf(buf, "layout %d tangential %d cohesion %d contacts %d", &head[0], &head[1],
+                         &head[2], &head[3]) == 4 &&
+                  head[0] == pd::state_size(head[1], head[2]) && head[3] >= 0;
+  const bool h3 = h2 && fgets(buf, sizeof(buf), fp) &&
+                  sscanf(buf, "totals broken %lg damping %lg slip %lg released %lg work %lg",
+                         &totals[0], &totals[1], &totals[2], &totals[3], &totals[4]) == 5;
+  if (!h1) return fmt::format("{} line 1: not a planedem contacts file", path);
+  if (!h2)
+    return fmt::format("{} line 2: expected \"layout N tangential 0|1 cohesion 0|1 contacts "
+                       "M\" of a known layout",
+                       path);
+  if (!h3)
+    return fmt::format("{} line 3: expected \"totals broken B damping D slip S released R "
+                       "work W\"",
+                       path);
+  return {};
+}
+
+// Rank 0: reads the rows first .. first + rows - 1 of the contacts into chunk (row values each:
+// two atom IDs and the history); returns why they cannot be read, or nothing.
+std::string PairGranPlaneHistory::read_contact_rows(FILE *fp, const std::string &path, int first,
+                                                    int rows, int ncontacts, int row, int &line,
+                                                    std::vector<double> &chunk)
+{
+  char buf[16384];
+  for (int r = 0; r < rows; ++r) {
+    ++line;
+    if (!fgets(buf, sizeof(buf), fp))
+      return fmt::format("{} ends after {} of {} contacts", path, first + r, ncontacts);
+    const char *q = buf;
+    char *end;
+    for (int k = 0; k < row; ++k) {
+      chunk[static_cast<size_t>(r) * row + k] = k < 2 ? strtoll(q, &end, 10) : strtod(q, &end);
+      if (end == q)
+        return fmt::format("{} line {}: expected 2 atom IDs and {} values", path, line, row - 2);
+      q = end;
+    }
+  }
+  return {};
+}
+
+// Every rank stops with rank 0's reason (broadcast) where it has one.
+void PairGranPlaneHistory::stop_if_unreadable(std::string &message, FILE *fp)
+{
+  int len = static_cast<int>(message.size());
+  MPI_Bcast(&len, 1, MPI_INT, 0, world);
+  if (len == 0) return;
+  if (fp) fclose(fp);
+  message.resize(len);
+  MPI_Bcast(&message[0], len, MPI_CHAR, 0, world);
+  error->all(FLERR,
+             "Pair {}: the per-contact history named by pair_coeff ... contacts: {} (write_data "
+             "writes it beside the data file; keep the two together)",
+             STYLE, message);
+}
+
+// The contacts of a chunk whose atoms are here, in the run's layout and each atom's view.
+void PairGranPlaneHistory::keep_local_contacts(const std::vector<double> &chunk, int rows,
+                                               const int *head, ContactsByAtom &add, bigint *with)
+{
+  const int row = head[0] + 2;
+  const bool tang_file = head[1], coh_file = head[2];
+  const tagint offset = contacts_offset;
+  std::vector<double> out(size_history);
+  for (int r = 0; r < rows; ++r) {
+    const double *e = &chunk[static_cast<size_t>(r) * row];
+    const tagint ti = static_cast<tagint>(e[0]) + offset, tj = static_cast<tagint>(e[1]) + offset;
+    const int i = atom->map(ti), j = atom->map(tj);
+    const bool i_here = i >= 0 && i < atom->nlocal, j_here = j >= 0 && j < atom->nlocal;
+    with[0] += i_here;
+    with[1] += j_here;
+    if (!i_here && !j_here) continue;
+    pd::ContactState st = pd::unpack(tang_file, coh_file, e + 2);
+    if (offset != 0) st.pair_key = pair_key(ti, tj);    // the key of the IDs they have now
+    if (i_here) {
+      pd::pack(stored.tangential, stored.cohesion, st, out.data());
+      add[i].emplace_back(tj, out);
+    }
+    if (j_here) {
+      pd::swap_view(st);
+      pd::pack(stored.tangential, stored.cohesion, st, out.data());
+      add[j].emplace_back(ti, out);
+    }
+  }
+}
+
+// Merges the loaded contacts into the partner lists (a contact already stored for the pair is
+// replaced).
+void PairGranPlaneHistory::merge_contacts(ContactsByAtom &add)
+{
+  const int dnum = size_history;
   fix_history->init();    // its per-atom pages, as before unpack_restart
   std::vector<double> merged;
   for (auto &kv : add) {
@@ -299,7 +465,4 @@ void PairGranPlaneHistory::load_contacts()
     merged[0] = n;
     fix_history->unpack_exchange(i, merged.data());
   }
-  history_started = true;    // the layout now holds contacts
-  if (comm->me == 0)
-    utils::logmesg(lmp, "Pair {}: {} contacts read from {}\n", STYLE, ncontacts - left_out, path);
 }

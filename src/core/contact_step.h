@@ -1,0 +1,141 @@
+// One contact's step, history in and history out: what the adaptor calls for every pair of its
+// neighbour list, for a bond the list has just dropped, and to report a pair's forces. It owns
+// the contact's life: first touch, the checks that the history is this pair's, re-anchoring and
+// the step's increments, the rule for a move between runs, the evaluation, what counts as a
+// bond, and what is stored.
+#pragma once
+
+#include "history_layout.h"
+#include "plane_contact.h"
+
+#include <cmath>
+
+namespace planedem {
+
+enum class StepMode {
+  advance,    // a timestep: re-anchor, add the step's increments, evaluate, store
+  // the start of a run (LAMMPS setup): evaluate the stored step again, following a move made
+  // between runs; store only contacts that start here
+  setup,
+  report    // evaluate the stored step again (the forces of the last step); store nothing
+};
+
+// Why a step's result cannot be used: the adaptor stops the run, naming the cause.
+enum class StepProblem {
+  none,
+  other_pair,    // the history carries another pair's key: atoms were renumbered
+  misfit,        // its approach differs from the pair's by more than max_jump: moved by hand
+  not_finite,    // the forces are not finite
+  too_deep,      // an overlap beyond the smaller radius, far outside the model
+  held_apart     // the contact holds farther apart than max_gap
+};
+
+struct StepInput {
+  PairGeometry geometry;              // the approach now
+  double nx = 0.0, ny = 0.0;          // the n direction now
+  double rot_i = 0.0, rot_j = 0.0;    // the elements' rotations over the step
+  double vn = 0.0;               // normal relative speed, > 0 apart: a first touch's approach rate
+  double pair_key = 0.0;         // the key the pair's history must carry
+  double max_jump = HUGE_VAL;    // the largest change of approach one step can bring
+  double max_gap = HUGE_VAL;     // the farthest beyond touching a contact may hold
+  bool touching = false;         // the pair has a history
+  // the history comes from the pair's own entry and must fit it (key, max_jump): false for a
+  // copy that is known to be the pair's
+  bool check_history = true;
+  StepMode mode = StepMode::advance;
+};
+
+struct StepOutcome {
+  ContactResult result;
+  StepProblem problem = StepProblem::none;
+  bool touching = false;    // the pair has a history after the step
+  bool bond = false;        // a bond now: it can hold tension and has a region
+  bool formed = false;      // a bond that formed in this step
+};
+
+// Between runs the approach can change only by hand (displace_atoms, set ... x, change_box ...
+// remap): a move in no time, which the dashpots must not read as a rate. The stored approaches
+// follow it; the springs see it. Returns whether the state changed.
+inline bool follow_move_between_runs(ContactState &s, double delta, double radsum)
+{
+  const double jump = delta - s.delta;
+  if (!(std::fabs(jump) > 1e-10 * radsum)) return false;
+  s.delta += jump;
+  s.delta_prev += jump;
+  return true;
+}
+
+namespace detail {
+
+  template <class F>
+  inline StepProblem problem_of(const ContactResult &res, double delta, double max_gap)
+  {
+    if (!std::isfinite(res.Fn) || !std::isfinite(res.Fs) || !std::isfinite(res.M))
+      return StepProblem::not_finite;
+    if (res.flags & (too_deep | beyond_validity)) return StepProblem::too_deep;
+    if (res.alive && -delta > max_gap) return StepProblem::held_apart;
+    return StepProblem::none;
+  }
+
+}    // namespace detail
+
+// One step of the contact whose history (in the layout of F) is `history`, with the type pair's
+// kernel coefficients `ptype`. `s` is scratch that holds the contact's state on return (one
+// state serves every contact: nothing is constructed per pair).
+template <class F>
+inline StepOutcome step(const ContactParams &ptype, const StepInput &in, ContactState &s,
+                        double *history)
+{
+  StepOutcome out;
+  const PairGeometry &g = in.geometry;
+  const bool advancing = in.mode == StepMode::advance;
+  out.touching = in.touching;
+  if (!in.touching) {
+    s = first_touch(in.nx, in.ny, g.delta, in.vn, g.dt);
+    s.pair_key = in.pair_key;
+  } else {
+    unpack_into<F::tangential, F::cohesion>(history, s);
+    if (in.check_history) {
+      // the history is found by the atom IDs: renumbering hands it to whichever pair has them
+      if (s.pair_key != in.pair_key) {
+        out.problem = StepProblem::other_pair;
+        return out;
+      }
+      // it is the last step's: its approach differs from the pair's by one step's motion
+      if (std::fabs(s.delta - g.delta) > in.max_jump) {
+        out.problem = StepProblem::misfit;
+        return out;
+      }
+    }
+    if (advancing)
+      advance<F>(ptype, g.ri, g.rj, s, in.rot_i, in.rot_j, in.nx, in.ny);
+    else if (follow_move_between_runs(s, g.delta, g.ri + g.rj) && in.mode == StepMode::setup)
+      pack<F::tangential, F::cohesion>(s, history);
+  }
+  const bool was_bond = in.touching && !s.region.empty();
+  ContactParams scratch;
+  const ContactParams &p = at_radii(ptype, g.ri, g.rj, scratch);
+  out.result = evaluate<F>(p, g, s);
+  const ContactResult &res = out.result;
+  out.problem = detail::problem_of<F>(res, g.delta, in.max_gap);
+
+  // a setup keeps the stored state of an existing contact: it is a bond as stored, and one that
+  // forms only in the setup's evaluation (after a change of timestep or coefficients) forms at
+  // the first step
+  const bool counts_now = advancing || !in.touching;
+  out.bond = F::cohesion && can_bond(p) && (counts_now ? res.width > 0.0 : was_bond);
+  out.formed = out.bond && !was_bond && counts_now;
+  if (in.mode == StepMode::report) return out;
+  if (advancing && !res.alive) {
+    out.touching = false;
+    for (int k = 0; k < state_size(F::tangential, F::cohesion); ++k) history[k] = 0.0;
+  } else if (res.alive && (advancing || !in.touching)) {
+    // setup: a pair that touches now starts its contact here (nothing is advanced; the first
+    // step accumulates from this state, and run 0 again re-evaluates it)
+    pack<F::tangential, F::cohesion>(s, history);
+    out.touching = true;
+  }
+  return out;
+}
+
+}    // namespace planedem
