@@ -15,8 +15,9 @@ export PLANEDEM_BUILD=$build OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CON
 
 # the lines of a log that depend on the machine, the time or the build, not on the numbers
 strip_log() {
-  grep -v -E '^(LAMMPS \(|OMP_NUM_THREADS|  using |Loop time|Performance:|[0-9.]+% CPU use|Total wall time|Per MPI rank memory|Section +\||[A-Z][a-z]+ +\| +[0-9]|Nlocal:|Nghost:|Neighs:|FullNghs:|Total # of neighbors|Ave neighs|Neighbor list builds|Dangerous builds|  read_data CPU|  create_atoms CPU|  reading |  special bonds CPU|Loaded [0-9]+ plugins|Loading plugin|  (author|compiled|version))' |
-    grep -v -E 'of the loop time|CPU = |MPI task timing|^----|%varavg|^ *$' || true
+  grep -v -E '^(LAMMPS \(|OMP_NUM_THREADS|  using |Loop time|Performance:|[0-9.]+% CPU use|Total wall time|Per MPI rank memory|Section +\||[A-Z][a-z]+ +\||Nlocal:|Nghost:|Neighs:|FullNghs:|Total # of neighbors|Ave neighs|Neighbor list builds|Dangerous builds|  read_data CPU|  create_atoms CPU|  reading |  special bonds CPU|Loaded [0-9]+ plugins|Loading plugin|  (author|compiled|version))' |
+    grep -v -E 'of the loop time|CPU = |MPI task timing|^----|%varavg|^ *$' |
+    sed -E 's/ \(src\/[^)]*:[0-9]+\)$//' || true
 }
 
 run_all() {
@@ -61,7 +62,7 @@ run_all() {
       timeout 900 "$repo/tools/lmp" -in "$(basename "$deck")" -screen none -log "$tmp/$name.log" \
         -var out "$tmp" -var images no "${extra[@]}" >/dev/null 2>&1) ||
       echo "FAILED: $deck" >>"$out/failures"
-    strip_log <"$tmp/$name.log" >"$out/example.$name.txt"
+    strip_log <"$tmp/$name.log" | sed "s|$tmp|OUT|g" >"$out/example.$name.txt"
   done
   rm -rf "$tmp"
   "$build/unittest/fuzz_contact" --evaluations $evals --seed 7 >"$out/fuzz.txt" 2>&1 ||
