@@ -3,7 +3,7 @@
 // file. LAMMPS-free, so that the parser is tested and fuzzed on its own.
 #pragma once
 
-#include "plane_contact.h"
+#include "contact_params.h"
 
 #include <cmath>
 #include <cstdlib>
