@@ -1,0 +1,116 @@
+// Set-up shared by the LAMMPS tests: a scratch folder, the decks that several test files build
+// on, and the test cluster (cluster.lmp). Each builder returns LAMMPS commands, one a line, for
+// LammpsSession::cmds; a test appends what is its own.
+#pragma once
+
+#include "lammps_session.h"
+
+#include <cstdlib>
+#include <string>
+
+inline const std::string test_dir = PLANEDEM_TEST_DIR;
+inline constexpr double kPi = 3.14159265358979323846;
+
+// One folder per test process for the files the tests write and read back.
+inline std::string tmpdir()
+{
+  static std::string dir;
+  if (dir.empty()) {
+    char templ[] = "/tmp/planedem-test-XXXXXX";
+    dir = mkdtemp(templ);
+  }
+  return dir;
+}
+
+// A 2d granular deck in SI units, before its box: boundaries periodic, or fixed in x and y.
+inline std::string granular_deck(const char *boundary)
+{
+  return fmt::format("units si\ndimension 2\natom_style sphere\natom_modify map array\n"
+                     "boundary {}\ncomm_modify vel yes\n",
+                     boundary);
+}
+inline const std::string periodic_deck = granular_deck("p p p");
+inline const std::string fixed_deck = granular_deck("f f p");
+
+// Two discs on the x axis; everything else as the deck says.
+inline const std::string two_disc_box = fixed_deck + R"(
+region box block -0.05 0.05 -0.05 0.05 -0.001 0.001
+create_box 1 box
+)";
+
+// Two discs of diameter 0.02 (2600 kg/m^3 per unit thickness) centred at -x and +x, flying at
+// each other with speed v each; the deck adds the pair style, coefficients and timestep.
+inline std::string head_on(double x, double v, const std::string &pair)
+{
+  return two_disc_box + fmt::format(R"(
+create_atoms 1 single {} 0 0
+create_atoms 1 single {} 0 0
+set type 1 diameter 0.02
+set type 1 density/disc 2600
+group left id 1
+group right id 2
+velocity left set {} 0 0 units box
+velocity right set {} 0 0 units box
+{}
+neighbor 0.001 bin
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+)",
+                                    -x, x, v, -v, pair);
+}
+
+// Two discs at rest, overlapping by `delta`, held in place.
+inline std::string two_discs_at_rest(double delta, const std::string &coeff)
+{
+  return two_disc_box + fmt::format(R"(
+create_atoms 1 single 0 0 0
+create_atoms 1 single {} 0.0 0
+set type 1 diameter 0.02
+set type 1 density/disc 2600
+pair_style gran/plane/history
+{}
+neighbor 0.001 bin
+fix 2 all enforce2d
+compute cp all pair gran/plane/history
+compute pl all pair/local p1 p2 p3 p4 p5
+compute pls all reduce sum c_pl[1] c_pl[2] c_pl[3] c_pl[4] c_pl[5] inputs local
+compute press all pressure NULL virial
+thermo_style custom step pe c_pls[1] c_pls[4] c_pls[5] c_press[1]
+)",
+                                    0.02 - delta, coeff);
+}
+
+// The test cluster (cluster.lmp) run for `steps` (0: set up only).
+inline void load_cluster(LammpsSession &s, int steps, const std::string &newton = "on",
+                         const std::string &tag = "run")
+{
+  s.var("steps", std::to_string(steps));
+  s.var("newton", newton);
+  s.var("out", tmpdir());
+  s.var("tag", tag);
+  s.file(test_dir + "/cluster.lmp");
+}
+
+// The message of the error the deck ends in, or "" when it runs through.
+inline std::string error_of(const std::string &deck)
+{
+  return error_from([&] {
+    LammpsSession s;
+    s.cmds(deck);
+  });
+}
+
+// One disc in a periodic box: a deck that runs once a pair style and coefficients are added;
+// the tests of bad input change one thing in it.
+inline std::string good_setup(const std::string &dim = "2", const std::string &style = "sphere",
+                              const std::string &vel = "yes")
+{
+  return "units si\ndimension " + dim + "\natom_style " + style +
+         "\nboundary p p p\ncomm_modify vel " + vel +
+         "\nregion box block 0 0.1 0 0.1 -0.001 0.001\ncreate_box 1 box\n"
+         "create_atoms 1 single 0.05 0.05 0\n" +
+         (style == "sphere" ? "set type 1 diameter 0.02\n" : "mass 1 1.0\n") +
+         "neighbor 0.001 bin\n";
+}
+
+inline const char *good_coeff = "pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5 1e5\n";

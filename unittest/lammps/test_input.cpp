@@ -1,0 +1,284 @@
+// Input: bad decks, coefficients and material files end in errors that name the problem;
+// material files give what pair_coeff gives, under their units; special_bonds weights.
+#include "decks.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <sys/stat.h>
+#include <vector>
+
+namespace {
+
+// potentials/ on LAMMPS_POTENTIALS, as tools/lmp sets it: material files found by name
+void find_potentials()
+{
+  setenv("LAMMPS_POTENTIALS", PLANEDEM_POTENTIALS_DIR, 1);
+}
+
+// good_setup() in other units
+std::string setup_in(const std::string &units)
+{
+  std::string deck = good_setup();
+  return "units " + units + deck.substr(deck.find('\n'));
+}
+
+// Two overlapping discs joined by a bond of a bond style: special_bonds lj 0 excludes the pair,
+// so there is no plane contact between them (LAMMPS keeps the pair in the list for coul 1);
+// with lj 1 the contact acts. A fractional weight stops with an error.
+std::string bonded_pair(const std::string &special)
+{
+  return R"(
+units si
+dimension 2
+atom_style bpm/sphere
+atom_modify map array
+boundary f f p
+comm_modify vel yes
+region box block -0.05 0.05 -0.05 0.05 -0.001 0.001
+create_box 1 box bond/types 1 extra/bond/per/atom 2 extra/special/per/atom 4
+create_atoms 1 single -0.0099 0 0
+create_atoms 1 single 0.0099 0 0
+set type 1 diameter 0.02
+set type 1 density/disc 2600
+pair_style gran/plane/history
+pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5 0
+bond_style zero
+bond_coeff *
+special_bonds lj 0 1 1 coul 0 1 1
+create_bonds single/bond 1 1 2
+)" + special +
+         R"(
+neighbor 0.001 bin
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+timestep 1e-6
+compute cp all pair gran/plane/history
+thermo_style custom step c_cp[1]
+run 0
+)";
+}
+
+}    // namespace
+
+TEST(BadInput, EndsInErrorsThatNameTheProblem)
+{
+  const std::string ps = "pair_style gran/plane/history\n";
+  EXPECT_NE(error_of(good_setup("3") + ps + good_coeff + "run 0").find("requires a 2d"),
+            std::string::npos);
+  EXPECT_NE(error_of(good_setup("2", "atomic") + ps + good_coeff + "run 0")
+                .find("requires atom attributes radius"),
+            std::string::npos);
+  EXPECT_NE(error_of(good_setup("2", "sphere", "no") + ps + good_coeff + "run 0")
+                .find("comm_modify vel yes"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(good_setup() + ps + "pair_coeff 1 1 1e10 -5e9 0.1 0.1 0.5 1e5").find("ks must be"),
+      std::string::npos);
+  EXPECT_NE(error_of(good_setup() + ps + "pair_coeff 1 1 1e10 abc 0.1 0.1 0.5 1e5").find("abc"),
+            std::string::npos);
+  EXPECT_NE(error_of(good_setup() + "pair_style gran/plane/history frobnicate yes")
+                .find("unknown keyword frobnicate"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(good_setup() + "pair_style gran/plane/history slip sticky").find("slip must be"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(good_setup() + ps + "pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5").find("expected kn ks"),
+      std::string::npos);
+  EXPECT_NE(error_of(good_setup() + ps + good_coeff + "neighbor 1e-6 bin\nrun 0").find("skin"),
+            std::string::npos);
+}
+
+// Messages that used to name the wrong cause, and values that passed silently (issue 9):
+// each ends in an error that says what is wrong.
+TEST(BadInput, MessagesNameTheRealCause)
+{
+  const std::string ps = "pair_style gran/plane/history\n";
+  // coincident centres and a zero radius were "the timestep is too large or kn too small"
+  std::string msg = error_of(good_setup() + ps + good_coeff +
+                             "create_atoms 1 single 0.05 0.05 0\n"
+                             "set atom 2 diameter 0.02\nrun 0");
+  EXPECT_NE(msg.find("coincident centres"), std::string::npos) << msg;
+  msg = error_of(good_setup() + ps + good_coeff +
+                 "create_atoms 1 single 0.055 0.05 0\nset atom 2 diameter 0\nrun 0");
+  EXPECT_NE(msg.find("has radius 0"), std::string::npos) << msg;
+  // a material file without the .plane ending was read as numbers ("found 2 values")
+  msg = error_of(good_setup() + ps + "pair_coeff * * materials.txt rock");
+  EXPECT_NE(msg.find("neither a coefficient nor a potential file"), std::string::npos) << msg;
+  // a directory was "has no entry for materials"
+  const std::string dir = tmpdir() + "/folder.plane";
+  mkdir(dir.c_str(), 0755);
+  msg = error_of(good_setup() + ps + "pair_coeff * * " + dir + " rock");
+  EXPECT_NE(msg.find("cannot read potential file"), std::string::npos) << msg;
+  // a repeated pair of materials silently overrode the first
+  const std::string twice = tmpdir() + "/twice.plane";
+  FILE *fp = fopen(twice.c_str(), "w");
+  fprintf(fp, "rock rock 1e10 5e9 0.1 0.1 0.5 1e5\n# again\nrock rock 2e10 5e9 0.1 0.1 0.5 1e5\n");
+  fclose(fp);
+  msg = error_of(good_setup() + ps + "pair_coeff * * " + twice + " rock");
+  EXPECT_NE(msg.find("line 3: materials rock rock were given already on line 1"), std::string::npos)
+      << msg;
+  // kn or zeta near overflow switched the contact off, ks = 1e308 gave NaN
+  for (const char *coeff :
+       {"pair_coeff 1 1 1e300 5e9 0.1 0.1 0.5 1e5", "pair_coeff 1 1 1e10 1e308 0.1 0.1 0.5 1e5",
+        "pair_coeff 1 1 1e10 5e9 0.1 1e308 0.5 1e5"}) {
+    msg = error_of(good_setup() + ps + coeff);
+    EXPECT_NE(msg.find("out of range"), std::string::npos) << coeff << ": " << msg;
+  }
+}
+
+// rerun would evaluate every dump frame as fresh contacts (its frames are setups, the history
+// never advances): it ran without a word, with wrong energies and contact counts
+TEST(BadInput, RerunStopsWithAnError)
+{
+  const std::string dump = tmpdir() + "/rerun.dump";
+  const std::string deck = good_setup() + "pair_style gran/plane/history\n" + good_coeff +
+                           "fix 1 all enforce2d\n"
+                           "write_dump all custom " +
+                           dump + " id type x y z\nrerun " + dump + " dump x y";
+  const std::string error = error_of(deck);
+  EXPECT_NE(error.find("cannot be used with rerun"), std::string::npos) << error;
+}
+
+TEST(BadInput, PotentialFileErrorsCarryTheLineNumber)
+{
+  const std::string ps = "pair_style gran/plane/history\n";
+  EXPECT_NE(error_of(good_setup() + ps + "pair_coeff * * /nonexistent/none.plane rock")
+                .find("cannot open"),
+            std::string::npos);
+  const std::string bad = tmpdir() + "/bad.plane";
+  FILE *fp = fopen(bad.c_str(), "w");
+  fprintf(fp,
+          "# a comment\nrock rock 1e10 5e9 0.1 0.1 0.5 1e5\nrock sand 1e10 5e9 x 0.1 0.5 1e5\n");
+  fclose(fp);
+  std::string msg = error_of(good_setup() + ps + "pair_coeff * * " + bad + " rock");
+  EXPECT_NE(msg.find("line 3"), std::string::npos) << msg;
+  const std::string trunc = tmpdir() + "/truncated.plane";
+  fp = fopen(trunc.c_str(), "w");
+  fprintf(fp, "rock rock 1e10 5e9 0.1");
+  fclose(fp);
+  msg = error_of(good_setup() + ps + "pair_coeff * * " + trunc + " rock");
+  EXPECT_NE(msg.find("line 1"), std::string::npos) << msg;
+  msg = error_of(good_setup() + ps + "pair_coeff * * " + bad + " granite");
+  EXPECT_NE(msg.find("line 3"), std::string::npos) << msg;    // file checked before lookup
+}
+
+TEST(PotentialFile, SameResultAsPairCoeff)
+{
+  const std::string pot = tmpdir() + "/ok.plane";
+  FILE *fp = fopen(pot.c_str(), "w");
+  fprintf(fp, "# name name kn ks zeta_n zeta_s mu c\nrock rock 1e10 5e9 0.1 0.1 0.5 1e5\n");
+  fclose(fp);
+  std::vector<std::vector<double>> a, b;
+  for (int pass = 0; pass < 2; ++pass) {
+    LammpsSession s;
+    load_cluster(s, 0);
+    if (pass == 1) s.cmd("pair_coeff * * " + pot + " rock");
+    s.cmd("run 300");
+    (pass == 0 ? a : b) = s.atoms();
+  }
+  EXPECT_EQ(max_diff(a, b, 0, 8, 1.0), 0.0);
+}
+
+// The first line of a material file names its units (LAMMPS's potential file header) and
+// LAMMPS checks them against the deck's: a cgs deck read the SI numbers of potentials/ without
+// a word (issue 11).
+TEST(PotentialFile, OtherUnitsThanTheFilesStop)
+{
+  find_potentials();
+  const std::string ps = "pair_style gran/plane/history\n";
+  for (const char *file :
+       {"glass_beads.plane glass", "sandstone.plane sandstone", "soil.plane sand"}) {
+    const std::string name = std::string(file).substr(0, std::string(file).find(' '));
+    for (const char *units : {"cgs", "metal"}) {
+      const std::string msg = error_of(setup_in(units) + ps + "pair_coeff * * " + file);
+      EXPECT_NE(msg.find("Potential file " + name + " requires si units but " + units +
+                         " units are in use"),
+                std::string::npos)
+          << msg;
+    }
+    // the same deck in SI units reads it, without a warning
+    const std::string log = tmpdir() + "/units_si.log";
+    EXPECT_EQ(error_of(good_setup() + ps + "pair_coeff * * " + file + "\nrun 0"), "") << file;
+    {
+      LammpsSession s(log);
+      s.cmds(good_setup() + ps + "pair_coeff * * " + file);
+    }
+    const std::string text = read_text(log);
+    EXPECT_NE(text.find("Reading potential file " + name + " with DATE: "), std::string::npos)
+        << text;
+    EXPECT_EQ(text.find("WARNING"), std::string::npos) << text;
+  }
+}
+
+// Under the file's units the values are those of the file's line (soil.plane's clay: the same
+// trajectories as its numbers given to pair_coeff).
+TEST(PotentialFile, TheFilesUnitsReadAsBefore)
+{
+  find_potentials();
+  std::vector<std::vector<double>> a, b;
+  for (int pass = 0; pass < 2; ++pass) {
+    LammpsSession s;
+    load_cluster(s, 0);
+    s.cmd(pass == 0 ? "pair_coeff 1 1 1e10 4e9 0.3 0.3 0.5 1e5 tension 1e5"
+                    : "pair_coeff * * soil.plane clay");
+    s.cmd("run 300");
+    (pass == 0 ? a : b) = s.atoms();
+  }
+  ASSERT_FALSE(b.empty());
+  EXPECT_EQ(max_diff(a, b, 0, 8, 1.0), 0.0);
+}
+
+// A material file without UNITS: in its first line (as LAMMPS allows for its potential files)
+// is read in the deck's units, and the log says so.
+TEST(PotentialFile, NoUnitsTagWarnsAndReadsTheDecksUnits)
+{
+  const std::string pot = tmpdir() + "/nounits.plane";
+  FILE *fp = fopen(pot.c_str(), "w");
+  fprintf(fp, "# rock, no header\nrock rock 1e10 5e9 0.1 0.1 0.5 1e5\n");
+  fclose(fp);
+  const std::string ps = "pair_style gran/plane/history\n";
+  for (const char *units : {"si", "cgs"}) {
+    const std::string log = tmpdir() + "/nounits_" + units + ".log";
+    {
+      LammpsSession s(log);
+      s.cmds(setup_in(units) + ps + "pair_coeff * * " + pot + " rock\nrun 0");
+      EXPECT_EQ(s.equal("count(all)"), 1.0);
+    }
+    const std::string text = read_text(log);
+    EXPECT_NE(text.find("WARNING: Pair coeff gran/plane/history: potential file " + pot +
+                        " has no UNITS: in its first line: its values are taken as " + units +
+                        " units (the units in use)"),
+              std::string::npos)
+        << text;
+  }
+}
+
+TEST(SpecialBonds, APairExcludedByWeightZeroHasNoContact)
+{
+  double f_excluded = 0.0, f_included = 0.0, n_excluded = -1, n_included = -1;
+  for (int pass = 0; pass < 2; ++pass) {
+    LammpsSession s;
+    s.cmds(bonded_pair(pass == 0 ? "special_bonds lj 0 1 1 coul 1 1 1"
+                                 : "special_bonds lj 1 1 1 coul 1 1 1"));
+    const auto a = s.atoms();
+    (pass == 0 ? f_excluded : f_included) = a[1][5];
+    (pass == 0 ? n_excluded : n_included) = s.compute_vector("cp", 0);
+  }
+  EXPECT_EQ(f_excluded, 0.0);
+  EXPECT_EQ(n_excluded, 0.0);
+  EXPECT_LT(f_included, 0.0);    // the contact pushes atom 1 to -x
+  EXPECT_EQ(n_included, 1.0);
+}
+
+TEST(SpecialBonds, AFractionalWeightStops)
+{
+  const std::string e = error_of(bonded_pair("special_bonds lj 0.5 1 1 coul 1 1 1"));
+  EXPECT_NE(e.find("special_bonds lj weights of 0 (no contact between the pair) or 1"),
+            std::string::npos)
+      << e;
+}
