@@ -32,11 +32,27 @@ inline std::string granular_deck(const char *boundary)
 inline const std::string periodic_deck = granular_deck("p p p");
 inline const std::string fixed_deck = granular_deck("f f p");
 
-// Two discs on the x axis; everything else as the deck says.
-inline const std::string two_disc_box = fixed_deck + R"(
-region box block -0.05 0.05 -0.05 0.05 -0.001 0.001
-create_box 1 box
-)";
+// The fixed deck with its box, a square of side 2 half centred on the origin.
+inline std::string disc_box(double half)
+{
+  return fixed_deck + fmt::format("region box block {} {} {} {} -0.001 0.001\ncreate_box 1 box\n",
+                                  -half, half, -half, half);
+}
+// The box of the two-disc tests.
+inline const std::string two_disc_box = disc_box(0.05);
+
+// Two discs (2600 kg/m^3 per unit thickness) on the x axis, disc 1 at the origin and disc 2 at
+// x2, in a box of half side `half`.
+inline std::string two_discs(double x2, double diameter = 0.02, double half = 0.05)
+{
+  return disc_box(half) + fmt::format(R"(
+create_atoms 1 single 0 0 0
+create_atoms 1 single {} 0 0
+set type 1 diameter {}
+set type 1 density/disc 2600
+)",
+                                      x2, diameter);
+}
 
 // Two discs of diameter 0.02 (2600 kg/m^3 per unit thickness) centred at -x and +x, flying at
 // each other with speed v each; the deck adds the pair style, coefficients and timestep.
@@ -59,15 +75,13 @@ fix 2 all enforce2d
                                     -x, x, v, -v, pair);
 }
 
-// Two discs at rest, overlapping by `delta`, held in place.
-inline std::string two_discs_at_rest(double delta, const std::string &coeff)
+// Two discs at rest, overlapping by `delta`, held in place, with the computes the tests read:
+// cp (compute pair), pls (sums of pair/local p1 to p5) and press (the virial pressure).
+inline std::string two_discs_at_rest(double delta, const std::string &coeff,
+                                     const std::string &style = "pair_style gran/plane/history")
 {
-  return two_disc_box + fmt::format(R"(
-create_atoms 1 single 0 0 0
-create_atoms 1 single {} 0.0 0
-set type 1 diameter 0.02
-set type 1 density/disc 2600
-pair_style gran/plane/history
+  return two_discs(0.02 - delta) + fmt::format(R"(
+{}
 {}
 neighbor 0.001 bin
 fix 2 all enforce2d
@@ -77,7 +91,7 @@ compute pls all reduce sum c_pl[1] c_pl[2] c_pl[3] c_pl[4] c_pl[5] inputs local
 compute press all pressure NULL virial
 thermo_style custom step pe c_pls[1] c_pls[4] c_pls[5] c_press[1]
 )",
-                                    0.02 - delta, coeff);
+                                               style, coeff);
 }
 
 // The test cluster (cluster.lmp) run for `steps` (0: set up only).

@@ -50,11 +50,7 @@ TEST(Bookkeeping, ABondTornApartWithinOneStepCountsAsBroken)
 TEST(Bookkeeping, ABondDroppedByARebuildWhileItHoldsStopsTheRun)
 {
   LammpsSession s;
-  s.cmds(two_disc_box + R"(
-create_atoms 1 single 0 0 0
-create_atoms 1 single 0.0198 0 0
-set type 1 diameter 0.02
-set type 1 density/disc 2600
+  s.cmds(two_discs(0.0198) + R"(
 group left id 1
 group right id 2
 pair_style gran/plane/history
@@ -92,11 +88,7 @@ TEST(Bookkeeping, ABondMovedByHandWithinTheSkinKeepsItsBond)
 {
   const double d0 = 2e-6;
   LammpsSession s;
-  s.cmds(two_disc_box + fmt::format(R"(
-create_atoms 1 single 0 0 0
-create_atoms 1 single {} 0 0
-set type 1 diameter 0.01
-set type 1 density/disc 2600
+  s.cmds(two_discs(0.01 - d0, 0.01) + R"(
 pair_style gran/plane/history
 pair_coeff 1 1 1e12 0 0.1 0 0 0 tension 2e6
 neighbor 0.0005 bin
@@ -106,8 +98,7 @@ compute pl all pair/local p1 p4
 compute pls all reduce sum c_pl[1] c_pl[2] inputs local
 thermo_style custom step c_cp[1] c_pls[1] c_pls[2]
 run 10
-)",
-                                    0.01 - d0));
+)");
   const double width = s.equal("c_pls[2]"), force = s.equal("c_pls[1]");
   ASSERT_GT(force, 0.0);
   s.cmds(fmt::format("set atom 2 x {:.17g}\nrun 0", 0.01 - d0 / 3));

@@ -13,6 +13,7 @@
 
 namespace {
 
+// The numbers of each line of a text file, lines starting with # left out.
 std::vector<std::vector<double>> read_columns(const std::string &path)
 {
   std::vector<std::vector<double>> rows;
@@ -33,6 +34,35 @@ std::vector<std::vector<double>> read_columns(const std::string &path)
   return rows;
 }
 
+// Quasi-static pull-off of a bonded pair of discs of diameter d, positions prescribed (the set-up
+// of PullOff and of the modulus form at each size): disc 1 held, disc 2 pressed in from touching
+// at speed u for nsteps, then pulled out at u for 2.3 nsteps. Each step's approach and the force
+// on disc 1 along x go to `out`.
+std::string pull_off(double d, double half, const std::string &coeff, double skin, double dt,
+                     double u, double nsteps, const std::string &out)
+{
+  return two_discs(d, d, half) + fmt::format(R"(
+group fixed id 1
+group mover id 2
+pair_style gran/plane/history damping no
+{}
+neighbor {} bin
+timestep {}
+fix f1 fixed move linear 0 0 0
+fix f2 mover move linear {} 0 0
+fix 2 all enforce2d
+variable f1 equal fx[1]
+variable ov equal {}-(x[2]-x[1])
+fix p all print 1 "${{ov}} ${{f1}}" file {} screen no
+run {}
+unfix f2
+fix f2 mover move linear {} 0 0
+run {}
+)",
+                                             coeff, skin, dt, -u, d, out, (int)nsteps, u,
+                                             (int)(2.3 * nsteps));
+}
+
 }    // namespace
 
 // Head-on collision, no damping or cohesion: the 3/2-power law's closed forms (MODEL.md).
@@ -47,28 +77,18 @@ TEST(Collision, HeadOnMatchesThreeHalvesPowerClosedForm)
   const std::string out = tmpdir() + "/collision.txt";
   {
     LammpsSession s;
-    s.cmds(two_disc_box);
+    s.cmds(
+        head_on(r + 2.5 * V * dt / 2, v,
+                fmt::format("pair_style gran/plane/history damping no cohesion no tangential no\n"
+                            "pair_coeff 1 1 {} 0 0 0 0 0",
+                            kn)));
     s.cmds(fmt::format(R"(
-create_atoms 1 single {} 0 0
-create_atoms 1 single {} 0 0
-set type 1 diameter 0.02
-set type 1 density/disc {}
-velocity all set 0 0 0
-group left id 1
-velocity left set {} 0 0
-group right id 2
-velocity right set {} 0 0
-pair_style gran/plane/history damping no cohesion no tangential no
-pair_coeff 1 1 {} 0 0 0 0 0
-neighbor 0.001 bin
-fix 1 all nve/sphere disc
-fix 2 all enforce2d
 timestep {}
 variable ov equal 0.02-(x[2]-x[1])
 fix p all print 1 "$(step) ${{ov}}" file {} screen no
 run {}
 )",
-                       -r - 2.5 * V * dt / 2, r + 2.5 * V * dt / 2, rho, v, -v, kn, dt, out, 160));
+                       dt, out, 160));
   }
   const auto rows = read_columns(out);
   ASSERT_GT(rows.size(), 150u);
@@ -94,30 +114,8 @@ TEST(PullOff, LargestTensileForceMatchesClosedForm)
   const std::string out = tmpdir() + "/pulloff.txt";
   {
     LammpsSession s;
-    s.cmds(two_disc_box);
-    s.cmds(fmt::format(R"(
-create_atoms 1 single 0 0 0
-create_atoms 1 single 0.02 0 0
-set type 1 diameter 0.02
-set type 1 density/disc 2600
-group fixed id 1
-group mover id 2
-pair_style gran/plane/history damping no
-pair_coeff 1 1 {} {} 0 0 0.5 {}
-neighbor 0.001 bin
-timestep {}
-fix f1 fixed move linear 0 0 0
-fix f2 mover move linear {} 0 0
-fix 2 all enforce2d
-variable f1 equal fx[1]
-variable ov equal 0.02-(x[2]-x[1])
-fix p all print 1 "${{ov}} ${{f1}}" file {} screen no
-run {}
-unfix f2
-fix f2 mover move linear {} 0 0
-run {}
-)",
-                       kn, kn / 2, T, dt, -u, out, (int)nsteps, u, (int)(2.3 * nsteps)));
+    s.cmds(pull_off(0.02, 0.05, fmt::format("pair_coeff 1 1 {} {} 0 0 0.5 {}", kn, kn / 2, T),
+                    0.001, dt, u, nsteps, out));
   }
   const auto rows = read_columns(out);
   ASSERT_GT(rows.size(), 6000u);
@@ -179,11 +177,8 @@ TEST(Rolling, ADiscRollingRoundAFixedDiscSlowsDownAndStops)
   const double delta = std::cbrt(std::pow(3 * F / (4 * kn * std::sqrt(r)), 2));    // F_n = F
   for (const char *rolling : {"yes", "no"}) {
     LammpsSession s;
-    std::string deck =
-        two_discs_at_rest(delta, fmt::format("pair_coeff 1 1 {} 5e9 0.2 0.2 0.5 0", kn));
-    deck.replace(deck.find("pair_style gran/plane/history"), 29,
-                 std::string("pair_style gran/plane/history rolling ") + rolling);
-    s.cmds(deck);
+    s.cmds(two_discs_at_rest(delta, fmt::format("pair_coeff 1 1 {} 5e9 0.2 0.2 0.5 0", kn),
+                             std::string("pair_style gran/plane/history rolling ") + rolling));
     s.cmds(fmt::format(R"(
 group mover id 2
 velocity mover set 0 {} 0 units box
@@ -264,33 +259,7 @@ BondScale bond_at_scale(double scale, bool modulus_form)
                    : fmt::format("pair_coeff 1 1 {} {} 0 0 0.5 {}", kn, kn / kratio, T);
   {
     LammpsSession s;
-    s.cmds(fixed_deck);
-    s.cmds(fmt::format(R"(
-region box block {} {} {} {} -0.001 0.001
-create_box 1 box
-create_atoms 1 single 0 0 0
-create_atoms 1 single {} 0 0
-set type 1 diameter {}
-set type 1 density/disc 2600
-group fixed id 1
-group mover id 2
-pair_style gran/plane/history damping no
-{}
-neighbor {} bin
-timestep {}
-fix f1 fixed move linear 0 0 0
-fix f2 mover move linear {} 0 0
-fix 2 all enforce2d
-variable f1 equal fx[1]
-variable ov equal {}-(x[2]-x[1])
-fix p all print 1 "${{ov}} ${{f1}}" file {} screen no
-run {}
-unfix f2
-fix f2 mover move linear {} 0 0
-run {}
-)",
-                       -3 * d, 3 * d, -3 * d, 3 * d, d, d, coeff, 0.05 * d, dt, -u, d, out,
-                       (int)nsteps, u, (int)(2.3 * nsteps)));
+    s.cmds(pull_off(d, 3 * d, coeff, 0.05 * d, dt, u, nsteps, out));
   }
   const auto rows = read_columns(out);
   double fmax = 0.0, f_top = NAN, f_low = NAN;

@@ -52,6 +52,22 @@ Totals totals(LammpsSession &s, double pe_and_dissipation)
   return t;
 }
 
+// The computes of the kinetic, rotational and stored energy (and compute pair cp), reported
+// with `columns`, and run 0 to evaluate them.
+std::string energy_output(const std::string &columns)
+{
+  return "compute erot all erotate/sphere\ncompute cp all pair gran/plane/history\n"
+         "thermo_style custom step ke c_erot pe" +
+         columns + "\nrun 0\n";
+}
+
+// Translational and rotational kinetic energy of discs: erotate/sphere takes a sphere's inertia
+// (2/5 m r^2), nve/sphere disc integrates discs (1/2 m r^2).
+double kinetic_energy(LammpsSession &s)
+{
+  return s.equal("ke") + 1.25 * s.equal("c_erot");
+}
+
 }    // namespace
 
 TEST(Conservation, MomentumAndAngularMomentumOfTheBondedCluster)
@@ -132,14 +148,8 @@ TEST(Conservation, ASpinningDiscRollsRoundABondedNeighbourWithoutGainingEnergy)
 {
   for (const char *spin : {"100", "-100", "1000"}) {
     LammpsSession s;
-    s.cmds(spinning_pair(spin) + R"(
-compute erot all erotate/sphere
-compute cp all pair gran/plane/history
-thermo_style custom step ke c_erot pe
-run 0
-)");
-    // erotate/sphere takes a sphere's inertia (2/5 m r^2); nve/sphere disc integrates discs
-    auto mechanical = [&]() { return s.equal("ke") + 1.25 * s.equal("c_erot") + s.equal("pe"); };
+    s.cmds(spinning_pair(spin) + energy_output(""));
+    auto mechanical = [&]() { return kinetic_energy(s) + s.equal("pe"); };
     const double e0 = mechanical();
     double most = e0, closest = 1.0;
     for (int k = 0; k < 50; ++k) {
@@ -177,20 +187,13 @@ TEST(Conservation, KineticEnergyPlusTheWorkOnTheContactsIsConserved)
        0.05}};    // 2.2% measured: the work of the paper's moment on the turning bond
   for (const Case &c : cases) {
     LammpsSession s;
-    s.cmds(c.deck + R"(
-compute erot all erotate/sphere
-compute cp all pair gran/plane/history
-thermo_style custom step ke c_erot pe c_cp[9]
-run 0
-)");
-    // erotate/sphere takes a sphere's inertia (2/5 m r^2); nve/sphere disc integrates discs
-    auto kinetic = [&]() { return s.equal("ke") + 1.25 * s.equal("c_erot"); };
-    const double k0 = kinetic(), w0 = s.compute_vector("cp", 8);
+    s.cmds(c.deck + energy_output(" c_cp[9]"));
+    const double k0 = kinetic_energy(s), w0 = s.compute_vector("cp", 8);
     double worst = 0.0, most_work = 0.0;
     for (int k = 0; k < 30; ++k) {
       s.cmd("run 2000");
       const double work = s.compute_vector("cp", 8) - w0;
-      worst = std::max(worst, std::fabs(kinetic() + work - k0));
+      worst = std::max(worst, std::fabs(kinetic_energy(s) + work - k0));
       most_work = std::max(most_work, std::fabs(work));
     }
     ASSERT_GT(most_work, 0.1 * k0) << c.name;    // the contacts took a good part of it

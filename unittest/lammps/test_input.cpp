@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <string>
@@ -12,6 +11,13 @@
 #include <vector>
 
 namespace {
+
+const std::string ps = "pair_style gran/plane/history\n";
+
+void write_text(const std::string &path, const char *text)
+{
+  std::ofstream(path) << text;
+}
 
 // potentials/ on LAMMPS_POTENTIALS, as tools/lmp sets it: material files found by name
 void find_potentials()
@@ -66,7 +72,6 @@ run 0
 
 TEST(BadInput, EndsInErrorsThatNameTheProblem)
 {
-  const std::string ps = "pair_style gran/plane/history\n";
   EXPECT_NE(error_of(good_setup("3") + ps + good_coeff + "run 0").find("requires a 2d"),
             std::string::npos);
   EXPECT_NE(error_of(good_setup("2", "atomic") + ps + good_coeff + "run 0")
@@ -97,7 +102,6 @@ TEST(BadInput, EndsInErrorsThatNameTheProblem)
 // each ends in an error that says what is wrong.
 TEST(BadInput, MessagesNameTheRealCause)
 {
-  const std::string ps = "pair_style gran/plane/history\n";
   // coincident centres and a zero radius were "the timestep is too large or kn too small"
   std::string msg = error_of(good_setup() + ps + good_coeff +
                              "create_atoms 1 single 0.05 0.05 0\n"
@@ -116,9 +120,8 @@ TEST(BadInput, MessagesNameTheRealCause)
   EXPECT_NE(msg.find("cannot read potential file"), std::string::npos) << msg;
   // a repeated pair of materials silently overrode the first
   const std::string twice = tmpdir() + "/twice.plane";
-  FILE *fp = fopen(twice.c_str(), "w");
-  fprintf(fp, "rock rock 1e10 5e9 0.1 0.1 0.5 1e5\n# again\nrock rock 2e10 5e9 0.1 0.1 0.5 1e5\n");
-  fclose(fp);
+  write_text(twice,
+             "rock rock 1e10 5e9 0.1 0.1 0.5 1e5\n# again\nrock rock 2e10 5e9 0.1 0.1 0.5 1e5\n");
   msg = error_of(good_setup() + ps + "pair_coeff * * " + twice + " rock");
   EXPECT_NE(msg.find("line 3: materials rock rock were given already on line 1"), std::string::npos)
       << msg;
@@ -136,7 +139,7 @@ TEST(BadInput, MessagesNameTheRealCause)
 TEST(BadInput, RerunStopsWithAnError)
 {
   const std::string dump = tmpdir() + "/rerun.dump";
-  const std::string deck = good_setup() + "pair_style gran/plane/history\n" + good_coeff +
+  const std::string deck = good_setup() + ps + good_coeff +
                            "fix 1 all enforce2d\n"
                            "write_dump all custom " +
                            dump + " id type x y z\nrerun " + dump + " dump x y";
@@ -146,21 +149,16 @@ TEST(BadInput, RerunStopsWithAnError)
 
 TEST(BadInput, PotentialFileErrorsCarryTheLineNumber)
 {
-  const std::string ps = "pair_style gran/plane/history\n";
   EXPECT_NE(error_of(good_setup() + ps + "pair_coeff * * /nonexistent/none.plane rock")
                 .find("cannot open"),
             std::string::npos);
   const std::string bad = tmpdir() + "/bad.plane";
-  FILE *fp = fopen(bad.c_str(), "w");
-  fprintf(fp,
-          "# a comment\nrock rock 1e10 5e9 0.1 0.1 0.5 1e5\nrock sand 1e10 5e9 x 0.1 0.5 1e5\n");
-  fclose(fp);
+  write_text(bad,
+             "# a comment\nrock rock 1e10 5e9 0.1 0.1 0.5 1e5\nrock sand 1e10 5e9 x 0.1 0.5 1e5\n");
   std::string msg = error_of(good_setup() + ps + "pair_coeff * * " + bad + " rock");
   EXPECT_NE(msg.find("line 3"), std::string::npos) << msg;
   const std::string trunc = tmpdir() + "/truncated.plane";
-  fp = fopen(trunc.c_str(), "w");
-  fprintf(fp, "rock rock 1e10 5e9 0.1");
-  fclose(fp);
+  write_text(trunc, "rock rock 1e10 5e9 0.1");
   msg = error_of(good_setup() + ps + "pair_coeff * * " + trunc + " rock");
   EXPECT_NE(msg.find("line 1"), std::string::npos) << msg;
   msg = error_of(good_setup() + ps + "pair_coeff * * " + bad + " granite");
@@ -170,9 +168,7 @@ TEST(BadInput, PotentialFileErrorsCarryTheLineNumber)
 TEST(PotentialFile, SameResultAsPairCoeff)
 {
   const std::string pot = tmpdir() + "/ok.plane";
-  FILE *fp = fopen(pot.c_str(), "w");
-  fprintf(fp, "# name name kn ks zeta_n zeta_s mu c\nrock rock 1e10 5e9 0.1 0.1 0.5 1e5\n");
-  fclose(fp);
+  write_text(pot, "# name name kn ks zeta_n zeta_s mu c\nrock rock 1e10 5e9 0.1 0.1 0.5 1e5\n");
   std::vector<std::vector<double>> a, b;
   for (int pass = 0; pass < 2; ++pass) {
     LammpsSession s;
@@ -190,7 +186,6 @@ TEST(PotentialFile, SameResultAsPairCoeff)
 TEST(PotentialFile, OtherUnitsThanTheFilesStop)
 {
   find_potentials();
-  const std::string ps = "pair_style gran/plane/history\n";
   for (const char *file :
        {"glass_beads.plane glass", "sandstone.plane sandstone", "soil.plane sand"}) {
     const std::string name = std::string(file).substr(0, std::string(file).find(' '));
@@ -238,10 +233,7 @@ TEST(PotentialFile, TheFilesUnitsReadAsBefore)
 TEST(PotentialFile, NoUnitsTagWarnsAndReadsTheDecksUnits)
 {
   const std::string pot = tmpdir() + "/nounits.plane";
-  FILE *fp = fopen(pot.c_str(), "w");
-  fprintf(fp, "# rock, no header\nrock rock 1e10 5e9 0.1 0.1 0.5 1e5\n");
-  fclose(fp);
-  const std::string ps = "pair_style gran/plane/history\n";
+  write_text(pot, "# rock, no header\nrock rock 1e10 5e9 0.1 0.1 0.5 1e5\n");
   for (const char *units : {"si", "cgs"}) {
     const std::string log = tmpdir() + "/nounits_" + units + ".log";
     {

@@ -11,25 +11,24 @@
 
 namespace {
 
+// Disc 2 of a two-disc deck pulled away from disc 1 at 0.01 m/s (fix move), steps of 1e-6 s.
+const std::string pulled_apart =
+    "group mover id 2\nfix f2 mover move linear 0.01 0 0\ntimestep 1e-6\n";
+
 // pair_style ... damage yes: per-atom d_damage = 1 - contacts now / most contacts ever
 // Two discs bonded at the pull-off stretch T / kn, with damage yes; disc 2 moves away at
 // 0.01 m/s (fix move): pulled beyond pull-off after about 1000 steps of 1e-6 s.
 std::string damaged_pair(double kn, double T)
 {
-  return two_disc_box + fmt::format(R"(
-create_atoms 1 single 0 0 0
-create_atoms 1 single {} 0.0 0
-set type 1 diameter 0.02
-set type 1 density/disc 2600
+  return two_discs(0.02 - T / kn) +
+         fmt::format(R"(
 pair_style gran/plane/history damage yes
 pair_coeff 1 1 {} 0 0 0 0 {}
 neighbor 0.001 bin
 fix 2 all enforce2d
-group mover id 2
-fix f2 mover move linear 0.01 0 0
-timestep 1e-6
 )",
-                                    0.02 - T / kn, kn, T);
+                     kn, T) +
+         pulled_apart;
 }
 
 }    // namespace
@@ -58,12 +57,7 @@ TEST(Output, PairLocalSeesTensionAndComputePairCountsBrokenBonds)
   const double kn = 1e10, T = 1e5;
   LammpsSession s;
   s.cmds(two_discs_at_rest(T / kn, fmt::format("pair_coeff 1 1 {} 0 0 0 0 {}", kn, T)));
-  s.cmds(R"(
-group mover id 2
-fix f2 mover move linear 0.01 0 0
-timestep 1e-6
-run 1500
-)");
+  s.cmds(pulled_apart + "run 1500\n");
   // pulled by 1.5e-5: delta = -5e-6, inside the tensile limit T/kn = 1e-5: all in tension
   EXPECT_EQ(s.compute_vector("cp", 0), 1.0);
   EXPECT_EQ(s.compute_vector("cp", 1), 1.0);
@@ -177,11 +171,6 @@ TEST(Statistics, CumulativeTotalsDoNotDependOnHowOftenTheyAreReported)
   EXPECT_NE(every[4], 0.0);
 }
 
-// Every run reports its energy balance (entry 12: change of kinetic energy plus the work on the
-// contacts; zero but for the integration error in a closed scene) and its worst resolution
-// (entry 13: fewest steps per contact period): the balance of a head-on collision stopped near
-// its largest overlap falls as dt^2, and a run at twice the stable estimate shows fewer than pi
-// steps per period.
 // A disc dropped under gravity onto a disc held in place, bouncing: the energy of fix gravity
 // (fix_modify energy yes) closes the run's balance (entry 12) to the integration error; without
 // it, the balance is off by the work of gravity, which the log then says it does not count.
@@ -216,6 +205,11 @@ timestep 1e-6
   EXPECT_GT(std::fabs(without), 0.1 * scale) << without;
 }
 
+// Every run reports its energy balance (entry 12: change of kinetic energy plus the work on the
+// contacts; zero but for the integration error in a closed scene) and its worst resolution
+// (entry 13: fewest steps per contact period): the balance of a head-on collision stopped near
+// its largest overlap falls as dt^2, and a run at twice the stable estimate shows fewer than pi
+// steps per period.
 TEST(RunReport, TheEnergyBalanceFallsAsDtSquaredAndTheResolutionFlagsLargeSteps)
 {
   auto collide = [](double dt, double &balance, double &steps) {

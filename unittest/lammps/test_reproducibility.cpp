@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -100,8 +99,7 @@ TEST(Kernel, TheLogNamesTheKernelAndTheHistoryLayout)
     s.cmd("pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5 0");
     s.cmd("run 10");
   }
-  std::ifstream in(log);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = read_text(log);
   EXPECT_NE(text.find("kernel: damping yes, cohesion unused, tangential yes, slip plastic"),
             std::string::npos);
   EXPECT_NE(text.find("24 history values per contact"), std::string::npos);

@@ -13,18 +13,19 @@
 
 namespace {
 
-// Reads a restart file of the test cluster, defines what restart files do not hold, runs `steps`.
-void continue_cluster(LammpsSession &s, const std::string &file, int steps)
-{
-  s.cmds("read_restart " + file + R"(
-comm_modify vel yes
+// What restart and data files do not hold of the test cluster's run, as cluster.lmp sets it.
+const std::string cluster_run_settings = R"(
 neighbor 0.002 bin
 neigh_modify delay 0 every 1 check yes
 fix integrate all nve/sphere disc
 fix plane all enforce2d
-compute cp all pair gran/plane/history
-thermo_style custom step c_cp[1] c_cp[3]
-)");
+)";
+
+// Reads a restart file of the test cluster, defines what restart files do not hold, runs `steps`.
+void continue_cluster(LammpsSession &s, const std::string &file, int steps)
+{
+  s.cmds("read_restart " + file + "\ncomm_modify vel yes" + cluster_run_settings +
+         "compute cp all pair gran/plane/history\nthermo_style custom step c_cp[1] c_cp[3]\n");
   s.cmd("run " + std::to_string(steps));
 }
 
@@ -189,12 +190,7 @@ region box block 0 0.2 0 0.2 -0.001 0.001 units box
 create_box 1 box
 pair_style gran/plane/history
 )");
-  s.cmds("read_data " + file + " add 1000" + R"(
-neighbor 0.002 bin
-neigh_modify delay 0 every 1 check yes
-fix integrate all nve/sphere disc
-fix plane all enforce2d
-timestep 4e-5
+  s.cmds("read_data " + file + " add 1000" + cluster_run_settings + R"(timestep 4e-5
 compute cp all pair gran/plane/history
 thermo_style custom step c_cp[1] c_cp[10]
 run 500
@@ -219,15 +215,9 @@ TEST(DataFile, ARunThatStoresLessConvertsTheContacts)
   }
   {
     LammpsSession s;
-    s.cmds("read_restart " + restart + "\npair_style gran/plane/history tangential no");
-    s.cmds(R"(
-comm_modify vel yes
-neighbor 0.002 bin
-neigh_modify delay 0 every 1 check yes
-fix integrate all nve/sphere disc
-fix plane all enforce2d
-run 500
-)");
+    s.cmds("read_restart " + restart +
+           "\npair_style gran/plane/history tangential no\ncomm_modify vel yes" +
+           cluster_run_settings + "run 500\n");
     from_restart = s.atoms();
   }
   const std::string log = tmpdir() + "/layout.log";
