@@ -2,11 +2,10 @@
 # file per concern, their shared decks in decks.h.
 add_executable(test_pair_lammps main.cpp
   test_closed_forms.cpp      # one contact against its closed forms
-  test_reproducibility.cpp   # the same result by another path; the kernel a run chooses
-  test_restart_data.cpp      # runs continued from restart and data files
-  test_input.cpp             # bad input, material files, special_bonds
-  test_bookkeeping.cpp       # bonds and histories that leave the list or are moved by hand
-  test_output.cpp            # computes, write_data, damage, statistics, the run report
+  test_restart_data.cpp      # runs continued: split, from restart and from data files
+  test_input.cpp             # bad input, material files, feature keywords, special_bonds
+  test_bookkeeping.cpp       # bonds and histories that leave the list or are moved; newton
+  test_output.cpp            # computes, write_data, damage, statistics, the log, the run report
   test_conservation.cpp      # momentum and the energy ledgers
   test_stability.cpp)        # timestep stability and its guards
 target_link_libraries(test_pair_lammps PRIVATE lammps_interface GTest::gtest)

@@ -1,12 +1,14 @@
 // Bookkeeping of bonds and contact histories: a bond that leaves the neighbour list is counted
 // as broken or lost, or stops the run when it still holds; a contact moved by hand, and atoms
-// renumbered under their histories, stop the run.
+// renumbered under their histories, stop the run; newton on and off lose no bond and give the
+// same run.
 #include "decks.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 // Bond bookkeeping (compute pair entry 10): bonds that vanish without breaking are counted and
 // warned about. A bond whose disc is moved out of the neighbour list by hand used to vanish
@@ -118,6 +120,23 @@ TEST(Bookkeeping, ABondedClusterLosesNoBondWithNewtonOnOrOff)
     EXPECT_GT(s.compute_vector("cp", 1), 0.0) << newton;    // bonds exist
     EXPECT_EQ(s.compute_vector("cp", 9), 0.0) << newton;
   }
+}
+
+// The bonded cluster with newton pair on and off: the same trajectory, to round-off.
+TEST(Newton, PairOnAndOffAgree)
+{
+  std::vector<std::vector<double>> on, off;
+  {
+    LammpsSession s;
+    load_cluster(s, 1000, "on");
+    on = s.atoms();
+  }
+  {
+    LammpsSession s;
+    load_cluster(s, 1000, "off");
+    off = s.atoms();
+  }
+  EXPECT_LT(max_diff(on, off, 0, 2, 0.2), 1e-12);
 }
 
 // Renumbering atoms while contacts carry history hands each history to whichever pair now has

@@ -1,5 +1,7 @@
-// Input: bad decks, coefficients and material files end in errors that name the problem;
-// material files give what pair_coeff gives, under their units; special_bonds weights.
+// Input: bad decks, coefficients and material files end in errors that name the problem, as does
+// a later run whose coefficients need more history; material files give what pair_coeff gives,
+// under their units; a feature switched off by its keyword equals its parameters at zero;
+// special_bonds weights.
 #include "decks.h"
 
 #include <gtest/gtest.h>
@@ -165,6 +167,27 @@ TEST(BadInput, PotentialFileErrorsCarryTheLineNumber)
   EXPECT_NE(msg.find("line 3"), std::string::npos) << msg;    // file checked before lookup
 }
 
+// The first run fixes what the history stores; a later run whose coefficients need more
+// stops with an error that names the cause and the cure.
+TEST(Kernel, ALaterRunThatNeedsMoreHistoryStops)
+{
+  const std::string deck = good_setup() + R"(
+create_atoms 1 single 0.069 0.05 0
+set type 1 diameter 0.02
+pair_style gran/plane/history
+pair_coeff 1 1 1e10 0 0.1 0.1 0.5 0
+comm_modify vel yes
+fix 1 all nve/sphere disc
+run 1
+pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5 0
+run 1
+)";
+  const std::string e = error_of(deck);
+  EXPECT_NE(e.find("now use tangential (ks > 0), which the per-contact history does not store"),
+            std::string::npos)
+      << e;
+}
+
 TEST(PotentialFile, SameResultAsPairCoeff)
 {
   const std::string pot = tmpdir() + "/ok.plane";
@@ -247,6 +270,30 @@ TEST(PotentialFile, NoUnitsTagWarnsAndReadsTheDecksUnits)
                         " units (the units in use)"),
               std::string::npos)
         << text;
+  }
+}
+
+// A switched-off feature runs another kernel but must equal its parameters at zero.
+TEST(Features, SwitchedOffEqualsZeroParameters)
+{
+  struct Case {
+    const char *style, *coeff;
+  } cases[] = {
+      {"pair_style gran/plane/history damping no", "pair_coeff 1 1 1e10 5e9 0 0 0.5 1e5"},
+      {"pair_style gran/plane/history cohesion no", "pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5 0"},
+      {"pair_style gran/plane/history tangential no", "pair_coeff 1 1 1e10 0 0.1 0 0.5 1e5"},
+  };
+  for (const auto &c : cases) {
+    std::vector<std::vector<double>> off, zero;
+    for (int pass = 0; pass < 2; ++pass) {
+      LammpsSession s;
+      load_cluster(s, 0);
+      s.cmd(pass == 0 ? c.style : "pair_style gran/plane/history");
+      s.cmd(c.coeff);
+      s.cmd("run 400");
+      (pass == 0 ? off : zero) = s.atoms();
+    }
+    EXPECT_LT(max_diff(off, zero, 0, 5, 1.0), 1e-13) << c.style;
   }
 }
 

@@ -1,6 +1,6 @@
 // What a run reports: energy, virial, compute pair/local and compute pair of simple contacts,
-// write_data of the coefficients, the per-atom damage, the cumulative statistics and the run's
-// energy balance and resolution.
+// write_data of the coefficients, the per-atom damage, the cumulative statistics, the kernel and
+// history layout the log names, and the run's energy balance and resolution.
 #include "decks.h"
 
 #include <gtest/gtest.h>
@@ -169,6 +169,22 @@ TEST(Statistics, CumulativeTotalsDoNotDependOnHowOftenTheyAreReported)
     EXPECT_NEAR(every[k], seventh[k], 1e-12 * std::fabs(every[k])) << "entry " << entries[k] + 1;
   EXPECT_GT(every[1], 0.0);    // the dashpots worked: the comparison is not between zeros
   EXPECT_NE(every[4], 0.0);
+}
+
+// The log names the kernel that runs, and a feature switched on but used by no coefficient.
+TEST(Kernel, TheLogNamesTheKernelAndTheHistoryLayout)
+{
+  const std::string log = tmpdir() + "/kernel.log";
+  {
+    LammpsSession s(log);
+    load_cluster(s, 0);
+    s.cmd("pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5 0");
+    s.cmd("run 10");
+  }
+  const std::string text = read_text(log);
+  EXPECT_NE(text.find("kernel: damping yes, cohesion unused, tangential yes, slip plastic"),
+            std::string::npos);
+  EXPECT_NE(text.find("24 history values per contact"), std::string::npos);
 }
 
 // A disc dropped under gravity onto a disc held in place, bouncing: the energy of fix gravity

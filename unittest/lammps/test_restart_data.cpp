@@ -1,10 +1,12 @@
-// Runs continued from restart and data files: the continuation follows the uninterrupted run,
-// files of another history layout or without their contacts file stop, and read_data adapts the
-// contacts to offset IDs and to a run that stores less.
+// Runs continued: in the same process (run 0 repeated, a run split in two) and from restart and
+// data files. The continuation follows the uninterrupted run, files of another history layout or
+// without their contacts file stop, and read_data adapts the contacts to offset IDs and to a run
+// that stores less.
 #include "decks.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -41,6 +43,49 @@ void continue_cluster_from_data(LammpsSession &s, const std::string &file, int s
 }
 
 }    // namespace
+
+// The run continued in the same process, the baseline of the continuations from files below:
+// run 0 repeated changes no force, and a run split in two follows the run in one.
+TEST(Reproducibility, RunZeroTwiceGivesIdenticalForces)
+{
+  std::vector<std::vector<double>> a, b, c;
+  {
+    LammpsSession s;
+    load_cluster(s, 300);
+    s.cmd("run 0");
+    a = s.atoms();
+    s.cmd("run 0");
+    b = s.atoms();
+  }
+  EXPECT_EQ(max_diff(a, b, 5, 8, 1.0), 0.0);
+  // and the forces of run 0 are those of the last step of the run before
+  {
+    LammpsSession t;
+    load_cluster(t, 300);
+    c = t.atoms();
+  }
+  double fscale = 0;
+  for (const auto &row : c)
+    if (!row.empty()) fscale = std::max(fscale, std::fabs(row[5]) + std::fabs(row[6]));
+  EXPECT_LT(max_diff(a, c, 5, 8, fscale), 1e-12);
+}
+
+TEST(Reproducibility, SplitRunAgreesWithOneRun)
+{
+  std::vector<std::vector<double>> one, two;
+  {
+    LammpsSession s;
+    load_cluster(s, 1000);
+    one = s.atoms();
+  }
+  {
+    LammpsSession s;
+    load_cluster(s, 500);
+    s.cmd("run 500");
+    two = s.atoms();
+  }
+  EXPECT_LT(max_diff(one, two, 0, 2, 0.2), 1e-12);
+}
 
 TEST(Restart, ContinuesLikeTheUninterruptedRun)
 {
