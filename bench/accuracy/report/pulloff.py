@@ -30,7 +30,7 @@ def section(runs):
     w = doc.append
     w("## 3. Quasi-static pull-off\n")
     w("The set-up of `PullOff.LargestTensileForceMatchesClosedForm` "
-      "(unittest/lammps/test_pair_lammps.cpp), in `bench/accuracy/pulloff.lmp`: two discs of "
+      "(unittest/lammps/test_closed_forms.cpp), in `bench/accuracy/pulloff.lmp`: two discs of "
       f"r = 0.01 m, kn = {PO['kn']:g} Pa/m, ks = kn/2, mu = 0.5, T = c = {PO['T']:g} Pa, "
       "no damping; disc 1 held, disc 2 (prescribed, fix move) pressed in from touching to "
       f"delta = D = T/kn = {pcf['D']:g} m in N steps at u = {PO['u']:g} m/s, then pulled out "
