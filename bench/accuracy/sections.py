@@ -100,3 +100,4 @@ def sections(opts, which):
                                                         if data.get("src") else "")
              for k in which}
     splice(lines, rows, notes)
+    print(f"spliced sections {', '.join(which)} into {DOC}")
