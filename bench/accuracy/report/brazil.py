@@ -24,22 +24,21 @@ def sequences():
 
 
 def section(data):
-    """The lines of section 6, its summary row and the references (the figure's)."""
+    """The lines of section 6, its summary row and the fits (by sequence key, and bz_seeds
+    for the means over the packings), which the figure reads."""
     for key in ("bz_dt", "bz_tr", "bz_D"):   # the base run is in all three: one copy each
         data[key] = [dict(r) for r in data[key]]
     out = intro()
-    summary = []
-    refs = {}
+    fits = {}
     for seq in sequences():
-        lines, entry, refs[seq[1]] = sequence(data, seq)
+        lines, fits[seq[1]] = sequence(data, seq)
         out += lines
-        summary.append(entry)
     if data.get("bz_seeds"):
-        lines, refs["bz_seeds"] = packings(data)
+        lines, fits["bz_seeds"] = packings(data)
         out += lines
     out.append("![Brazilian strength](accuracy/brazil.png)\n")
-    out += timestep_and_speed(data, summary) + resolution(data, summary, refs)
-    return out, summary_row(data, summary, refs), refs
+    out += timestep_and_speed(data, fits["bz_tr"]) + resolution(fits)
+    return out, summary_row(data, fits), fits
 
 
 def intro():
@@ -69,7 +68,9 @@ def intro():
 
 
 def sequence(data, seq):
-    """One sequence against its reference: (lines, its summary entry, (order, limit))."""
+    """One sequence against its reference: (lines, its fit: order p, limit q_inf, the costs
+    of 1% and 0.1% from cost_to_reach, spread (of the strength, against the reference) and
+    reach (a function: such a cost as text))."""
     name, key, var, hfun, hname, finest = seq
     out = []
     w = out.append
@@ -99,20 +100,21 @@ def sequence(data, seq):
     refn = [1.0 / hfun(r) for r in rows]
     c1, c2 = (cost_to_reach(refn, [r["loop"] for r in rows], [r["e_ref"] for r in rows],
                             t) for t in (1e-2, 1e-3))
-    inv = {"bz_dt": ("1/dt", lambda v: f"dt = {1 / v:.3g} s"),
-           "bz_tr": ("1/speed", lambda v: f"jaw speed {1 / v:.3g} m/s"),
-           "bz_D": ("D/d", lambda v: f"D/d = {v:.3g}")}[key][1]
+    # the refinement (1/dt, 1/speed or D/d) as the varied quantity
+    refinement_text = {"bz_dt": lambda v: f"dt = {1 / v:.3g} s",
+                       "bz_tr": lambda v: f"jaw speed {1 / v:.3g} m/s",
+                       "bz_D": lambda v: f"D/d = {v:.3g}"}[key]
 
     # without a reference (no order) a cost means something only where every point
     # lies within 0.1% of the finest
     undetermined = not p and max(abs(r["e_ref"]) for r in rows) >= 1e-3
 
-    def reach(c, inv=inv, undetermined=undetermined):
+    def reach(c):
         if undetermined:
             return "undetermined (no converging sequence)"
         if c is None:
             return "not reached"
-        return reach_prefix(c[0]) + f"{inv(c[1])}, {c[2]:.3g} s"
+        return reach_prefix(c[0]) + f"{refinement_text(c[1])}, {c[2]:.3g} s"
     if p:
         w(f"Richardson through {', '.join(f'{x:g}' for x in finest)}: order p = {p:.3f}, "
           f"2P/(pi D) -> {q_inf:.8g} Pa; the finest point is {pct(fin[-1]['e_ref'], 3)} "
@@ -122,12 +124,14 @@ def sequence(data, seq):
           f"{no_order([r['sigma'] for r in fin])}: no order; the errors above are against "
           f"the finest point; cost of 1%: {reach(c1)}; of 0.1%: {reach(c2)}.\n")
     spread = (max(r["sigma"] for r in rows) - min(r["sigma"] for r in rows)) / ref
-    return out, (name, p, q_inf, c1, c2, spread, reach), (p, q_inf)
+    return out, dict(p=p, q_inf=q_inf, cost_1pct=c1, cost_01pct=c2, spread=spread,
+                     reach=reach)
 
 
 def packings(data):
     """The resolution over three packings (seeds) at each of the three smaller D: (lines, the
-    reference of their means)."""
+    fit of their means: order p, limit q_inf, standard deviation sd and mean by D, the costs
+    of 1% and 0.1% as text, the figure's series)."""
     out = []
     w = out.append
     by = {}
@@ -157,25 +161,27 @@ def packings(data):
     errs = [mean[D] / ref - 1 for D in Ds]
     c1, c2 = (cost_to_reach([D / LAT["d"] for D in Ds], [cost[D] for D in Ds], errs, t)
               for t in (1e-2, 1e-3))
-    rr = lambda c: "undetermined (no converging sequence)" if not p else \
+    reach = lambda c: "undetermined (no converging sequence)" if not p else \
         "not reached" if c is None else \
         reach_prefix(c[0]) + f"D/d = {c[1]:.3g}, {c[2]:.3g} s"
     if p:
         w(f"Richardson through the means: order p = {p:.3f}, 2P/(pi D) -> {q_inf:.8g} Pa. "
-          f"1% reached at {rr(c1)}; 0.1% at {rr(c2)} (the cost of all seeds at that D).\n")
+          f"1% reached at {reach(c1)}; 0.1% at {reach(c2)} (the cost of all seeds at that D).\n")
     else:
         w(f"Richardson through the means: {no_order([mean[D] for D in Ds])}: no "
           "order; the errors above are against the finest mean; cost of 1%: "
-          f"{rr(c1)}; of 0.1%: {rr(c2)}.\n")
-    return out, (p, q_inf, sd, mean, rr(c1), rr(c2),
-                 ([D / BZ["D"] for D in Ds], [cost[D] for D in Ds], errs))
+          f"{reach(c1)}; of 0.1%: {reach(c2)}.\n")
+    return out, dict(p=p, q_inf=q_inf, sd=sd, mean=mean, reach_1pct=reach(c1),
+                     reach_01pct=reach(c2),
+                     series=([D / BZ["D"] for D in Ds], [cost[D] for D in Ds], errs))
 
 
-def timestep_and_speed(data, summary):
+def timestep_and_speed(data, speed_fit):
+    """What the timestep and the jaw speed do (speed_fit: the jaw speed sequence's)."""
     out = []
     w = out.append
-    (_, p_dt, q_dt, c1_dt, c2_dt, s_dt, r_dt), (_, p_tr, q_tr, c1_tr, c2_tr, s_tr, r_tr), \
-        (_, p_D, q_D, c1_D, c2_D, s_D, r_D) = summary
+    p_tr, q_tr = speed_fit["p"], speed_fit["q_inf"]
+    cost_01pct = speed_fit["reach"](speed_fit["cost_01pct"])
     base = data["bz_dt"][brazil.DTFRACS.index(BZ["dtfrac"])]
     dts = data["bz_dt"]
     dmax = (max(r["sigma"] for r in dts) - min(r["sigma"] for r in dts)) / base["sigma"]
@@ -192,7 +198,7 @@ def timestep_and_speed(data, summary):
     w(f"**The jaw speed** is the largest controllable error: order {p_tr:.2f} in the speed "
       f"through transits 200, 400 and 800 (Richardson), the deck's 200 transit times "
       f"{pct(e200, 3)} from the extrapolated quasi-static strength {q_tr:.8g} Pa, 0.1% "
-      f"reached at {r_tr(c2_tr)} (one triple: the order is that of these three "
+      f"reached at {cost_01pct} (one triple: the order is that of these three "
       f"points); twice as fast ({brazil.TRANSITS[0]} transits) {pct(tr[0]['e_ref'], 3)}" +
       (", outside the asymptotic range (there faster jaws raise the strength; from 200 "
        "transits on it rises as the jaws slow)" if tr[0]["sigma"] > tr[1]["sigma"] <
@@ -201,19 +207,23 @@ def timestep_and_speed(data, summary):
     return out
 
 
-def seed_scatter(sq):
+def seed_scatter(seeds_fit):
     """The largest standard deviation over the seeds at one D, relative to the mean."""
-    return max(sq[2][D] / sq[3][D] for D in sq[2]) if sq else float("nan")
+    if not seeds_fit:
+        return float("nan")
+    sd, mean = seeds_fit["sd"], seeds_fit["mean"]
+    return max(sd[D] / mean[D] for D in sd)
 
 
-def resolution(data, summary, refs):
-    s_D = summary[2][5]
+def resolution(fits):
+    """Why the resolution sequence does not converge at these sizes (with the packings)."""
+    s_D = fits["bz_D"]["spread"]
     out = []
     w = out.append
-    sq = refs.get("bz_seeds")
-    if sq:
-        p_s, q_s, sd, mean, s1, s2, _ = sq
-        sdm = max(sd[D] / mean[D] for D in sd)
+    seeds_fit = fits.get("bz_seeds")
+    if seeds_fit:
+        p_s, q_s, mean = seeds_fit["p"], seeds_fit["q_inf"], seeds_fit["mean"]
+        sdm = seed_scatter(seeds_fit)
         w(f"**The resolution** is not a converging sequence at this size: for one seed the "
           f"strength moves by {s_D:.2e} of its reference over D/d = 20 to 50, not "
           "monotonically, because each D cuts another specimen from the lattice with other "
@@ -238,41 +248,45 @@ def resolution(data, summary, refs):
     return out
 
 
-def figure(data, refs):
+def figure(data, fits):
     seq = [("dt", "bz_dt", "dtfrac", lambda r: BZ["dtfrac"] / r["dtfrac"]),
            ("jaw speed", "bz_tr", "transits", lambda r: r["transits"] / BZ["transits"]),
            ("resolution D/d, seed 1", "bz_D", "D", lambda r: r["D"] / BZ["D"])]
     plot(os.path.join(FIGS, "brazil.png"), "Brazilian strength against its Richardson "
          "extrapolations",
-         [(name + (" (Richardson reference)" if refs[k][0] else " (against the finest)"),
+         [(name + (" (Richardson reference)" if fits[k]["p"] else " (against the finest)"),
            [f(r) for r in data[k]], [r["loop"] for r in data[k]],
            [r["e_ref"] for r in data[k]]) for name, k, _, f in seq] +
          ([("resolution D/d, mean of 3 seeds, Loop time of all 3 " +
-            ("(Richardson reference)" if refs["bz_seeds"][0] else "(against the finest)"),) +
-           refs["bz_seeds"][6]]
-          if refs.get("bz_seeds") else []),
+            ("(Richardson reference)" if fits["bz_seeds"]["p"] else "(against the finest)"),) +
+           fits["bz_seeds"]["series"]]
+          if fits.get("bz_seeds") else []),
          "refinement against the default (dt, jaw speed: 1/x; D: x)", [])
 
 
-def summary_row(data, summary, refs):
-    (_, p_dt, q_dt, c1_dt, c2_dt, s_dt, r_dt), (_, p_tr, q_tr, c1_tr, c2_tr, s_tr, r_tr), \
-        (_, p_D, q_D, c1_D, c2_D, s_D, r_D) = summary
+def summary_row(data, fits):
+    fit_dt, fit_tr, fit_D = fits["bz_dt"], fits["bz_tr"], fits["bz_D"]
+    p_dt, p_tr = fit_dt["p"], fit_tr["p"]
+    cost = lambda fit, level: fit["reach"](fit[level])
     base = data["bz_dt"][brazil.DTFRACS.index(BZ["dtfrac"])]
-    sq = refs.get("bz_seeds")
-    sdm_all = seed_scatter(sq)
-    fo = lambda p: f"{p:.2f}" if p else "none"
-    D1, D2 = r_D(c1_D) + " (seed 1)", r_D(c2_D) + " (seed 1)"
-    dD = f"d/D {fo(p_D)} (seed 1)"
-    if sq:
-        D1, D2 = sq[4] + " (mean of 3 seeds)", sq[5] + " (mean of 3 seeds)"
-        dD += f", {fo(sq[0])} (mean of 3 seeds)"
-    ref_of = lambda p: "the extrapolation" if p else "the finest point"
+    seeds_fit = fits.get("bz_seeds")
+    sdm_all = seed_scatter(seeds_fit)
+    fmt_order = lambda p: f"{p:.2f}" if p else "none"
+    D1, D2 = cost(fit_D, "cost_1pct") + " (seed 1)", cost(fit_D, "cost_01pct") + " (seed 1)"
+    dD = f"d/D {fmt_order(fit_D['p'])} (seed 1)"
+    if seeds_fit:
+        D1 = seeds_fit["reach_1pct"] + " (mean of 3 seeds)"
+        D2 = seeds_fit["reach_01pct"] + " (mean of 3 seeds)"
+        dD += f", {fmt_order(seeds_fit['p'])} (mean of 3 seeds)"
+    reference = lambda p: "the extrapolation" if p else "the finest point"
     e_dt = data["bz_dt"][brazil.DTFRACS.index(BZ["dtfrac"])]["e_ref"]
     e_tr = data["bz_tr"][brazil.TRANSITS.index(BZ["transits"])]["e_ref"]
     return (
         f"| Brazilian strength 2P/(pi D) (in.quasistatic, D = {BZ['D']:g} m) | Richardson: "
-        f"dt {fo(p_dt)}, jaw speed {fo(p_tr)}, {dD} | {r_dt(c1_dt)}; {r_tr(c1_tr)}; {D1} | "
-        f"{r_dt(c2_dt)}; {r_tr(c2_tr)}; {D2} | the deck's 0.5 x entry 6 and 200 "
-        f"transits | {base['sigma']:.8g} Pa: {pct(e_dt, 3)} from {ref_of(p_dt)} in dt, "
-        f"{pct(e_tr, 3)} from {ref_of(p_tr)} in the jaw speed; in D/d no reference "
+        f"dt {fmt_order(p_dt)}, jaw speed {fmt_order(p_tr)}, {dD} | "
+        f"{cost(fit_dt, 'cost_1pct')}; {cost(fit_tr, 'cost_1pct')}; {D1} | "
+        f"{cost(fit_dt, 'cost_01pct')}; {cost(fit_tr, 'cost_01pct')}; {D2} | the deck's 0.5 x "
+        f"entry 6 and 200 transits | {base['sigma']:.8g} Pa: {pct(e_dt, 3)} from "
+        f"{reference(p_dt)} in dt, {pct(e_tr, 3)} from {reference(p_tr)} in the jaw speed; "
+        "in D/d no reference "
         f"(the seed scatter: {sdm_all * 100:.3g}% at one D), {base['loop']:.3g} s |")

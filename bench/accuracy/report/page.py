@@ -57,8 +57,8 @@ def later_sections(data):
         lines["beam"], rows["beam"] = beam_report.section(data)
         beam_report.figures(data)
     if "bz_dt" in data:
-        lines["brazil"], rows["brazil"], refs = brazil_report.section(data)
-        brazil_report.figure(data, refs)
+        lines["brazil"], rows["brazil"], fits = brazil_report.section(data)
+        brazil_report.figure(data, fits)
     if "crack_ny" in data:
         lines["crack"], rows["crack"], series = crack_report.section(data)
         crack_report.figure(series)
