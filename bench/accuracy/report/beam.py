@@ -179,8 +179,8 @@ def timestep(data, a):
         w(f"| {r['frac']:.4f} | {r['dt']:.4e} | {r['steps']} | {r['loop']:.3f} | "
           f"{r['defl']:.9e} | {r['e_stat']:+.2e} | {r['e_q']:+.3e} |")
     w("")
-    w(f"Local orders, coarse to fine: static {fmt_lo(lo_s)}; at a quarter of the hold "
-      f"{fmt_lo(lo_q)}. The static deflection moves by "
+    w(f"Local orders, coarse to fine: static {fmt_local_orders(lo_s)}; at a quarter of the hold "
+      f"{fmt_local_orders(lo_q)}. The static deflection moves by "
       f"{max(abs(r['e_stat']) for r in rdt):.1e} at most over the sweep, what is left of the "
       "transient (settling column above): the static state is a fixed point of velocity "
       "Verlet at any dt, and with the regions fixed the lattice is linear, so the timestep "
@@ -195,7 +195,7 @@ def timestep(data, a):
     return out
 
 
-def fmt_lo(v):
+def fmt_local_orders(v):
     return ", ".join(f"{x:.2f}" for x in v)
 
 
@@ -206,8 +206,8 @@ def summary_row(data, a):
     c1T, c2T = a["res"]["e_T"]
     c1i, c2i = a["res"]["e_inf"]
     row = (f"| elastic beam: midspan deflection | in dt none (static; at a quarter of the "
-           f"hold local orders {fmt_lo(lo_q)}); in 1/ny {o_inf:.2f} (against the extrapolated "
-           "limit) | "
+           f"hold local orders {fmt_local_orders(lo_q)}); in 1/ny {o_inf:.2f} (against the "
+           "extrapolated limit) | "
            f"{fmt_reach(c1T, 'rows')} (w_T), {fmt_reach(c1i, 'rows')} (limit); w_EB not "
            f"reached ({pct(rows[-1]['e_EB'], 3)} at {rows[-1]['ny']} rows) | "
            f"{fmt_reach(c2T, 'rows')} (w_T), {fmt_reach(c2i, 'rows')} (limit; "

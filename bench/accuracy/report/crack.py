@@ -9,11 +9,13 @@ from .plot import plot
 from .shared import fmt_reach, pct
 
 
-def fo(v, f):
+def fmt_or_none(v, f):
+    """v formatted by f, or "none" (no order or limit)."""
     return "none" if v is None else f.format(v)
 
 
-def fx(x):
+def fmt_extrapolation(x):
+    """(rows, Loop time) from analyse's beyond, as text."""
     return f"about {x[0]:.0f} rows, {x[1]:.2g} s by extrapolation" if x else ""
 
 
@@ -34,7 +36,7 @@ def analyse(data):
         r["e_ref"] = r["sigma"] / ref - 1
     # a cross-check of the reference: q_inf + C (d/h)^p by least squares over the rows from 8
     # on (p on a grid, q_inf and C linear)
-    p_ls, q_ls, C_ls, rms_ls = power_law_fit([h for r, h in zip(rows, hs) if r["ny"] >= 8],
+    p_ls, q_ls, _, rms_ls = power_law_fit([h for r, h in zip(rows, hs) if r["ny"] >= 8],
                                              [q for r, q in zip(rows, qs) if r["ny"] >= 8])
     ny = [r["ny"] for r in rows]
     lt = [r["loop"] for r in rows]
@@ -59,7 +61,7 @@ def reach(a, c, x):
     rows = a["rows"]
     return fmt_reach(c, "rows") if c else \
         f"not reached (finest: {pct(rows[-1]['e_ref'], 3)} at {rows[-1]['ny']} rows)" + \
-        (f"; {fx(x)}" if x else "")
+        (f"; {fmt_extrapolation(x)}" if x else "")
 
 
 def section(data):
@@ -145,8 +147,8 @@ def limits(a):
     w = out.append
     w("Richardson in d/h per triple of successive resolutions (coarse to fine, "
       + ", ".join(f"{rows[i]['ny']}-{rows[i + 2]['ny']}" for i in range(len(trip))) +
-      " rows): orders " + ", ".join(fo(p, "{:.3f}") for p, _ in trip) + "; limits " +
-      ", ".join(fo(q, "{:.6g}") for _, q in trip) + " Pa. " +
+      " rows): orders " + ", ".join(fmt_or_none(p, "{:.3f}") for p, _ in trip) + "; limits " +
+      ", ".join(fmt_or_none(q, "{:.6g}") for _, q in trip) + " Pa. " +
       (f"The finest triple ({rows[-3]['ny']}, {rows[-2]['ny']}, {rows[-1]['ny']} rows) gives "
        f"order p = {p_fin:.3f} and the reference 3PS/(2h^2) -> {q_inf:.8g} Pa; the finest run "
        f"is {pct(rows[-1]['e_ref'], 3)} from it." if p_fin else
@@ -164,8 +166,9 @@ def limits(a):
     w("| observable | observed order in d/h | 1% reached at | 0.1% reached at |")
     w("| --- | --- | --- | --- |")
     w(f"| first-crack strength 3PS/(2h^2), against the extrapolation | "
-      f"{fo(p_fin, '{:.2f}')} (Richardson, finest triple); {p_ls:.2f} (least-squares power "
-      f"law, rows from 8 on); {o_ls:.2f} (slope of log|error| against log d/h, all rows) | "
+      f"{fmt_or_none(p_fin, '{:.2f}')} (Richardson, finest triple); {p_ls:.2f} "
+      f"(least-squares power law, rows from 8 on); {o_ls:.2f} (slope of log|error| against "
+      "log d/h, all rows) | "
       f"{reach(a, c1, x1)} | {reach(a, c2, x2)} |")
     w("")
     return out
@@ -219,7 +222,7 @@ def meaning(data, a):
     w(f"**What it means.** With equal discs the first crack is a deterministic event: the "
       "bottom-row bond at midspan (every run above) breaks when the lattice's own bond "
       "strength is reached, and its flexural strength converges to the limit of this lattice "
-      f"({fo(q_inf, '{:.6g}')} Pa), "
+      f"({fmt_or_none(q_inf, '{:.6g}')} Pa), "
       + (f"at order {p_fin:.2f} in d/h" if p_fin else "with no clear order") +
       f". The convergence is slow: {pct(rows[0]['e_ref'], 3)} at {rows[0]['ny']} rows, "
       f"{pct(base['e_ref'], 3)} at the deck's {crack.BASE}, {pct(rows[-1]['e_ref'], 3)} at "
@@ -235,7 +238,8 @@ def meaning(data, a):
       "deck's own supports the equal-disc beam of 10 rows lies above all five seeds, "
       "README); the equal-disc limit here is the strength of one lattice, the upper end of "
       "that scatter, not the mean of the packings. A strength to 1% by direct simulation needs "
-      + (fx(x1) if x1 else (fmt_reach(c1, "rows") if c1 else "more rows than the sequence")) +
+      + (fmt_extrapolation(x1) if x1 else
+         (fmt_reach(c1, "rows") if c1 else "more rows than the sequence")) +
       "; the extrapolation is the practical reference.\n")
     return out
 
@@ -244,9 +248,9 @@ def summary_row(a):
     rows, base, p_fin, q_inf = a["rows"], a["base"], a["p_fin"], a["q_inf"]
     c1, c2, x1, x2 = a["c1"], a["c2"], a["x1"], a["x2"]
     return (f"| beam first-crack strength 3PS/(2h^2) (in.quasistatic, equal discs, fixed h, "
-           f"rollers) | in d/h {fo(p_fin, '{:.2f}')} (Richardson, "
+           f"rollers) | in d/h {fmt_or_none(p_fin, '{:.2f}')} (Richardson, "
            f"{rows[-3]['ny']}/{rows[-2]['ny']}/{rows[-1]['ny']} rows; limit "
-           f"{fo(q_inf, '{:.6g}')} Pa) | {reach(a, c1, x1)} | {reach(a, c2, x2)} | the "
+           f"{fmt_or_none(q_inf, '{:.6g}')} Pa) | {reach(a, c1, x1)} | {reach(a, c2, x2)} | the "
            "deck's 0.5 x "
            f"entry 6, periods 7 | {crack.BASE} rows: {base['sigma']:.8g} Pa, "
            f"{pct(base['e_ref'], 3)} from the limit, {base['loop']:.3g} s |")

@@ -201,10 +201,10 @@ def timestep(runs):
           f"{r['e_half']:+.3e} |")
     w("")
 
-    def c12(rows, key):
+    def costs_1_and_01pct(rows, key):
         return [cost_to_reach([r["per"] for r in rows], [r["loop"] for r in rows],
                               [r[key] for r in rows], t) for t in (1e-2, 1e-3)]
-    fr = lambda c: "not reached" if c is None else \
+    fmt_cost_entry6 = lambda c: "not reached" if c is None else \
         (reach_prefix(c[0]) + f"{1 / c[1]:.3g} x entry 6, {c[2]:.3g} s")
     w("| quantity | local orders in dt, coarse to fine | largest error | 1% reached at | "
       "0.1% reached at |")
@@ -214,9 +214,9 @@ def timestep(runs):
                             ("stress half-way through the pull", "e_half", lat_dt),
                             ("end of the pull, gamma = 0", "e_pull", lat_dt0),
                             ("half-way, gamma = 0", "e_half", lat_dt0)):
-        a, b = c12(rows, key)
-        w(f"| {name} | {fmt_orders(rows, key)} | {max(abs(r[key]) for r in rows):.2e} | {fr(a)} | "
-          f"{fr(b)} |")
+        a, b = costs_1_and_01pct(rows, key)
+        w(f"| {name} | {fmt_orders(rows, key)} | {max(abs(r[key]) for r in rows):.2e} | "
+          f"{fmt_cost_entry6(a)} | {fmt_cost_entry6(b)} |")
     w("")
     w("The quasi-static modulus does not depend on dt: it moves by "
       f"{max(abs(r['e_mod']) for r in lat_dt):.1e} at most over the sweep (what is left of the "
