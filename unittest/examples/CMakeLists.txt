@@ -181,17 +181,18 @@ add_test(NAME accuracy_beam
     --check beam --lmp ${lmp})
 set_tests_properties(accuracy_beam PROPERTIES LABELS "examples" TIMEOUT 150
   FAIL_REGULAR_EXPRESSION "FAILED|ERROR")
-# accuracy_crack (about 40 s): the beam's first-crack sequence of docs/accuracy.md, section 6b,
-# at its three coarsest resolutions: examples/beam/in.quasistatic with equal discs at 4, 6 and 8
-# rows, at the physical height and span of its 10-row beam, on frictionless supports. Each first
-# crack is the bottom-row bond at midspan under a quasi-static load (E_kin/E_strain below 1%),
-# the flexural strength 3PS/(2h^2) rises with the rows with shrinking differences, and their
-# Richardson order in d/h lies within 0.5-2, the limit 0-15% above the finest. On the deck's own
-# supports (friction, rolling moments) the differences grow and the test fails.
+# accuracy_crack (about 40 s idle, 80 s on a busy machine): the beam's first-crack sequence of
+# docs/accuracy.md, section 6b, at its three coarsest resolutions: examples/beam/in.quasistatic with
+# equal discs at 4, 6 and 8 rows, at the physical height and span of its 10-row beam, on
+# frictionless supports. Each first crack is the bottom-row bond at midspan under a quasi-static
+# load (E_kin/E_strain below 1%), the flexural strength 3PS/(2h^2) rises with the rows with
+# shrinking differences, and their Richardson order in d/h lies within 0.5-2, the limit 0-15% above
+# the finest. On the deck's own supports (friction, rolling moments) the differences grow and the
+# test fails.
 add_test(NAME accuracy_crack
-  COMMAND timeout 120 /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/accuracy.py
+  COMMAND timeout 300 /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/accuracy.py
     --check crack --lmp ${lmp})
-set_tests_properties(accuracy_crack PROPERTIES LABELS "examples" TIMEOUT 150
+set_tests_properties(accuracy_crack PROPERTIES LABELS "examples" TIMEOUT 330
   FAIL_REGULAR_EXPRESSION "FAILED|ERROR")
 
 # ---------------------------------------------------------------- Python (issue 11)
