@@ -27,11 +27,16 @@ target_include_directories(planedem_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/s
 # sqrt without the errno branch: the law never reads errno, and the root finding is on its hot path
 target_compile_options(planedem_core INTERFACE -fno-math-errno)
 
+# --- what the tests, the fuzz drivers and the benchmarks share (support/README.md): the law's
+# independent references, the N-element law, the test driver of one contact
+add_library(planedem_support INTERFACE)
+target_include_directories(planedem_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(planedem_support INTERFACE planedem_core)
+
 # --- core-only benchmark: exact integration against N-point quadrature (bench/quadrature.py,
 # docs/quadrature.md); not a test
 add_executable(quadrature_bench bench/quadrature_bench.cpp)
-target_include_directories(quadrature_bench PRIVATE bench unittest/core)
-target_link_libraries(quadrature_bench PRIVATE planedem_core)
+target_link_libraries(quadrature_bench PRIVATE planedem_support)
 
 # --- the LAMMPS plugin
 set(PLANEDEM_HAVE_LAMMPS OFF)

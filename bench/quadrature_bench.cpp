@@ -1,14 +1,14 @@
 // Exact integration against N-point quadrature at equal cost (issue 10): the core's kernel
 // (src/core, piecewise polynomials over the contact region between its root-found break
 // points) against the same law on N midpoint elements with their own state, as PFC's flat joint
-// does (bench/quadrature_law.h), both driven along the same deterministic trajectory:
+// does (support/quadrature_law.h), both driven along the same deterministic trajectory:
 //   compressed  an unbonded contact pressed in while it rolls and shears below the cap
 //   broken      a bond pulled and bent until its tension side has broken part of the way
 //   sliding     an unbonded contact sheared past the friction cap into gross sliding
 // For each N the errors in F_n, F_s and M against the kernel, at the end of the path and the
 // largest over it, relative to the force scale (the largest |F_n| + |F_s| of the path; for M
 // that times the interface half-length L); the kernel's own error against the long-double
-// point-wise reference (unittest/core/pointwise_reference.h, 65536 midpoints per piece of the
+// point-wise reference (support/pointwise_reference.h, 65536 midpoints per piece of the
 // region, Richardson-extrapolated with 32768, on every 10th step and the last), relative to
 // that reference's own scale (the integral of |f_n| + |f_s|); and the cost of one step
 // (advance + evaluate) in ns: the whole path repeated for about 10 ms, in R rounds that time

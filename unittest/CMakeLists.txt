@@ -5,7 +5,7 @@ include(GoogleTest)
 function(add_core_test name)
   add_executable(${name} core/${name}.cpp)
   target_include_directories(${name} PRIVATE core ${ARGN})
-  target_link_libraries(${name} PRIVATE planedem_core GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE planedem_support GTest::gtest_main)
   gtest_discover_tests(${name} PROPERTIES LABELS "unit")
 endfunction()
 
@@ -14,9 +14,9 @@ add_core_test(test_law_under_stress)
 add_core_test(test_fast_paths)
 # interval sets, quadratic roots, the timestep bound and the contact geometry on their own
 add_core_test(test_primitives)
-# the N-element (flat-joint) law of bench/quadrature_law.h, which bench/quadrature_bench.cpp
+# the N-element (flat-joint) law of support/quadrature_law.h, which bench/quadrature_bench.cpp
 # compares with the kernel
-add_core_test(test_quadrature_law ${PROJECT_SOURCE_DIR}/bench)
+add_core_test(test_quadrature_law)
 
 if(PLANEDEM_HAVE_LAMMPS)
   add_subdirectory(lammps)
@@ -25,7 +25,7 @@ endif()
 
 # --- fuzz driver of the core (a short seeded run; see unittest/core/fuzz_contact.cpp)
 add_executable(fuzz_contact core/fuzz_contact.cpp)
-target_link_libraries(fuzz_contact PRIVATE planedem_core)
+target_link_libraries(fuzz_contact PRIVATE planedem_support)
 add_test(NAME fuzz_contact_short COMMAND fuzz_contact --evaluations 200000 --seed 1)
 set_tests_properties(fuzz_contact_short PROPERTIES LABELS "unit" TIMEOUT 300)
 

@@ -1,4 +1,4 @@
-// The N-element (flat-joint) version of the law in bench/quadrature_law.h, which
+// The N-element (flat-joint) version of the law in support/quadrature_law.h, which
 // bench/quadrature_bench.cpp compares with the core's exact integration: its midpoint error on a
 // central contact is the closed form of the midpoint rule, it converges at second order to the
 // closed-form force and moment of a tilted contact, and along a breaking bond and a sliding
