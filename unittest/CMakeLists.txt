@@ -1,19 +1,20 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# --- contact-law core, no LAMMPS: core/<name>.cpp, label unit (extra include folders after it)
+# --- contact-law core, no LAMMPS, label unit: one test file per header of src/core,
+# core/test_<header>.cpp (contact_result.h, plain structs, is covered by test_plane_contact)
 function(add_core_test name)
   add_executable(${name} core/${name}.cpp)
-  target_include_directories(${name} PRIVATE core ${ARGN})
   target_link_libraries(${name} PRIVATE planedem_support GTest::gtest_main)
   gtest_discover_tests(${name} PROPERTIES LABELS "unit")
 endfunction()
 
+foreach(header interval_set polynomial stable_timestep)
+  add_core_test(test_${header})
+endforeach()
 add_core_test(test_plane_contact)
 add_core_test(test_law_under_stress)
 add_core_test(test_fast_paths)
-# interval sets, quadratic roots, the timestep bound and the contact geometry on their own
-add_core_test(test_primitives)
 # the N-element (flat-joint) law of support/quadrature_law.h, which bench/quadrature_bench.cpp
 # compares with the kernel
 add_core_test(test_quadrature_law)

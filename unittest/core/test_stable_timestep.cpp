@@ -1,9 +1,6 @@
-// The core's building blocks on their own: the contact region's interval set against a brute-force
-// point set, the quadratic's roots against their construction, the timestep bound against
-// brute-force eigenvalues and a simulated damped oscillator, the lever arms against the chord of
-// two circles.
-#include "interval_set.h"
-#include "polynomial.h"
+// The stable timestep and the geometry it needs (stable_timestep.h): the timestep bound against
+// brute-force eigenvalues and simulated oscillators, the stiffening of approaching contacts, the
+// lever arms against the chord of two circles, the pull-off stretch of both coefficient forms.
 #include "stable_timestep.h"
 
 #include <gtest/gtest.h>
@@ -16,42 +13,6 @@
 using namespace planedem;
 
 namespace {
-
-// membership of x in the set, by its pieces
-bool contains(const IntervalSet &s, double x)
-{
-  for (int k = 0; k < s.n; ++k)
-    if (s.piece[k].lo <= x && x <= s.piece[k].hi) return true;
-  return false;
-}
-
-// The union of a set and one interval as a plain list (no capacity), and which piece holds b.
-std::vector<Interval> reference_union(const IntervalSet &s, Interval b, int &held)
-{
-  std::vector<Interval> out;
-  for (int k = 0; k < s.n; ++k) {
-    const Interval &c = s.piece[k];
-    if (c.hi < b.lo || b.hi < c.lo)
-      out.push_back(c);
-    else
-      b = {std::min(b.lo, c.lo), std::max(b.hi, c.hi)};
-  }
-  out.push_back(b);
-  std::sort(out.begin(), out.end(),
-            [](const Interval &x, const Interval &y) { return x.lo < y.lo; });
-  for (size_t k = 0; k < out.size(); ++k)
-    if (out[k].lo == b.lo && out[k].hi == b.hi) held = static_cast<int>(k);
-  return out;
-}
-
-bool well_formed(const IntervalSet &s)
-{
-  for (int k = 0; k < s.n; ++k) {
-    if (s.piece[k].empty()) return false;
-    if (k > 0 && !(s.piece[k - 1].hi < s.piece[k].lo)) return false;
-  }
-  return true;
-}
 
 // Largest eigenvalue of a symmetric matrix (cyclic Jacobi), for small brute-force checks.
 double largest_eigenvalue(std::vector<std::vector<double>> a)
@@ -153,139 +114,6 @@ double matrix_timestep(const std::vector<std::vector<double>> &K,
 }
 
 }    // namespace
-
-// Random unions and intersections, checked point by point on a fine grid: the set stays sorted
-// and disjoint, holds exactly the union's points while it has room, and on overflow drops a
-// piece other than the one just added, the narrowest.
-TEST(IntervalSet, UnionsAndIntersectionsMatchTheirPoints)
-{
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> pos(-1.0, 1.0), len(0.0, 0.3);
-  for (int trial = 0; trial < 2000; ++trial) {
-    IntervalSet s;
-    std::vector<Interval> added;
-    for (int step = 0; step < 6; ++step) {
-      const double lo = pos(rng);
-      const Interval b{lo, lo + len(rng)};
-      const IntervalSet before = s;
-      const bool overflowed = s.unite_with(b);
-      ASSERT_TRUE(well_formed(s));
-      for (double x = -1.0; x <= 1.3; x += 1e-3) {
-        const bool want = contains(before, x) || (b.lo <= x && x <= b.hi);
-        if (!overflowed) {
-          ASSERT_EQ(contains(s, x), want) << "x " << x;
-        }
-        if (contains(s, x)) {
-          ASSERT_TRUE(want);    // never a point that was not there
-        }
-        if (!b.empty() && b.lo <= x && x <= b.hi) {
-          ASSERT_TRUE(contains(s, x));    // b is kept
-        }
-      }
-      if (overflowed) {
-        // the union less its narrowest piece other than the one that holds b
-        int held = -1;
-        std::vector<Interval> want = reference_union(before, b, held);
-        ASSERT_EQ(static_cast<int>(want.size()), IntervalSet::capacity + 1);
-        int drop = held == 0 ? 1 : 0;
-        for (int k = 0; k < static_cast<int>(want.size()); ++k)
-          if (k != held && want[k].width() < want[drop].width()) drop = k;
-        want.erase(want.begin() + drop);
-        ASSERT_EQ(s.n, IntervalSet::capacity);
-        for (int k = 0; k < s.n; ++k) {
-          EXPECT_EQ(s.piece[k].lo, want[k].lo);
-          EXPECT_EQ(s.piece[k].hi, want[k].hi);
-        }
-      }
-      if (step % 2 == 1) {
-        const double a = pos(rng);
-        const Interval cut{a, a + 0.8};
-        const IntervalSet whole = s;
-        s.intersect_with(cut);
-        ASSERT_TRUE(well_formed(s));
-        for (double x = -1.0; x <= 1.3; x += 1e-3)
-          ASSERT_EQ(contains(s, x), contains(whole, x) && cut.lo <= x && x <= cut.hi);
-      }
-    }
-  }
-}
-
-// The complement within an interval, the mirror and the shift, against the same point sets.
-TEST(IntervalSet, ComplementMirrorAndShift)
-{
-  std::mt19937 rng(9);
-  std::uniform_real_distribution<double> pos(-1.0, 1.0), len(0.0, 0.2);
-  for (int trial = 0; trial < 500; ++trial) {
-    IntervalSet s;
-    for (int k = 0; k < 3; ++k) {
-      const double lo = pos(rng);
-      s.unite_with({lo, lo + len(rng)});
-    }
-    const Interval a{pos(rng), 1.2};
-    std::vector<Interval> outside;
-    s.for_each_outside(a, [&](double lo, double hi) { outside.push_back({lo, hi}); });
-    double width = 0.0;
-    for (const Interval &o : outside) width += o.width();
-    IntervalSet inside = s;
-    inside.intersect_with(a);
-    EXPECT_NEAR(width + inside.width(), a.width(), 1e-12);
-    for (double x = a.lo + 5e-4; x < a.hi; x += 1e-3) {
-      bool in_outside = false;
-      for (const Interval &o : outside) in_outside = in_outside || (o.lo < x && x < o.hi);
-      if (!contains(s, x)) {
-        EXPECT_TRUE(in_outside) << x;
-      }
-    }
-    IntervalSet m = s;
-    m.mirror();
-    ASSERT_TRUE(well_formed(m));
-    for (double x = -1.2; x <= 1.2; x += 1e-3) ASSERT_EQ(contains(m, -x), contains(s, x));
-    m.mirror();
-    for (int k = 0; k < s.n; ++k) {
-      EXPECT_EQ(m.piece[k].lo, s.piece[k].lo);
-      EXPECT_EQ(m.piece[k].hi, s.piece[k].hi);
-    }
-    IntervalSet t = s;
-    t.shift(0.25);
-    EXPECT_NEAR(t.width(), s.width(), 1e-12);
-    for (int k = 0; k < s.n; ++k) EXPECT_DOUBLE_EQ(t.piece[k].lo, s.piece[k].lo + 0.25);
-  }
-}
-
-// Roots of a (x - r1)(x - r2), built from chosen roots: well separated, of very different size
-// (where the textbook formula cancels), nearly double, and the linear and rootless cases.
-TEST(Quadratic, RootsAreThoseItWasBuiltFrom)
-{
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  double r[2];
-  for (int trial = 0; trial < 10000; ++trial) {
-    const double a = std::pow(10.0, 3 * u(rng)), r1 = u(rng), r2 = r1 + 0.5 + std::fabs(u(rng));
-    ASSERT_EQ(real_roots(a, -a * (r1 + r2), a * r1 * r2, r), 2);
-    EXPECT_NEAR(r[0], r1, 1e-14 * (std::fabs(r1) + std::fabs(r2)));
-    EXPECT_NEAR(r[1], r2, 1e-14 * (std::fabs(r1) + std::fabs(r2)));
-    // a small root next to a large one: 1e-8 and 1e8 (relative accuracy of the small one)
-    const double small = 1e-8 * (1.5 + u(rng)), big = 1e8 * (1.5 + u(rng));
-    ASSERT_EQ(real_roots(1.0, -(small + big), small * big, r), 2);
-    EXPECT_NEAR(r[0], small, 1e-14 * small);
-    EXPECT_NEAR(r[1], big, 1e-14 * big);
-    // nearly double (roots 1 and 1 + eps): the roots move by sqrt of the rounding, the
-    // polynomial's value at them stays at rounding level
-    const double eps = std::pow(10.0, -4 - 4 * std::fabs(u(rng)));
-    const double c1 = -(2.0 + eps), c0 = 1.0 + eps;
-    const int n = real_roots(1.0, c1, c0, r);
-    if (n == 2) {
-      for (int k = 0; k < 2; ++k) EXPECT_LT(std::fabs((r[k] + c1) * r[k] + c0), 1e-15);
-      EXPECT_NEAR(r[0], 1.0, 1e-7);
-      EXPECT_NEAR(r[1], 1.0 + eps, 1e-7);
-      EXPECT_LE(r[0], r[1]);
-    }
-  }
-  ASSERT_EQ(real_roots(0.0, 2.0, -1.0, r), 1);
-  EXPECT_EQ(r[0], 0.5);
-  EXPECT_EQ(real_roots(1.0, 0.0, 1.0, r), 0);
-  EXPECT_EQ(real_roots(0.0, 0.0, 0.0, r), 0);
-}
 
 // The lever arms approximate the chord of the two circles to second order in the overlap.
 TEST(StableTimestep, LeverArmsAreTheChordToSecondOrder)
