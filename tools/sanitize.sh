@@ -22,8 +22,9 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 cmake --build "$out" -j "$(nproc)" >"$out.build.log"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 echo "[sanitize] core tests, fuzz driver, LAMMPS tests"
-for t in test_plane_contact test_law_under_stress test_fast_paths; do
-  "$out/unittest/$t" --gtest_brief=1
+for t in "$out"/unittest/test_*; do    # the core tests, one per header of src/core
+  case "$t" in *.cmake) continue ;; esac
+  [ -x "$t" ] && "$t" --gtest_brief=1
 done
 "$out/unittest/fuzz_contact" --evaluations 200000 --seed 1 | tail -1
 "$out/unittest/lammps/test_pair_lammps" --gtest_brief=1

@@ -9,12 +9,12 @@ function(add_core_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "unit")
 endfunction()
 
-foreach(header interval_set polynomial stable_timestep)
+foreach(header contact_params history_layout interval_set polynomial stable_timestep tangential_cap
+               trig)
   add_core_test(test_${header})
 endforeach()
 add_core_test(test_plane_contact)
 add_core_test(test_law_under_stress)
-add_core_test(test_fast_paths)
 # the N-element (flat-joint) law of support/quadrature_law.h, which bench/quadrature_bench.cpp
 # compares with the kernel
 add_core_test(test_quadrature_law)

@@ -1,18 +1,24 @@
 // Unit tests of the LAMMPS-free plane contact law against closed forms (MODEL.md) and an
-// independent point-wise reference (reference.h).
+// independent point-wise reference (reference.h), and its objectivity on random trajectories.
 #include "driver.h"
 #include "plane_contact.h"
 #include "reference.h"
+#include "trajectory.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 using namespace planedem;
 using test_support::Driver;
+using test_support::geometry_of;
+using test_support::logu_spread;
 using test_support::params;
+using test_support::random_trajectory;
+using test_support::Trajectory;
 
 namespace {
 
@@ -543,6 +549,42 @@ TEST(Symmetry, NAxisIncrementAndSwappedFrame)
   advance(s, Reanchor{}, 0.02, -0.01, std::cos(a + da), std::sin(a + da));
   EXPECT_NEAR(s.theta_i, 0.02 - da, 1e-15);
   EXPECT_NEAR(s.theta_j, -0.01 - da, 1e-15);
+}
+
+// A contact turned rigidly (the n axis and both discs by the same angle each step) sees the same
+// turns in its frame: the forces in that frame are the same as those of the contact at rest.
+TEST(Objectivity, ARigidlyTurningContactGivesTheSameForcesInItsFrame)
+{
+  std::mt19937_64 rng(27);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  using F = Features<true, true, true, true>;
+  double worst = 0.0;
+  for (int n = 0; n < 50; ++n) {
+    const Trajectory t = random_trajectory(rng, n % 2 == 0);
+    const double spin = (U(rng) - 0.5) * 1e-2;    // rigid turn per step
+    PairGeometry g = geometry_of(t);
+    ContactState a = first_touch(1.0, 0.0, t.delta[0] * 0.9), b = a;
+    double scale = 0.0, dev = 0.0, phi = 0.0;
+    for (size_t k = 0; k < t.delta.size(); ++k) {
+      if (k > 0) {
+        phi += spin;
+        advance<F>(t.p, t.ri, t.rj, a, t.dti[k], t.dtj[k], 1.0, 0.0);
+        advance<F>(t.p, t.ri, t.rj, b, t.dti[k] + spin, t.dtj[k] + spin, std::cos(phi),
+                   std::sin(phi));
+      }
+      g.delta = t.delta[k];
+      const ContactResult ra = evaluate<F>(t.p, g, a), rb = evaluate<F>(t.p, g, b);
+      scale = std::max(scale, std::fabs(ra.Fn));
+      const double r = std::min(t.ri, t.rj);
+      for (double d : {ra.Fn - rb.Fn, ra.Fs - rb.Fs, (ra.Ti - rb.Ti) / r, (ra.Tj - rb.Tj) / r})
+        dev = std::max(dev, std::fabs(d));
+    }
+    // the turns of the two runs differ by the round-off of the n axis's turn (1e-16 a step);
+    // a force is sensitive to a turn by r / delta relative to itself
+    const double rmin = std::min(t.ri, t.rj), dmin = t.delta[0] / logu_spread(t);
+    if (scale > 0.0) worst = std::max(worst, dev / scale * dmin / rmin);
+  }
+  EXPECT_LT(worst, 1e-13);
 }
 
 // ---------------------------------------------------------------- first touch, re-evaluation

@@ -1,0 +1,100 @@
+// The tangential part of the law (tangential_cap.h): the stuck bond's path against the general
+// one, and the test of a quadratic within the cohesion against sampling it.
+#include "tangential_cap.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+using namespace planedem;
+
+namespace {
+
+// The stuck bond's path (one segment per piece) against the general one (split at the ends of
+// {f_n >= 0}, then at the cap's crossings, none of which exist here), on random bonds: a region
+// of one to three pieces, f_n changing sign inside it, springs and dashpots below the cohesion
+// about half the time.
+template <class F> void stuck_path_agrees(unsigned seed)
+{
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  int taken = 0;
+  const int count = 20000;
+  for (int n = 0; n < count; ++n) {
+    ContactParams p;
+    p.kn = 1e10;
+    p.ks = 5e9;
+    p.mu = U(rng);
+    p.cohesion = 1e5;
+    p.tension = 2e6;
+    const double w = 1e-3 * (0.1 + U(rng));
+    IntervalSet R;
+    R.n = 1 + static_cast<int>(3.0 * U(rng)) % 3;
+    for (int m = 0; m < R.n; ++m)    // pieces in order, with gaps between them
+      R.piece[m] = {w * (-1.0 + 2.0 * m / R.n + 0.1 / R.n), w * (-1.0 + 2.0 * (m + 1) / R.n)};
+    const double r0 = w * (2.0 * U(rng) - 1.0), r1 = r0 + w * U(rng);
+    const Poly fn = -1e12 * Poly::quadratic(r0 * r1, -(r0 + r1), 1.0);    // > 0 on (r0, r1)
+    const Interval compressed = {r0, r1};
+    auto random_poly = [&](double size) {
+      return Poly::quadratic(size * (2.0 * U(rng) - 1.0), size / w * (2.0 * U(rng) - 1.0),
+                             0.3 * size / (w * w) * (2.0 * U(rng) - 1.0));
+    };
+    const double size = p.cohesion * 1.5 * U(rng);
+    const Poly spring = random_poly(size), dashpot = random_poly(0.3 * size);
+    const Poly dus = Poly::quadratic(1e-7 * U(rng), 1e-5 * U(rng), 0.0);
+    const detail::TangentialResult fast =
+        detail::tangential<F>(p, R, fn, compressed, spring, dashpot, dus, true);
+    const detail::TangentialResult general =
+        detail::tangential_general<F>(p, R, fn, compressed, spring, dashpot, dus, true);
+    if (detail::within(spring, p.cohesion, R.lo(), R.hi()) &&
+        detail::within(spring + dashpot, p.cohesion, R.lo(), R.hi()))
+      ++taken;
+    // the scales: the force c over the region, the spring energy (c^2 / k_s) over it, the slip
+    // c / k_s over it, and the dashpot's work at the step's displacement (1e-5 w at most)
+    const double force = p.cohesion * 2.0 * w, energy = force * p.cohesion / p.ks;
+    const double slip = 2.0 * w * p.cohesion / p.ks, work = force * 1e-5 * w;
+    EXPECT_NEAR(fast.Fs, general.Fs, 1e-12 * force);
+    EXPECT_NEAR(fast.energy / p.ks, general.energy / p.ks, 1e-12 * energy);
+    EXPECT_NEAR(fast.dissipated_damping, general.dissipated_damping, 1e-12 * work);
+    EXPECT_NEAR(fast.dissipated_slip, general.dissipated_slip, 1e-12 * energy);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(fast.slip_moments[k], general.slip_moments[k], 1e-12 * slip);
+    EXPECT_EQ(fast.gross_sliding, general.gross_sliding);
+  }
+  EXPECT_GT(taken, count / 5);    // the path was exercised
+  EXPECT_LT(taken, count);        // and so was the general one
+}
+
+}    // namespace
+
+// within(q, c, a, b) against a fine sampling of |q| on [a, b].
+TEST(StuckBond, WithinAgreesWithSamplingTheQuadratic)
+{
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  int inside = 0, outside = 0;
+  for (int n = 0; n < 20000; ++n) {
+    const double a = 1e-3 * U(rng), b = a + 1e-3 * (1.0 + U(rng)), c = 1.0;
+    // a vertex somewhere near the interval, a random curvature and level
+    const double v = a + (b - a) * 1.5 * U(rng), k = std::pow(10.0, 6.0 + 2.0 * U(rng)) * U(rng);
+    const double level = 1.2 * U(rng);
+    const Poly q = Poly::quadratic(level + k * v * v, -2.0 * k * v, k);
+    double worst = 0.0;
+    for (int m = 0; m <= 2000; ++m) worst = std::max(worst, std::fabs(q(a + (b - a) * m / 2000)));
+    if (std::fabs(worst - c) < 1e-6) continue;    // too close to tell by sampling
+    const bool expect = worst <= c;
+    EXPECT_EQ(detail::within(q, c, a, b), expect) << "a " << a << " b " << b << " vertex " << v;
+    (expect ? inside : outside) += 1;
+  }
+  EXPECT_GT(inside, 2000);
+  EXPECT_GT(outside, 2000);
+}
+
+TEST(StuckBond, OneSegmentPerPieceAgreesWithTheGeneralPath)
+{
+  stuck_path_agrees<Features<true, true, true, true>>(32);
+  stuck_path_agrees<Features<true, true, true, false>>(33);
+  stuck_path_agrees<Features<false, true, true, true>>(34);
+}
