@@ -9,8 +9,9 @@ function(add_core_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "unit")
 endfunction()
 
-foreach(header contact_params history_layout interval_set polynomial stable_timestep tangential_cap
-               trig)
+foreach(header contact_params contact_state damping_width history_layout interval_set
+               normal_profile polynomial reanchor region_rule stable_timestep tangential_cap trig
+               work)
   add_core_test(test_${header})
 endforeach()
 add_core_test(test_plane_contact)

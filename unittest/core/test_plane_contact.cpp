@@ -1,5 +1,8 @@
-// Unit tests of the LAMMPS-free plane contact law against closed forms (MODEL.md) and an
-// independent point-wise reference (reference.h), and its objectivity on random trajectories.
+// The plane contact law as a whole (plane_contact.h: evaluate and its stages together) against
+// closed forms (docs/model.md) and an independent point-wise reference (reference.h): the
+// 3/2-power law, pull-off and bending, every resultant and energy against quadrature, the view
+// from the other element, objectivity, re-evaluation and the limits of validity. The plain
+// result structs of contact_result.h are checked here, through what evaluate returns.
 #include "driver.h"
 #include "plane_contact.h"
 #include "reference.h"
@@ -8,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -57,21 +61,6 @@ TEST(ClosedForm, ThreeHalvesPowerLaw)
   }
 }
 
-TEST(Work, TheWorkOfACentralLoadCycleIsTheStoredEnergy)
-{
-  // load to delta_max and unload again, no damping: the work the discs did on the contact is
-  // the stored energy (8/15) kn sqrt(2/kappa) delta^(5/2) on the way in, zero after the cycle
-  const double r = 0.01, kn = 1e8, dmax = 2e-5, kappa = 2 / r;
-  Driver<Undamped> d(params(kn), r, r);
-  const int n = 4000;
-  double work = 0.0;
-  for (int k = 0; k <= n; ++k) work += d.step(dmax * k / n).work;
-  const double E = 8.0 / 15.0 * kn * std::sqrt(2 / kappa) * std::pow(dmax, 2.5);
-  EXPECT_LT(rel(work, E), 1e-6);
-  for (int k = n - 1; k >= 0; --k) work += d.step(dmax * k / n).work;
-  EXPECT_LT(std::fabs(work), 1e-6 * E);
-}
-
 TEST(ClosedForm, PullOffForceAndDistance)
 {
   const double r = 0.005, kn = 2e8, T = 4e4;    // tensile limit T (c = -T)
@@ -118,90 +107,6 @@ TEST(ClosedForm, BendingMoment)
     // the moment turns i back: opposite sign to its rotation
     EXPECT_LT(res.M * theta, 0.0);
   }
-}
-
-// ---------------------------------------------------------------- the region rule
-
-namespace {
-
-struct RegionCase {
-  double ri, rj, kn, T;
-  std::vector<std::array<double, 3>> steps;    // delta, dtheta_i, dtheta_j
-};
-
-// Runs the core and the grid rule side by side and compares the regions at every step.
-// Returns the largest number of pieces seen.
-int compare_regions(const RegionCase &c)
-{
-  Driver<Undamped> d(params(c.kn, 0.0, 0.0, 0.0, c.T), c.ri, c.rj);
-  const double rmin = std::min(c.ri, c.rj);
-  reference::RegionGrid grid(-rmin, rmin, 200000);
-  reference::Kinematics k{c.ri, c.rj, 0, 0, 0, 0, 0, 0};
-  reference::Law law{c.kn, 0, 0, 0, 1, 0, 0};
-  int most = 0;
-  for (size_t n = 0; n < c.steps.size(); ++n) {
-    const auto &st = c.steps[n];
-    const double moved = reanchor_of<Undamped>(d.p, c.ri, c.rj, d.s).shift;
-    const ContactResult r = d.step(st[0], st[1], st[2]);
-    grid.shift(moved);    // a re-anchored bond's region moves with its material
-    k.delta = st[0];
-    k.ti = d.s.theta_i;    // the rotations the law used in this step (re-anchoring included)
-    k.tj = d.s.theta_j;
-    double N[3];    // and the normal offset of a bond that rolled off
-    offset_in_plane(d.s, d.s.normal, N);
-    grid.step(
-        [&](double x) {
-          return reference::f_n(k, law, x) + c.kn * (N[0] + N[1] * x + N[2] * x * x);
-        },
-        c.T);
-    const auto pieces = grid.pieces();
-    const IntervalSet region = region_in_plane(d.s);
-    EXPECT_NEAR(r.width, grid.width(), 4 * grid.h()) << "step " << n;
-    EXPECT_EQ(region.n, static_cast<int>(pieces.size())) << "step " << n;
-    if (region.n == static_cast<int>(pieces.size()))
-      for (int m = 0; m < region.n; ++m) {
-        EXPECT_NEAR(region.piece[m].lo, pieces[m].first, 2 * grid.h()) << n << " " << m;
-        EXPECT_NEAR(region.piece[m].hi, pieces[m].second, 2 * grid.h()) << n << " " << m;
-      }
-    most = std::max(most, region.n);
-  }
-  return most;
-}
-
-}    // namespace
-
-TEST(RegionRule, CompressionTensionWithinAndBeyondLimit)
-{
-  RegionCase c{0.01, 0.02, 1e8, 2e3, {}};
-  for (int k = 0; k <= 10; ++k) c.steps.push_back({2e-5 * k / 10, 0, 0});           // compression
-  for (int k = 0; k <= 10; ++k) c.steps.push_back({2e-5 - 3e-5 * k / 10, 0, 0});    // to tension
-  c.steps.push_back({-1.5e-5, 0, 0});    // within the limit: T/kn = 2e-5
-  c.steps.push_back({-2.5e-5, 0, 0});    // beyond: the region empties
-  EXPECT_EQ(compare_regions(c), 1);
-}
-
-TEST(RegionRule, PartialBreakageAndReloading)
-{
-  RegionCase c{0.01, 0.01, 1e8, 2e3, {}};
-  for (int k = 0; k <= 10; ++k) c.steps.push_back({2e-5 * k / 10, 0, 0});
-  // bend under slight tension: one edge goes beyond the limit and tears off
-  for (int k = 0; k < 20; ++k) c.steps.push_back({-5e-6, 2e-4, -2e-4});
-  // unbend and compress again: I grows back over the torn part
-  for (int k = 0; k < 20; ++k) c.steps.push_back({-5e-6 + 3e-5 * (k + 1) / 20, -2e-4, 2e-4});
-  EXPECT_EQ(compare_regions(c), 1);
-}
-
-TEST(RegionRule, DisjointPieces)
-{
-  // bond a narrow region, hold it in tension within the limit, then turn the elements so that
-  // a new compressed zone opens beside it: two pieces
-  RegionCase c{0.01, 0.01, 1e8, 1e5, {}};
-  c.steps.push_back({1e-7, 0, 0});
-  c.steps.push_back({-1e-5, 0, 0});
-  for (int k = 0; k < 10; ++k) c.steps.push_back({-1e-5, -4e-3, 0});
-  c.steps.push_back({1e-6, 0, 0});
-  c.steps.push_back({1e-6, 0, 0});
-  EXPECT_EQ(compare_regions(c), 2);
 }
 
 // ---------------------------------------------------------------- closed forms vs quadrature
@@ -401,69 +306,6 @@ TEST(Quadrature, UndampedAndNoCohesion)
   }
 }
 
-// ---------------------------------------------------------------- friction and cohesion cap
-
-TEST(Cap, FullySlidingCompressionAndTension)
-{
-  // opposite equal rotations of the n axis (rigid sliding of j around i): u_s uniform; push
-  // it far past the cap; F_s must equal |c| b + mu * (integral of f_n over the compressed part)
-  const double r = 0.01, kn = 1e8, ks = 1e8, mu = 0.4, c = 500.0, T = 3e3;
-  for (double delta : {2e-5, -5e-6}) {    // compressed centre, or all in tension
-    Driver<Undamped> d(params(kn, ks, mu, c, T), r, r);
-    for (int k = 0; k <= 10; ++k) d.step(2e-5 * k / 10);
-    ContactResult res;
-    for (int k = 0; k < 5; ++k) res = d.step(delta, -2e-3, -2e-3);
-    const double kappa = 2 / r;
-    double compressed = 0;    // integral of f_n over f_n > 0 (no damping, n1 = 0)
-    const double n0 = delta - 2 * (r - delta / 2) * (1 - std::cos(d.s.theta_i));
-    if (n0 > 0) compressed = 4.0 / 3.0 * kn * std::sqrt(2 * n0 / kappa) * n0;
-    // u_s = -(r'_i + r'_j) sin(theta) > 0 for theta < 0: force on i along +t
-    EXPECT_GT(res.Fs, 0.0);
-    EXPECT_LT(rel(res.Fs, c * res.width + mu * compressed), 1e-9) << delta;
-    if (delta < 0) {
-      EXPECT_LT(rel(res.Fs, c * res.width), 1e-12);
-    }
-  }
-}
-
-TEST(Slip, PlasticDissipatesAndReversesAtOnceElasticDoesNot)
-{
-  const double r = 0.01, kn = 1e8, ks = 1e8, mu = 0.5, c = 200.0, T = 1e3, delta = 2e-5;
-  Driver<Undamped> plastic(params(kn, ks, mu, c, T), r, r);
-  Driver<Features<false, true, true, false>> elastic(params(kn, ks, mu, c, T), r, r);
-  for (int k = 0; k <= 10; ++k) {
-    plastic.step(delta * k / 10);
-    elastic.step(delta * k / 10);
-  }
-  const double dth = -1e-4;    // sliding: per step u_s grows by about 2 r' |dth|
-  const double rp = r - delta / 2;
-  ContactResult p, e;
-  double slip_work = 0.0, cap_work = 0.0;
-  // a common turn re-anchors every step (docs/model.md), so each step slides the faces by
-  // -2 r' sin(dth) from a plane that starts with no rotation
-  const double du = -2 * rp * std::sin(dth);
-  for (int k = 0; k < 40; ++k) {
-    p = plastic.step(delta, dth, dth);
-    e = elastic.step(delta, dth, dth);
-    if (k >= 20) {    // sustained sliding: the force at the cap times the slip
-      slip_work += p.dissipated_slip;
-      cap_work += p.Fs * du;
-    }
-  }
-  // not exact: the stored slip is a quadratic projection (docs/model.md)
-  EXPECT_LT(rel(slip_work, cap_work), 5e-3);
-  EXPECT_EQ(e.dissipated_slip, 0.0);
-  EXPECT_LT(rel(e.Fs, p.Fs), 1e-6);    // both at the cap
-
-  // reverse: plastic unloads at once by ks * b * du_step; elastic stays on the cap
-  const ContactResult p2 = plastic.step(delta, -dth, -dth);
-  const ContactResult e2 = elastic.step(delta, -dth, -dth);
-  const double du_step = 2 * rp * std::fabs(dth);
-  EXPECT_LT(rel(p.Fs - p2.Fs, ks * p2.width * du_step), 2e-2);
-  EXPECT_LT(rel(e2.Fs, e.Fs), 1e-3);
-  EXPECT_EQ(p2.dissipated_slip, 0.0);
-}
-
 // ---------------------------------------------------------------- symmetry and balance
 
 TEST(Symmetry, SwappedViewGivesTheSameContact)
@@ -537,20 +379,6 @@ TEST(Symmetry, ARolledOffBondLooksTheSameFromBothSides)
   EXPECT_GE(reanchored, 2);
 }
 
-TEST(Symmetry, NAxisIncrementAndSwappedFrame)
-{
-  const double a = 0.3, da = 0.05;
-  EXPECT_NEAR(n_axis_increment(std::cos(a), std::sin(a), std::cos(a + da), std::sin(a + da)), da,
-              1e-15);
-  // the reversed n axis turns by the same angle
-  EXPECT_NEAR(n_axis_increment(-std::cos(a), -std::sin(a), -std::cos(a + da), -std::sin(a + da)),
-              da, 1e-15);
-  ContactState s = first_touch(std::cos(a), std::sin(a), 0.0);
-  advance(s, Reanchor{}, 0.02, -0.01, std::cos(a + da), std::sin(a + da));
-  EXPECT_NEAR(s.theta_i, 0.02 - da, 1e-15);
-  EXPECT_NEAR(s.theta_j, -0.01 - da, 1e-15);
-}
-
 // A contact turned rigidly (the n axis and both discs by the same angle each step) sees the same
 // turns in its frame: the forces in that frame are the same as those of the contact at rest.
 TEST(Objectivity, ARigidlyTurningContactGivesTheSameForcesInItsFrame)
@@ -587,87 +415,7 @@ TEST(Objectivity, ARigidlyTurningContactGivesTheSameForcesInItsFrame)
   EXPECT_LT(worst, 1e-13);
 }
 
-// ---------------------------------------------------------------- first touch, re-evaluation
-
-TEST(FirstTouch, DampingUsesTheSelfConsistentWidthAndStaysFinite)
-{
-  const double r = 0.01, kn = 1e8, zn = 0.5, m = 0.3, dt = 1e-6, kappa = 2 / r;
-  for (double delta : {1e-9, 1e-7}) {
-    Driver<Full> d(params(kn, 0, 0, 0, 0, zn, 0), r, r, m, dt);
-    // the crossing step: approach delta one step before was 0
-    const ContactResult res = d.step(delta);
-    ASSERT_TRUE(std::isfinite(res.Fn));
-    // b* = the width of the region that the damping with b* produces: f_n is a parabola of
-    // height kn delta + eta delta / dt
-    const double b = res.width;
-    const double eta = zn * 2 * std::sqrt(m * kn / b);
-    const double h = kn * delta + eta * delta / dt, aw = std::sqrt(2 * h / (kn * kappa));
-    EXPECT_LT(rel(b, 2 * aw), 1e-9) << delta;
-    EXPECT_LT(rel(res.Fn, 4.0 / 3.0 * h * aw), 1e-9) << delta;
-    // the next step at the same approach rate keeps the width: no spike, no flicker
-    const ContactResult next = d.step(2 * delta);
-    EXPECT_LT(rel(next.width, res.width), 0.05) << delta;
-  }
-}
-
-TEST(FirstTouch, ASliverOfRegionGetsTheSelfConsistentWidthToo)
-{
-  // a bond torn down to a sliver 1e-8 m wide, in tension, whose elements then turn against
-  // each other fast (8e-4 rad in one step): with the lagged b* = 1e-8 the dashpot alone
-  // would compress points across the open gap over most of the face
-  const double ri = 0.00226, rj = 0.00242, kn = 1e10, T = 5e4, zn = 0.3, m = 0.036, dt = 5e-6;
-  const ContactParams p = params(kn, 4e9, 0.5, T, T, zn, zn);
-  PairGeometry g;
-  g.ri = ri;
-  g.rj = rj;
-  g.mean_mass = m;
-  g.dt = dt;
-  g.delta = -3.3e-6;
-  ContactState sliver = first_touch(1.0, 0.0, -3.3e-6);
-  sliver.width_prev = 1e-8;
-  sliver.region.unite_with({7.7e-5, 7.7e-5 + 1e-8});
-  sliver.theta_i = -4e-4;
-  sliver.theta_j = 4e-4;
-  ContactState fresh = sliver;    // the same, as a contact that starts now
-  fresh.width_prev = -1.0;
-  fresh.region = IntervalSet();
-  const ContactResult a = evaluate<Full>(p, g, sliver);
-  const ContactResult b = evaluate<Full>(p, g, fresh);
-  // what the lagged width would give: the width of {f_n >= 0}, f_n = kn u_n + eta du_n/dt
-  const double kappa = (ri + rj) / (ri * rj), rpi = ri + 3.3e-6 * rj / (ri + rj);
-  const double rpj = rj + 3.3e-6 * ri / (ri + rj);
-  const double eta = zn * 2 * std::sqrt(m * kn / 1e-8);
-  double lagged_width = 0.0;
-  const int n = 200000;
-  for (int k = 0; k < n; ++k) {
-    const double x = -ri + (k + 0.5) * 2 * ri / n;
-    const double un =
-        g.delta - 0.5 * kappa * x * x + 2 * std::sin(4e-4) * x - (rpi + rpj) * (1 - std::cos(4e-4));
-    const double dun = 2 * std::sin(4e-4) * x - (rpi + rpj) * (1 - std::cos(4e-4));
-    if (kn * un + eta * dun / dt >= 0) lagged_width += 2 * ri / n;
-  }
-  EXPECT_GT(lagged_width, 0.5 * ri);    // the case the rule is for
-  EXPECT_LT(a.width, 0.1 * lagged_width);
-  EXPECT_NEAR(a.width, b.width, 1.01e-8);    // behaves as a fresh region, plus the sliver
-  // the compressed part is the same; the sliver (still within the tensile limit) adds at
-  // most T times its width
-  EXPECT_NEAR(sliver.region.hi(), fresh.region.hi(), 1e-12);
-  EXPECT_NEAR(a.Fn, b.Fn, T * 1e-8);
-}
-
-TEST(Dormant, AnEmptiedRegionReformsOnlyWhileApproaching)
-{
-  // no cohesion, heavy damping: separating fast empties the region while still overlapping
-  Driver<Full> d(params(1e8, 0, 0, 0, 0, 2.0, 0), 0.01, 0.01, 0.3, 1e-6);
-  for (int k = 1; k <= 10; ++k) d.step(1e-6 * k);
-  ContactResult r = d.step(5e-7);    // pulled back fast
-  EXPECT_EQ(r.width, 0.0);
-  EXPECT_TRUE(r.alive);    // still overlapping: the contact goes on without a region
-  r = d.step(4.9e-7);      // separating slowly: stays empty
-  EXPECT_EQ(r.width, 0.0);
-  r = d.step(6e-7);    // approaching again: the region re-forms
-  EXPECT_GT(r.width, 0.0);
-}
+// ---------------------------------------------------------------- re-evaluation, validity
 
 TEST(Reevaluation, SameStateSameForces)
 {
@@ -696,181 +444,4 @@ TEST(Validity, TooWideIsClippedAndReported)
   const ContactResult r = d.step(0.011);    // a = sqrt(2 delta / kappa) > r
   EXPECT_TRUE(r.flags & too_wide);
   EXPECT_LE(r.width, 0.02 + 1e-15);
-}
-
-// ---------------------------------------------------------------- re-anchoring
-
-TEST(Reanchor, UnbondedContactDropsItsCommonTurnAndKeepsItsForces)
-{
-  // a compressed, cohesionless contact; disc i turns on its own in small steps (half common
-  // turn, half relative turn); friction high enough that no point slips
-  const double r = 0.01, kn = 1e8, ks = 4e7, mu = 1e3, delta = 2e-5, kappa = 2 / r;
-  const double dth = 4e-5;
-  const int n = 20;
-  Driver<Undamped> d(params(kn, ks, mu), r, r);
-  d.step(delta);
-  ContactResult res;
-  for (int k = 0; k < n; ++k) res = d.step(delta, dth, 0.0);
-  // the common turn is dropped every step, the relative turn kept (within the roll window)
-  EXPECT_NEAR(d.s.theta_i + d.s.theta_j, dth, 1e-15);    // only the last increment's common
-  EXPECT_NEAR(d.s.theta_i - d.s.theta_j, n * dth, 1e-12);
-  // the normal force stays the 3/2-power value (the relative turn only tilts u_n)
-  const double Fn0 = 4.0 / 3.0 * kn * std::sqrt(2 / kappa) * std::pow(delta, 1.5);
-  EXPECT_LT(rel(res.Fn, Fn0), 1e-3);
-  // the tangential spring accumulates all increments through the slip transfer: below the
-  // cap, F_s = ks * width * (-r' * n * dth) (to first order in the angle)
-  const double rp = r - delta / 2;
-  const double expect = ks * res.width * (-rp * n * dth);
-  EXPECT_LT(rel(res.Fs, expect), 1e-3) << res.Fs << " " << expect;
-}
-
-TEST(Rolling, AnUnbondedDiscRollingOnAnotherFeelsThePapersMomentAndStaysStable)
-{
-  // disc i rolls without slip on disc j (r'_i dti = -r'_j dtj) at a fixed approach, for 20
-  // rad. Without tension the region is {u_n >= 0}, a parabola's superlevel set with vertex
-  // x* = (sin tj - sin ti) / kappa and height delta' = u_n(x*): F_n = (4/3) kn a' delta' with
-  // a' = sqrt(2 delta' / kappa), and M = F_n x*, which opposes the rolling. Past the region's
-  // width the plane restarts (fresh material rolls in), so the moment is a sawtooth bounded
-  // by about 2 F_n a, and F_n stays that of the gap of circles.
-  const double ri = 0.01, rj = 0.02, kn = 1e9, delta = 2e-5, kappa = (ri + rj) / (ri * rj);
-  Driver<Undamped> d(params(kn, 5e8, 0.5), ri, rj);
-  d.step(delta);
-  const double rpi = ri - delta * rj / (ri + rj), rpj = rj - delta * ri / (ri + rj);
-  const double dti = 1e-4, a = std::sqrt(2 * delta / kappa);
-  const double Fn0 = 4.0 / 3.0 * kn * a * delta;
-  int restarts = 0;
-  double sum_m = 0.0, most_m = 0.0, prev_m = 0.0, work = 0.0;
-  const int n = 200000;
-  for (int k = 0; k < n; ++k) {
-    const ContactResult res = d.step(delta, dti, -dti * rpi / rpj);
-    work += res.work;
-    const double ti = d.s.theta_i, tj = d.s.theta_j;
-    const double xs = (std::sin(tj) - std::sin(ti)) / kappa;
-    const double un_peak = delta - 0.5 * kappa * xs * xs - std::sin(ti) * xs -
-                           rpi * (1 - std::cos(ti)) + std::sin(tj) * xs - rpj * (1 - std::cos(tj));
-    const double ap = std::sqrt(2 * un_peak / kappa);
-    ASSERT_LT(rel(res.Fn, 4.0 / 3.0 * kn * ap * un_peak), 1e-9) << k;
-    ASSERT_LT(std::fabs(res.M - res.Fn * xs), 1e-9 * res.Fn * a) << k;
-    ASSERT_LT(rel(res.Fn, Fn0), 1e-2) << k;    // stable: the gap of circles, to 1%
-    EXPECT_LE(res.M, 1e-12 * Fn0 * a);         // opposes rolling (i turns counter-clockwise)
-    if (std::fabs(res.M) < 0.5 * std::fabs(prev_m)) ++restarts;
-    prev_m = res.M;
-    sum_m += res.M;
-    most_m = std::max(most_m, -res.M);
-  }
-  EXPECT_GT(restarts, 50);
-  EXPECT_LT(most_m, 2.1 * Fn0 * a);
-  // the mean moment: half the sawtooth's peak, about F_n a
-  EXPECT_NEAR(-sum_m / n / (Fn0 * a), 1.0, 0.1);
-  // the work the rolling disc did on the contact is the moment's (no stored energy is left
-  // over, no dashpot or slip): the mean moment times the relative turn, the rolling resistance
-  const double relative_turn = n * dti * (1 + rpi / rpj);
-  EXPECT_NEAR(work, -sum_m / n * relative_turn, 1e-3 * work);
-  EXPECT_GT(work, 0.0);
-}
-
-TEST(Reanchor, ASlidingBondKeepsItsGapAndItsRelativeTurn)
-{
-  // a bond between unequal discs, held in slight tension, sheared by a common turn of both
-  // discs (0.3 rad in all) plus a small relative turn; shear cohesion high enough that
-  // nothing slips
-  const double ri = 0.01, rj = 0.02, kn = 1e8, ks = 4e7, T = 1e5, kappa = (ri + rj) / (ri * rj);
-  ContactParams p = params(kn, ks, 0.0, 1e9, T);
-  Driver<Undamped> d(p, ri, rj);
-  for (int k = 0; k <= 10; ++k) d.step(2e-5 * k / 10);
-  const double delta = -2e-6, common = 1e-4, rel_turn = 2e-6;
-  const int n = 3000;
-  ContactResult res;
-  for (int k = 0; k < n; ++k) {
-    res = d.step(delta, common, common + rel_turn);
-    ASSERT_GT(res.tension_width, 0.0) << k;
-  }
-  // the relative turn is kept whole, the common one dropped step by step
-  EXPECT_NEAR(d.s.theta_j - d.s.theta_i, n * rel_turn, 1e-12);
-  EXPECT_LT(std::fabs(d.s.theta_i) + std::fabs(d.s.theta_j), 2 * common + n * rel_turn);
-  // the bonded width stays that of the compression, a = sqrt(2 delta_max / kappa), and the
-  // normal force that of the gap of circles over it, less only the parting of the faces by
-  // the small turns kept (the odd part of u_n integrates to zero): without re-anchoring the
-  // common turn would part them by (r'_i + r'_j)(1 - cos 0.3) = 1.3e-3 m and break the bond
-  const double a = std::sqrt(2 * 2e-5 / kappa);
-  const double rpi = ri - delta * rj / (ri + rj), rpj = rj - delta * ri / (ri + rj);
-  const double lift = rpi * (1 - std::cos(d.s.theta_i)) + rpj * (1 - std::cos(d.s.theta_j));
-  const double Fn0 = kn * (2 * a * (delta - lift) - kappa * a * a * a / 3);
-  EXPECT_NEAR(res.width, 2 * a, 1e-9);
-  EXPECT_LT(rel(res.Fn, Fn0), 1e-3) << res.Fn << " " << Fn0;
-  // the sliding stays in the tangential spring: the paper's u_s at the total turns (the
-  // common turn is kept as an angle while nothing slips), uniform over the centred region
-  const double us = -(rpi * std::sin(n * common) + rpj * std::sin(n * (common + rel_turn)));
-  EXPECT_LT(rel(res.Fs, ks * res.width * us), 1e-3) << res.Fs << " " << ks * res.width * us;
-  // the common turn kept as an angle, plus the one this step has not yet dropped
-  EXPECT_NEAR(d.s.common + (rpi * d.s.theta_i + rpj * d.s.theta_j) / (rpi + rpj),
-              n * (common + rpj / (rpi + rpj) * rel_turn), 1e-12);
-}
-
-TEST(Reanchor, ABondInTensionKeepsItsRotations)
-{
-  const double r = 0.01, kn = 1e8, T = 1e5;
-  Driver<Undamped> d(params(kn, 0.0, 0.0, T, T), r, r);
-  for (int k = 0; k <= 10; ++k) d.step(2e-5 * k / 10);
-  // bent, in tension, by less than rolls the faces over the region's width (2.8e-4 m)
-  for (int k = 0; k < 20; ++k) {
-    const ContactResult res = d.step(-2e-6, 1e-3, -1e-3);
-    ASSERT_GT(res.tension_width, 0.0);
-    EXPECT_FALSE(reanchor_of<Undamped>(d.p, r, r, d.s).active);
-  }
-  EXPECT_NEAR(d.s.theta_i, 0.02, 1e-12);
-}
-
-TEST(Reanchor, ABondThatRolledOffItsWidthMovesWithItsMaterial)
-{
-  // a bond between unequal discs rolls (no slip: r'_i dti = -r'_j dtj) until its faces have
-  // rolled past the width of the region; then its reference moves to where its material is
-  const double ri = 0.01, rj = 0.02, kn = 1e8, ks = 4e7, T = 1e5;
-  Driver<Undamped> d(params(kn, ks, 0.0, 1e9, T), ri, rj);
-  for (int k = 0; k <= 10; ++k) d.step(2e-5 * k / 10);
-  const double delta = -1e-6, dti = 2e-3;
-  const double rpi = ri - delta * rj / (ri + rj), rpj = rj - delta * ri / (ri + rj);
-  ContactResult res;
-  int k = 0;
-  for (; k < 200 && reanchor_of<Undamped>(d.p, ri, rj, d.s).shift == 0.0; ++k)
-    res = d.step(delta, dti, -dti * rpi / rpj);
-  ASSERT_LT(k, 200) << "never re-anchored";
-  ASSERT_GT(res.tension_width, 0.0);
-  EXPECT_GT(rpi * std::fabs(d.s.theta_i), res.width);                // rolled past the width
-  EXPECT_LT(rpi * std::fabs(d.s.theta_i), res.width + rpi * dti);    // by less than a step
-  const double m = 0.5 * (rpi * std::sin(d.s.theta_i) - rpj * std::sin(d.s.theta_j));
-  EXPECT_NEAR(reanchor_of<Undamped>(d.p, ri, rj, d.s).shift, m, 1e-15);
-  const IntervalSet before = region_in_plane(d.s);
-  // the same configuration from the new reference: no further turn, same approach
-  const ContactResult again = d.step(delta, 0.0, 0.0);
-  EXPECT_EQ(d.s.theta_i, 0.0);
-  EXPECT_EQ(d.s.theta_j, 0.0);
-  // every material point keeps its displacements: the same forces and stored energy, the
-  // region moved by m, and the moment now taken about where the material is
-  EXPECT_LT(rel(again.Fn, res.Fn), 1e-9);
-  EXPECT_LT(rel(again.Fs, res.Fs), 1e-9);
-  EXPECT_LT(rel(again.energy, res.energy), 1e-9);
-  const IntervalSet after = region_in_plane(d.s);
-  ASSERT_EQ(after.n, before.n);
-  EXPECT_NEAR(after.lo(), before.lo() + m, 1e-12);
-  EXPECT_NEAR(after.hi(), before.hi() + m, 1e-12);
-  EXPECT_LT(std::fabs(again.M - (res.M + m * res.Fn)), 1e-9 * std::fabs(res.Fn) * res.width);
-  // and it goes on rolling from there
-  const ContactResult next = d.step(delta, dti, -dti * rpi / rpj);
-  EXPECT_GT(next.tension_width, 0.0);
-  EXPECT_NEAR(d.s.theta_i, dti, 1e-15);
-  // pressed for a moment so hard that no point is in tension, it stays a bond: it keeps its
-  // normal offset and its turns, so its forces and stored energy stay continuous (up to the
-  // common turn that the new r' leaves: 7e-6 rad here)
-  double N_before[3], N_after[3];
-  offset_in_plane(d.s, d.s.normal, N_before);
-  const ContactResult pressed = d.step(2e-4, 0.0, 0.0);
-  ASSERT_EQ(pressed.tension_width, 0.0);
-  const ContactResult again2 = d.step(2e-4, 0.0, 0.0);
-  offset_in_plane(d.s, d.s.normal, N_after);
-  EXPECT_NEAR(N_after[1], N_before[1], 1e-12 * std::fabs(N_before[1]));
-  EXPECT_NEAR(d.s.theta_i, dti, 1e-5);
-  EXPECT_LT(rel(again2.Fn, pressed.Fn), 1e-7);
-  EXPECT_LT(std::fabs(again2.M - pressed.M), 1e-7 * std::fabs(pressed.Fn) * pressed.width);
-  EXPECT_LT(rel(again2.energy, pressed.energy), 1e-7);
 }

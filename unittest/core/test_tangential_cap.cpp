@@ -1,5 +1,9 @@
-// The tangential part of the law (tangential_cap.h): the stuck bond's path against the general
-// one, and the test of a quadratic within the cohesion against sampling it.
+// The tangential part of the law (tangential_cap.h): the point-wise cap over a fully sliding
+// contact, plastic slip against the paper's elastic clamp, the spring held at the cap after
+// sliding stops, the stuck bond's path against the general one, and the test of a quadratic
+// within the cohesion against sampling it.
+#include "driver.h"
+#include "plane_contact.h"
 #include "tangential_cap.h"
 
 #include <gtest/gtest.h>
@@ -9,6 +13,80 @@
 #include <random>
 
 using namespace planedem;
+using test_support::Driver;
+using test_support::params;
+
+namespace {
+
+using Undamped = Features<false, true, true, true>;
+
+double rel(double a, double b)
+{
+  return std::fabs(a - b) / std::max(std::fabs(b), 1e-300);
+}
+
+}    // namespace
+
+TEST(Cap, FullySlidingCompressionAndTension)
+{
+  // opposite equal rotations of the n axis (rigid sliding of j around i): u_s uniform; push
+  // it far past the cap; F_s must equal |c| b + mu * (integral of f_n over the compressed part)
+  const double r = 0.01, kn = 1e8, ks = 1e8, mu = 0.4, c = 500.0, T = 3e3;
+  for (double delta : {2e-5, -5e-6}) {    // compressed centre, or all in tension
+    Driver<Undamped> d(params(kn, ks, mu, c, T), r, r);
+    for (int k = 0; k <= 10; ++k) d.step(2e-5 * k / 10);
+    ContactResult res;
+    for (int k = 0; k < 5; ++k) res = d.step(delta, -2e-3, -2e-3);
+    const double kappa = 2 / r;
+    double compressed = 0;    // integral of f_n over f_n > 0 (no damping, n1 = 0)
+    const double n0 = delta - 2 * (r - delta / 2) * (1 - std::cos(d.s.theta_i));
+    if (n0 > 0) compressed = 4.0 / 3.0 * kn * std::sqrt(2 * n0 / kappa) * n0;
+    // u_s = -(r'_i + r'_j) sin(theta) > 0 for theta < 0: force on i along +t
+    EXPECT_GT(res.Fs, 0.0);
+    EXPECT_LT(rel(res.Fs, c * res.width + mu * compressed), 1e-9) << delta;
+    if (delta < 0) {
+      EXPECT_LT(rel(res.Fs, c * res.width), 1e-12);
+    }
+  }
+}
+
+TEST(Slip, PlasticDissipatesAndReversesAtOnceElasticDoesNot)
+{
+  const double r = 0.01, kn = 1e8, ks = 1e8, mu = 0.5, c = 200.0, T = 1e3, delta = 2e-5;
+  Driver<Undamped> plastic(params(kn, ks, mu, c, T), r, r);
+  Driver<Features<false, true, true, false>> elastic(params(kn, ks, mu, c, T), r, r);
+  for (int k = 0; k <= 10; ++k) {
+    plastic.step(delta * k / 10);
+    elastic.step(delta * k / 10);
+  }
+  const double dth = -1e-4;    // sliding: per step u_s grows by about 2 r' |dth|
+  const double rp = r - delta / 2;
+  ContactResult p, e;
+  double slip_work = 0.0, cap_work = 0.0;
+  // a common turn re-anchors every step (docs/model.md), so each step slides the faces by
+  // -2 r' sin(dth) from a plane that starts with no rotation
+  const double du = -2 * rp * std::sin(dth);
+  for (int k = 0; k < 40; ++k) {
+    p = plastic.step(delta, dth, dth);
+    e = elastic.step(delta, dth, dth);
+    if (k >= 20) {    // sustained sliding: the force at the cap times the slip
+      slip_work += p.dissipated_slip;
+      cap_work += p.Fs * du;
+    }
+  }
+  // not exact: the stored slip is a quadratic projection (docs/model.md)
+  EXPECT_LT(rel(slip_work, cap_work), 5e-3);
+  EXPECT_EQ(e.dissipated_slip, 0.0);
+  EXPECT_LT(rel(e.Fs, p.Fs), 1e-6);    // both at the cap
+
+  // reverse: plastic unloads at once by ks * b * du_step; elastic stays on the cap
+  const ContactResult p2 = plastic.step(delta, -dth, -dth);
+  const ContactResult e2 = elastic.step(delta, -dth, -dth);
+  const double du_step = 2 * rp * std::fabs(dth);
+  EXPECT_LT(rel(p.Fs - p2.Fs, ks * p2.width * du_step), 2e-2);
+  EXPECT_LT(rel(e2.Fs, e.Fs), 1e-3);
+  EXPECT_EQ(p2.dissipated_slip, 0.0);
+}
 
 namespace {
 
