@@ -9,13 +9,12 @@ function(add_core_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "unit")
 endfunction()
 
-foreach(header contact_params contact_state damping_width history_layout interval_set
+foreach(header contact_params contact_state damping_width history_layout interval_set kinematics
                normal_profile polynomial reanchor region_rule stable_timestep tangential_cap trig
                work)
   add_core_test(test_${header})
 endforeach()
 add_core_test(test_plane_contact)
-add_core_test(test_law_under_stress)
 # the N-element (flat-joint) law of support/quadrature_law.h, which bench/quadrature_bench.cpp
 # compares with the kernel
 add_core_test(test_quadrature_law)

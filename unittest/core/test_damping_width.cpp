@@ -91,3 +91,104 @@ TEST(FirstTouch, ASliverOfRegionGetsTheSelfConsistentWidthToo)
   EXPECT_NEAR(sliver.region.hi(), fresh.region.hi(), 1e-12);
   EXPECT_NEAR(a.Fn, b.Fn, T * 1e-8);
 }
+
+TEST(Sliver, PushedBackIntoCompressionItDampsLikeAFreshContact)
+{
+  // a bond torn down to a sliver 1e-8 m wide, in tension within its limit, whose faces are
+  // pushed into compression within one step: the lagged b* = 1e-8 m would give a dashpot
+  // 1/sqrt(1e-8) strong over a compressed face
+  const double r = 0.0025, kn = 1e10, T = 5e4, zn = 0.3, m = 0.036, dt = 5e-6;
+  const ContactParams p = params(kn, 4e9, 0.5, T, T, zn, zn);
+  PairGeometry g;
+  g.ri = g.rj = r;
+  g.mean_mass = m;
+  g.dt = dt;
+  g.delta = 1e-7;
+  ContactState sliver = first_touch(1.0, 0.0, -1e-6);
+  sliver.width_prev = 1e-8;
+  sliver.region.unite_with({-0.5e-8, 0.5e-8});
+  ContactState fresh = first_touch(1.0, 0.0, -1e-6);
+  const ContactResult a = evaluate<Full>(p, g, sliver);
+  const ContactResult b = evaluate<Full>(p, g, fresh);
+  ASSERT_GT(b.Fn, 0.0);
+  // the sliver lies inside the fresh region: the same contact
+  EXPECT_LT(std::fabs(a.Fn - b.Fn), 1e-9 * b.Fn) << a.Fn << " vs fresh " << b.Fn;
+  EXPECT_NEAR(a.width, b.width, 1e-12);
+}
+
+TEST(DampingWidth, AFastFirstTouchOnAWeakContactDoesNotSpike)
+{
+  // kn = 1e6, 1 m/s, zeta = 1: the width consistent with the damping is the whole plane
+  // (2 r_min); falling back to the tiny elastic width gave a spike of 6 times the next step
+  const double r = 0.01, kn = 1e6, m = 0.8, dt = 1e-5, v = 1.0;
+  Driver<Full> d(params(kn, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0), r, r, m, dt);
+  const ContactResult first = d.step(v * dt * 0.5, 0, 0, -v * dt * 0.5);
+  const ContactResult next = d.step(v * dt * 1.5);
+  ASSERT_GT(next.Fn, 0.0);
+  EXPECT_LT(first.Fn, 1.5 * next.Fn) << first.Fn << " then " << next.Fn;
+  EXPECT_LE(first.damping_width, 2 * r * (1 + 1e-12));
+}
+
+TEST(DampingWidth, TheRootTakenIsTheFirstAboveTheLaggedWidth)
+{
+  // turning slivers: the width a dashpot produces is not always monotone in b, and the
+  // equation b = width(b) can have several roots. The core must take the first root above the
+  // lagged width (where the region grows to from the step before). Roots found here by a fine
+  // scan of the closed-form width of a concave parabola's superlevel set.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  int multiple = 0;
+  for (int trial = 0; trial < 20000 && multiple < 20; ++trial) {
+    // compressed, separating slowly, turning: where several roots occur (about 5% here)
+    const double r = 0.003 + 0.005 * U(rng), kn = std::pow(10.0, 9.5 + 0.5 * U(rng));
+    const double m = 0.05, dt = std::pow(10.0, -5.2 + 1.2 * U(rng)), zn = 0.1 + 0.25 * U(rng);
+    const double lagged = r * std::pow(10.0, -8 + 3 * U(rng));
+    const double th = 0.14 * (U(rng) - 0.5), th0 = th - 0.008 * (U(rng) - 0.5);
+    const double delta = r * 3e-4 * U(rng), delta0 = delta + r * 1.5e-4 * U(rng);
+    PairGeometry g;
+    g.ri = g.rj = r;
+    g.mean_mass = m;
+    g.dt = dt;
+    g.delta = delta;
+    ContactState s = first_touch(1.0, 0.0, delta0);
+    s.width_prev = lagged;
+    s.region.unite_with({-0.5 * lagged, 0.5 * lagged});
+    s.theta_i = th;
+    s.theta_j = -th;
+    s.theta_i_prev = th0;
+    s.theta_j_prev = -th0;
+    const ContactParams p = params(kn, 0.0, 0.0, 1e30, 1e30, zn, 0.0);
+    ContactState t = s;
+    const ContactResult res = evaluate<Features<true, true, false, true>>(p, g, t);
+    // the width {f_n >= 0} for a damping width b, independently: f_n = A + B x + C x^2
+    const double kappa = 2 / r, rp = r - delta / 2, rp0 = r - delta0 / 2;
+    const double un0 = delta - 2 * rp * (1 - std::cos(th)), un1 = -2 * std::sin(th);
+    const double dn0 = un0 - (delta0 - 2 * rp0 * (1 - std::cos(th0))),
+                 dn1 = un1 + 2 * std::sin(th0);
+    auto width = [&](double b) {
+      const double e = zn * 2 * std::sqrt(m * kn / b) / dt;
+      const double A = kn * un0 + e * dn0, B = kn * un1 + e * dn1, C = -0.5 * kn * kappa;
+      const double disc = B * B - 4 * A * C;
+      if (disc <= 0) return 0.0;
+      const double x1 = (-B + std::sqrt(disc)) / (2 * C), x2 = (-B - std::sqrt(disc)) / (2 * C);
+      return std::max(0.0, std::min(std::max(x1, x2), r) - std::max(std::min(x1, x2), -r));
+    };
+    if (!(width(lagged) > 10 * lagged)) continue;    // the lagged width stands: no search
+    std::vector<double> roots;
+    double prev_b = lagged, prev_e = width(lagged) - lagged;
+    for (int k = 1; k <= 20000; ++k) {
+      const double b = lagged * std::pow(2 * r / lagged, k / 20000.0);
+      const double e = width(b) - b;
+      if ((prev_e > 0) != (e > 0)) roots.push_back(std::sqrt(b * prev_b));
+      prev_b = b;
+      prev_e = e;
+    }
+    ASSERT_FALSE(roots.empty());
+    if (roots.size() >= 3) ++multiple;
+    // the first root above the lagged width (within the scan's resolution)
+    EXPECT_LT(std::fabs(std::log(res.damping_width / roots[0])), 2e-3)
+        << "trial " << trial << " roots " << roots.size() << " core " << res.damping_width
+        << " first " << roots[0];
+  }
+  EXPECT_GT(multiple, 0);    // cases with several roots were met
+}

@@ -149,3 +149,17 @@ TEST(IntervalSet, ComplementMirrorAndShift)
     for (int k = 0; k < s.n; ++k) EXPECT_DOUBLE_EQ(t.piece[k].lo, s.piece[k].lo + 0.25);
   }
 }
+
+TEST(Overflow, TheCompressedIntervalIsNeverDropped)
+{
+  // four narrow pieces fill the region; the compressed interval I, narrower still, arrives as
+  // a fifth: one of the others goes, I stays (dropping the narrowest dropped I itself)
+  IntervalSet R;
+  for (int k = 0; k < IntervalSet::capacity; ++k) R.unite_with({k * 1.0, k * 1.0 + 0.1});
+  const Interval I = {2.5, 2.52};
+  R.unite_with(I);
+  ASSERT_EQ(R.n, IntervalSet::capacity);
+  bool held = false;
+  for (int k = 0; k < R.n; ++k) held = held || (R.piece[k].lo <= I.lo && R.piece[k].hi >= I.hi);
+  EXPECT_TRUE(held);
+}

@@ -1,6 +1,6 @@
 // The contact region (region_rule.h): (I u III) n II with the tensile limit, step by step
 // against the same rule on a fine grid (reference.h), through compression, tension, partial
-// breakage, reloading and disjoint pieces.
+// breakage, reloading and disjoint pieces; the overflow of the region's pieces.
 #include "driver.h"
 #include "plane_contact.h"
 #include "reference.h"
@@ -101,4 +101,27 @@ TEST(RegionRule, DisjointPieces)
   c.steps.push_back({1e-6, 0, 0});
   c.steps.push_back({1e-6, 0, 0});
   EXPECT_EQ(compare_regions(c), 2);
+}
+
+TEST(Overflow, ReportedOnceAndTheStateIsIdempotent)
+{
+  // a strong bond with four pieces in tension and a fresh compressed zone beside them
+  const double r = 0.01, kn = 1e8, T = 1e9;
+  const ContactParams p = params(kn, 0.0, 0.0, T, T, 0.0, 0.0);
+  PairGeometry g;
+  g.ri = g.rj = r;
+  g.mean_mass = 1.0;
+  g.dt = 1e-5;
+  g.delta = 1e-8;    // I: |x| <= sqrt(2 delta / kappa) = 1e-5
+  ContactState s = first_touch(1.0, 0.0, 1e-8);
+  s.width_prev = 4e-6;
+  for (double x0 : {-4e-3, -3e-3, 2e-3, 3e-3}) s.region.unite_with({x0, x0 + 3e-5});
+  const ContactResult r1 = evaluate<Features<false, true, false, true>>(p, g, s);
+  EXPECT_TRUE(r1.flags & region_overflow);
+  EXPECT_GT(r1.width - r1.tension_width, 1.9e-5);    // I is in the region
+  ContactState again = s;
+  const ContactResult r2 = evaluate<Features<false, true, false, true>>(p, g, again);
+  EXPECT_FALSE(r2.flags & region_overflow);    // nothing more to drop
+  EXPECT_EQ(r2.Fn, r1.Fn);
+  EXPECT_EQ(r2.width, r1.width);
 }

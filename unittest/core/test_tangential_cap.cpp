@@ -5,6 +5,7 @@
 #include "driver.h"
 #include "plane_contact.h"
 #include "tangential_cap.h"
+#include "pointwise_reference.h"
 
 #include <gtest/gtest.h>
 
@@ -20,9 +21,19 @@ namespace {
 
 using Undamped = Features<false, true, true, true>;
 
+using Full = Features<true, true, true, true>;
+
+using FullElastic = Features<true, true, true, false>;
+
 double rel(double a, double b)
 {
   return std::fabs(a - b) / std::max(std::fabs(b), 1e-300);
+}
+
+// The point-wise law on the region the core returned, for the step just taken.
+template <class F> pointwise::Output pointwise_of(const Driver<F> &d, const ContactResult &r)
+{
+  return pointwise::integrate(test_support::pointwise_input<F>(d.p, d.g, d.before, d.s, r), 20000);
 }
 
 }    // namespace
@@ -86,6 +97,47 @@ TEST(Slip, PlasticDissipatesAndReversesAtOnceElasticDoesNot)
   EXPECT_LT(rel(p.Fs - p2.Fs, ks * p2.width * du_step), 2e-2);
   EXPECT_LT(rel(e2.Fs, e.Fs), 1e-3);
   EXPECT_EQ(p2.dissipated_slip, 0.0);
+}
+
+TEST(Friction, AfterSlidingStopsTheSpringHoldsTheCap)
+{
+  // a disc pressed on a fixed disc, slid at the cap at a steady speed, then stopped: static
+  // friction holds the spring at the cap, in the direction of sliding (the dashpot that acted
+  // while sliding must not be left in the spring)
+  const double r = 0.01, kn = 1e9, ks = 5e8, mu = 0.5, delta = 2e-5, m = 0.8, dt = 1e-6;
+  for (double speed : {0.1, 1.0}) {
+    Driver<Full> d(params(kn, ks, mu, 0.0, 0.0, 0.0, 0.3), r, r, m, dt);
+    for (int k = 0; k <= 20; ++k) d.step(delta * k / 20);
+    const double rp = r - delta / 2;
+    const double dth = -speed * dt / (2 * rp);    // both discs turn: u_s grows by speed * dt
+    ContactResult sliding;
+    for (int k = 0; k < 400; ++k) sliding = d.step(delta, dth, dth);
+    const double cap = mu * sliding.Fn;    // no normal motion: Fn is the elastic one
+    ASSERT_GT(sliding.Fs, 0.0);
+    EXPECT_LT(std::fabs(sliding.Fs - cap), 1e-9 * cap) << speed;    // sliding at the cap
+    ContactResult stopped;
+    for (int k = 0; k < 5; ++k) {
+      stopped = d.step(delta, 0.0, 0.0);
+      EXPECT_LT(std::fabs(stopped.Fs - cap), 1e-9 * cap) << speed << " step " << k;
+    }
+    // and it unloads at once when the motion reverses
+    const ContactResult back = d.step(delta, -dth, -dth);
+    EXPECT_LT(back.Fs, cap * (1 - 1e-3)) << speed;
+  }
+}
+
+TEST(Friction, TheLiteralModeKeepsThePapersClamp)
+{
+  // slip elastic: f_s = clamp(spring + dashpot) with no memory, as the paper writes it
+  const double r = 0.01, kn = 1e9, ks = 5e8, mu = 0.5, delta = 2e-5, m = 0.8, dt = 1e-6;
+  Driver<FullElastic> d(params(kn, ks, mu, 0.0, 0.0, 0.0, 0.3), r, r, m, dt);
+  for (int k = 0; k <= 20; ++k) d.step(delta * k / 20);
+  const double dth = -1.0 * dt / (2 * (r - delta / 2));
+  ContactResult res;
+  for (int k = 0; k < 400; ++k) res = d.step(delta, dth, dth);
+  const pointwise::Output ref = pointwise_of(d, res);
+  EXPECT_LT(std::fabs(res.Fs - static_cast<double>(ref.Fs)), 1e-6 * static_cast<double>(ref.scale));
+  EXPECT_EQ(res.dissipated_slip, 0.0);
 }
 
 namespace {
