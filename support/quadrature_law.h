@@ -2,7 +2,7 @@
 // does with its elements: a fixed interface [-L, L] on the contact plane is split into N equal
 // elements, each evaluated at its midpoint and carrying its own state (in the region or not, its
 // plastic slip offset). It shares with src/core only the sines of trig.h (the same cost for
-// both): bench/quadrature_bench.cpp and the test unittest/core/test_quadrature_law.cpp measure
+// both): bench/quadrature_bench.cpp and the test unittest/support/test_quadrature_law.cpp measure
 // the core's exact integration against it.
 //
 // Covered: normal and tangential springs, the region rule (I u III) n II point by point (an

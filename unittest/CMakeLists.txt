@@ -1,23 +1,24 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# --- contact-law core, no LAMMPS, label unit: one test file per header of src/core,
-# core/test_<header>.cpp (contact_result.h, plain structs, is covered by test_plane_contact)
-function(add_core_test name)
-  add_executable(${name} core/${name}.cpp)
+# --- GoogleTest suites without LAMMPS, label unit
+function(add_unit_test name source)
+  add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE planedem_support GTest::gtest_main)
   gtest_discover_tests(${name} PROPERTIES LABELS "unit")
 endfunction()
 
+# the contact-law core: one test file per header of src/core, core/test_<header>.cpp
+# (contact_result.h, plain structs, is covered by test_plane_contact)
 foreach(header contact_params contact_state damping_width history_layout interval_set kinematics
                normal_profile polynomial reanchor region_rule stable_timestep tangential_cap trig
                work)
-  add_core_test(test_${header})
+  add_unit_test(test_${header} core/test_${header}.cpp)
 endforeach()
-add_core_test(test_plane_contact)
+add_unit_test(test_plane_contact core/test_plane_contact.cpp)
 # the N-element (flat-joint) law of support/quadrature_law.h, which bench/quadrature_bench.cpp
 # compares with the kernel
-add_core_test(test_quadrature_law)
+add_unit_test(test_quadrature_law support/test_quadrature_law.cpp)
 
 if(PLANEDEM_HAVE_LAMMPS)
   add_subdirectory(lammps)
