@@ -17,7 +17,7 @@ using test_support::params;
 
 namespace {
 
-using Full = Features<true, true, true, true>;            // everything on, plastic slip
+using Full = Features<true, true, true, true>;    // everything on, plastic slip
 
 double rel(double a, double b)
 {

@@ -4,8 +4,8 @@
 // within the cohesion against sampling it.
 #include "driver.h"
 #include "plane_contact.h"
-#include "tangential_cap.h"
 #include "pointwise_reference.h"
+#include "tangential_cap.h"
 
 #include <gtest/gtest.h>
 
