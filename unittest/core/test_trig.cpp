@@ -1,5 +1,6 @@
 // The sines of the contact's turns and the turn of the n axis (trig.h): the small-angle
-// polynomials and the series of the turn against libm.
+// polynomials and the series of the turn against libm, and against long-double libm on both
+// sides of every branch point.
 #include "trig.h"
 
 #include <gtest/gtest.h>
@@ -16,6 +17,15 @@ double ulp_error(double a, double b)
 {
   if (a == b) return 0.0;
   return std::fabs(a - b) / (std::fabs(b) * 2.220446049250313e-16);
+}
+
+// error in units of the last place of the long-double reference, rounded to double
+double ulps_from(double got, long double ref)
+{
+  const double r = static_cast<double>(ref);
+  if (r == 0.0) return got == 0.0 ? 0.0 : HUGE_VAL;
+  return static_cast<double>(std::fabs(static_cast<long double>(got) - ref)) /
+         (std::fabs(r) * 2.220446049250313e-16);
 }
 
 }    // namespace
@@ -56,4 +66,58 @@ TEST(SmallAngle, TurnOfTheNAxisAgreesWithAtan2)
   EXPECT_LE(worst, 2.0);
   EXPECT_EQ(turn_angle(0.5, 0.5), std::atan2(0.5, 0.5));    // large turns: atan2 itself
   EXPECT_EQ(turn_angle(1e-3, -1.0), std::atan2(1e-3, -1.0));
+}
+
+// sin t and 1 - cos t against long-double libm on both sides of each branch point (tiny_angle,
+// small_angle), where the series change length or hand over to libm: accurate on each side, so
+// continuous across; sin odd and 1 - cos even, exactly, in the polynomials' range.
+TEST(Trig, SinOmcIsAccurateOnBothSidesOfItsBranchPoints)
+{
+  std::mt19937_64 rng(44);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  double worst_sin = 0.0, worst_omc = 0.0;
+  for (double edge : {tiny_angle, small_angle}) {
+    for (int k = 0; k < 20000; ++k) {
+      const double t = edge * (1.0 + 1e-3 * U(rng));
+      const SinOmc f = sin_omc(t);
+      const long double lt = t, h = std::sin(0.5L * lt);
+      worst_sin = std::max(worst_sin, ulps_from(f.sin, std::sin(lt)));
+      worst_omc = std::max(worst_omc, ulps_from(f.omc, 2.0L * h * h));
+      if (std::fabs(t) < small_angle) {
+        const SinOmc g = sin_omc(-t);
+        EXPECT_EQ(g.sin, -f.sin) << t;
+        EXPECT_EQ(g.omc, f.omc) << t;
+      }
+    }
+  }
+  EXPECT_LE(worst_sin, 1.5);
+  EXPECT_LE(worst_omc, 1.5);
+  EXPECT_EQ(sin_omc(0.0).sin, 0.0);
+  EXPECT_EQ(sin_omc(0.0).omc, 0.0);
+}
+
+// The series of turn_angle (|cross| < 1e-2 dot) and atan2 beyond it give the angle between two
+// vectors of any length, on both sides of the switch and for turns past a quarter revolution.
+TEST(Trig, TurnAngleIsTheAngleBetweenTwoVectorsOnBothSidesOfItsSwitch)
+{
+  std::mt19937_64 rng(45);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  double worst = 0.0;
+  for (int k = 0; k < 100000; ++k) {
+    const double len = std::pow(10.0, 4.0 * U(rng) - 2.0);
+    double d;
+    if (k % 3 == 0)
+      d = std::atan(1e-2) * (1.0 + 1e-3 * (2.0 * U(rng) - 1.0));    // at the switch
+    else if (k % 3 == 1)
+      d = 3.14 * U(rng);    // up to nearly half a revolution
+    else
+      d = std::pow(10.0, -10.0 + 8.0 * U(rng));
+    if (U(rng) < 0.5) d = -d;
+    // a vector at angle d to (len, 0): the angle itself is the reference
+    const long double c = len * std::cos(static_cast<long double>(d)),
+                      s = len * std::sin(static_cast<long double>(d));
+    const double got = turn_angle(static_cast<double>(s), static_cast<double>(c));
+    worst = std::max(worst, std::fabs(got - d) / (std::fabs(d) * 2.220446049250313e-16));
+  }
+  EXPECT_LE(worst, 2.0);
 }
