@@ -1,13 +1,16 @@
-// The per-contact history (history_layout.h): every layout round-trips the fields it stores,
-// swap_view is an involution, and the full layout packed and unpacked every step leaves a
-// random trajectory's forces unchanged.
+// The per-contact history (history_layout.h): the size of every layout, the fields each stores
+// (once each, read back, the others zero), empty and corrupt regions, swap_view as the view from
+// j (the turns trade places, the plane is mirrored) and an involution, and the full layout packed
+// and unpacked every step leaving a random trajectory's forces unchanged.
 #include "history_layout.h"
 #include "plane_contact.h"
 #include "trajectory.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
+#include <vector>
 
 using namespace planedem;
 using test_support::Trajectory;
@@ -16,6 +19,46 @@ using test_support::worst_over;
 namespace {
 
 using AllOn = Features<true, true, true, true>;
+
+// A state whose every field holds its own value (none zero, no two alike), with a region of
+// `pieces` pieces.
+ContactState distinct_state(int pieces)
+{
+  ContactState s;
+  double v = 10.0;
+  auto next = [&]() { return v += 0.125; };
+  s.theta_i = next(), s.theta_j = next(), s.theta_i_prev = next(), s.theta_j_prev = next();
+  s.delta = next(), s.delta_prev = next(), s.origin = next();
+  for (int k = 0; k < 3; ++k) s.slip[k] = next(), s.slip_prev[k] = next(), s.normal[k] = next();
+  s.common = next(), s.width_prev = next(), s.nx = next(), s.ny = next(), s.sliding = next();
+  s.Fn_last = next(), s.Fs_last = next(), s.M_last = next(), s.pair_key = next();
+  s.region.n = pieces;
+  for (int m = 0; m < pieces; ++m) s.region.piece[m] = {-100.0 + 10.0 * m, -95.0 + 10.0 * m};
+  return s;
+}
+
+// a stored profile in plane coordinates: sum q[k] (x - origin)^k
+double in_plane(const double q[3], double origin, double x)
+{
+  const double t = x - origin;
+  return q[0] + q[1] * t + q[2] * t * t;
+}
+
+// unpack_into with the layout chosen at run time
+void unpack_into_layout(bool tangential, bool cohesion, const double *h, ContactState &s)
+{
+  if (tangential)
+    cohesion ? unpack_into<true, true>(h, s) : unpack_into<true, false>(h, s);
+  else
+    cohesion ? unpack_into<false, true>(h, s) : unpack_into<false, false>(h, s);
+}
+
+bool covers(const IntervalSet &s, double x)
+{
+  for (int m = 0; m < s.n; ++m)
+    if (s.piece[m].lo <= x && x <= s.piece[m].hi) return true;
+  return false;
+}
 
 }    // namespace
 
@@ -61,4 +104,140 @@ TEST(Layout, RoundTripAndSwapInvolution)
       EXPECT_EQ(state_size(t, c), layout::core + (t ? layout::tangential : 0) +
                                       (c ? layout::cohesion : 0) + (c ? 9 : 2));
     }
+}
+
+// The sizes, counted from ContactState: 13 fields in every layout (the four turns, the two
+// approaches, origin, b*, n, F_n and M of the last evaluation, the pair's key), 9 for the
+// tangential part (slip and the slip before, the common turn, F_s, the sliding flag), 3 for the
+// normal offset, and the region: one piece (lo, hi), or the count and four pieces.
+TEST(Layout, TheSizesOfEveryLayout)
+{
+  EXPECT_EQ(state_size(false, false), 13 + 2);
+  EXPECT_EQ(state_size(true, false), 13 + 9 + 2);
+  EXPECT_EQ(state_size(false, true), 13 + 3 + 1 + 2 * 4);
+  EXPECT_EQ(state_size(true, true), 13 + 9 + 3 + 1 + 2 * 4);
+  EXPECT_EQ(full_state_size, 34);
+}
+
+// Each layout writes exactly its size, holds each stored field once (every value of the state
+// is found among the doubles written), and reads back those fields, with zero for the others.
+TEST(Layout, EveryLayoutStoresItsFieldsOnceAndZeroesTheRest)
+{
+  for (int t = 0; t < 2; ++t)
+    for (int c = 0; c < 2; ++c) {
+      const ContactState s = distinct_state(c ? 3 : 1);
+      const double unwritten = -12345.0;
+      double h[full_state_size + 4];
+      for (double &e : h) e = unwritten;
+      pack(t, c, s, h);
+      const int size = state_size(t, c);
+      for (int k = 0; k < full_state_size + 4; ++k)
+        EXPECT_EQ(h[k] != unwritten, k < size) << t << c << " slot " << k;
+      // the values each layout must hold, by the rules above
+      std::vector<double> want = {s.theta_i,    s.theta_j, s.theta_i_prev, s.theta_j_prev, s.delta,
+                                  s.delta_prev, s.origin,  s.width_prev,   s.nx,           s.ny,
+                                  s.Fn_last,    s.M_last,  s.pair_key};
+      if (t) {
+        for (int k = 0; k < 3; ++k) want.push_back(s.slip[k]), want.push_back(s.slip_prev[k]);
+        want.insert(want.end(), {s.common, s.Fs_last, s.sliding});
+      }
+      if (c)
+        for (int k = 0; k < 3; ++k) want.push_back(s.normal[k]);
+      for (double v : want) EXPECT_EQ(std::count(h, h + size, v), 1) << t << c << " " << v;
+      for (int m = 0; m < s.region.n; ++m) {
+        EXPECT_EQ(std::count(h, h + size, s.region.piece[m].lo), 1);
+        EXPECT_EQ(std::count(h, h + size, s.region.piece[m].hi), 1);
+      }
+      const ContactState r = unpack(t, c, h);
+      EXPECT_EQ(r.theta_i, s.theta_i);
+      EXPECT_EQ(r.theta_j_prev, s.theta_j_prev);
+      EXPECT_EQ(r.origin, s.origin);
+      EXPECT_EQ(r.pair_key, s.pair_key);
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_EQ(r.slip[k], t ? s.slip[k] : 0.0);
+        EXPECT_EQ(r.slip_prev[k], t ? s.slip_prev[k] : 0.0);
+        EXPECT_EQ(r.normal[k], c ? s.normal[k] : 0.0);
+      }
+      EXPECT_EQ(r.common, t ? s.common : 0.0);
+      EXPECT_EQ(r.Fs_last, t ? s.Fs_last : 0.0);
+      EXPECT_EQ(r.sliding, t ? s.sliding : 0.0);
+      ASSERT_EQ(r.region.n, s.region.n);
+      for (int m = 0; m < r.region.n; ++m) {
+        EXPECT_EQ(r.region.piece[m].lo, s.region.piece[m].lo);
+        EXPECT_EQ(r.region.piece[m].hi, s.region.piece[m].hi);
+      }
+      // read into a state left from another contact (the adaptor keeps one for all): the same
+      ContactState reused = distinct_state(4);
+      for (double &v : reused.slip) v = -v;
+      unpack_into_layout(t, c, h, reused);
+      double a[full_state_size], b[full_state_size];
+      pack<true, true>(reused, a);
+      pack<true, true>(r, b);
+      for (int k = 0; k < full_state_size; ++k) EXPECT_EQ(a[k], b[k]) << t << c << " slot " << k;
+    }
+}
+
+// An empty region comes back empty from every layout, and a stored piece count outside
+// 0 .. capacity (a corrupted history) reads as an empty region, not as pieces past the end.
+TEST(Layout, AnEmptyOrCorruptRegionReadsAsEmpty)
+{
+  for (int t = 0; t < 2; ++t)
+    for (int c = 0; c < 2; ++c) {
+      double h[full_state_size];
+      pack(t, c, distinct_state(0), h);
+      EXPECT_TRUE(unpack(t, c, h).region.empty()) << t << c;
+    }
+  double h[full_state_size];
+  pack(true, true, distinct_state(2), h);
+  const int count_slot = state_size(true, true) - 1 - 2 * IntervalSet::capacity;
+  ASSERT_EQ(h[count_slot], 2.0);
+  for (double bad : {-1.0, 5.0, 1e9}) {
+    h[count_slot] = bad;
+    EXPECT_TRUE(unpack(true, true, h).region.empty()) << bad;
+  }
+}
+
+// Seen from j: the turns of i and j trade places, n reverses, and every profile on the plane is
+// mirrored, x -> -x: the region, the offsets (evaluated in plane coordinates) and the moment;
+// what does not depend on the side stays.
+TEST(Layout, SwapViewSwapsTheTurnsAndMirrorsThePlane)
+{
+  std::mt19937_64 rng(46);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  for (int n = 0; n < 200; ++n) {
+    ContactState s;
+    s.theta_i = U(rng), s.theta_j = U(rng), s.theta_i_prev = U(rng), s.theta_j_prev = U(rng);
+    s.delta = U(rng), s.delta_prev = U(rng), s.width_prev = U(rng), s.origin = 1e-3 * U(rng);
+    s.nx = U(rng), s.ny = U(rng), s.common = U(rng), s.sliding = 1.0, s.pair_key = U(rng);
+    s.Fn_last = U(rng), s.Fs_last = U(rng), s.M_last = U(rng);
+    for (int k = 0; k < 3; ++k) s.slip[k] = U(rng), s.slip_prev[k] = U(rng), s.normal[k] = U(rng);
+    s.region.n = 2;
+    s.region.piece[0] = {-4e-4 + 1e-4 * U(rng), -2e-4};
+    s.region.piece[1] = {1e-4, 3e-4 + 1e-4 * U(rng)};
+    ContactState w = s;
+    swap_view(w);
+    EXPECT_EQ(w.theta_i, s.theta_j);
+    EXPECT_EQ(w.theta_j, s.theta_i);
+    EXPECT_EQ(w.theta_i_prev, s.theta_j_prev);
+    EXPECT_EQ(w.theta_j_prev, s.theta_i_prev);
+    EXPECT_EQ(w.nx, -s.nx);
+    EXPECT_EQ(w.ny, -s.ny);
+    EXPECT_EQ(w.M_last, -s.M_last);
+    for (double same : {w.delta - s.delta, w.delta_prev - s.delta_prev, w.width_prev - s.width_prev,
+                        w.common - s.common, w.sliding - s.sliding, w.pair_key - s.pair_key,
+                        w.Fn_last - s.Fn_last, w.Fs_last - s.Fs_last})
+      EXPECT_EQ(same, 0.0);
+    IntervalSet rs = s.region, rw = w.region;
+    rs.shift(s.origin);
+    rw.shift(w.origin);
+    for (int k = 0; k <= 1000; ++k) {
+      const double x = -1.5e-3 + 3e-3 * k / 1000;
+      const double edge = 1e-15;                             // round-off of the shifted ends
+      if (covers(rs, x + edge) == covers(rs, x - edge)) {    // not at an end
+        EXPECT_EQ(covers(rw, -x), covers(rs, x)) << x;
+      }
+      for (auto q : {&ContactState::slip, &ContactState::slip_prev, &ContactState::normal})
+        EXPECT_NEAR(in_plane(w.*q, w.origin, -x), in_plane(s.*q, s.origin, x), 1e-14) << x;
+    }
+  }
 }
