@@ -1,5 +1,8 @@
-// The kinematics of the plane (kinematics.h): u_s is the paper's function of the approach and
-// the turns, so that a closed path below the cap leaves no tangential force.
+// The kinematics of the plane (kinematics.h) against the paper's displacements written out in
+// long double, point by point: u_n with the normal offset and its change over the step, the
+// tangential spring trial at the faces' total turns and the change of u_s; and, through the law,
+// a closed path below the cap that leaves no tangential force (u_s is a function of the approach
+// and the turns).
 #include "driver.h"
 #include "plane_contact.h"
 
@@ -7,10 +10,69 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 using namespace planedem;
 using test_support::Driver;
 using test_support::params;
+
+namespace {
+
+using real = long double;
+
+// The paper's displacements on the plane at x (docs/model.md), in long double: u_n at the turns
+// (ti, tj) and u_s at the faces' total turns (ti + common, tj + common).
+struct Paper {
+  real ri, rj;
+  real kappa() const { return (ri + rj) / (ri * rj); }
+  real arm_i(real delta) const { return ri - delta * rj / (ri + rj); }
+  real arm_j(real delta) const { return rj - delta * ri / (ri + rj); }
+  real u_n(real x, real delta, real ti, real tj) const
+  {
+    return delta - kappa() * x * x / 2 - std::sin(ti) * x - arm_i(delta) * (1 - std::cos(ti)) +
+           std::sin(tj) * x - arm_j(delta) * (1 - std::cos(tj));
+  }
+  real u_s(real x, real delta, real ti, real tj) const
+  {
+    return (1 - std::cos(ti)) * x - arm_i(delta) * std::sin(ti) - (1 - std::cos(tj)) * x -
+           arm_j(delta) * std::sin(tj);
+  }
+};
+
+real in_t(const double q[3], real t)
+{
+  return q[0] + q[1] * t + q[2] * t * t;
+}
+
+// a random pair and state: small turns mostly, some beyond small_angle; origin off the line of
+// centres, offsets and a common turn
+struct Case {
+  PairGeometry g;
+  ContactState s;
+};
+
+Case random_case(std::mt19937_64 &rng)
+{
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  Case c;
+  c.g.ri = 0.0125 + 0.0075 * U(rng);
+  c.g.rj = 0.0125 + 0.0075 * U(rng);
+  c.g.delta = 1e-5 + 1.5e-5 * U(rng);
+  ContactState &s = c.s;
+  const double turn = U(rng) < 0.0 ? 1e-2 : 0.3;
+  s.theta_i = turn * U(rng), s.theta_j = turn * U(rng);
+  s.theta_i_prev = s.theta_i + 1e-3 * U(rng), s.theta_j_prev = s.theta_j + 1e-3 * U(rng);
+  s.delta_prev = c.g.delta + 1e-6 * U(rng);
+  s.origin = 1e-3 * U(rng);
+  s.common = 0.05 * U(rng);
+  for (int k = 0; k < 3; ++k) {
+    s.normal[k] = 1e-6 * U(rng) * std::pow(1e3, k);
+    s.slip_prev[k] = 1e-6 * U(rng) * std::pow(1e3, k);
+  }
+  return c;
+}
+
+}    // namespace
 
 TEST(Path, AClosedLoopBelowTheCapLeavesNoTangentialForce)
 {
@@ -34,4 +96,77 @@ TEST(Path, AClosedLoopBelowTheCapLeavesNoTangentialForce)
     EXPECT_EQ(res.dissipated_slip, 0.0);
     EXPECT_LT(std::fabs(res.Fs), 1e-12 * peak) << "T " << T << ": " << res.Fs / peak;
   }
+}
+
+// Stage 1 against the paper's u_n, point by point over the plane: the arms, the curvature, the
+// plane |x| <= r_min in t = x - origin, u_n with the normal offset, and its change over the
+// step (the offset and the x^2 terms cancel there).
+TEST(Kinematics, TheNormalDisplacementIsThePapersOnThePlane)
+{
+  std::mt19937_64 rng(47);
+  for (int n = 0; n < 2000; ++n) {
+    const Case c = random_case(rng);
+    const PairGeometry &g = c.g;
+    const ContactState &s = c.s;
+    const detail::Kinematics k = detail::kinematics(g, s);
+    const Paper paper{g.ri, g.rj};
+    const double rmin = std::min(g.ri, g.rj);
+    EXPECT_NEAR(k.kappa, static_cast<double>(paper.kappa()), 1e-14 * k.kappa);
+    EXPECT_EQ(k.rmin, rmin);
+    EXPECT_NEAR(k.rpi, static_cast<double>(paper.arm_i(g.delta)), 1e-17);
+    EXPECT_NEAR(k.rpj0, static_cast<double>(paper.arm_j(s.delta_prev)), 1e-17);
+    EXPECT_NEAR(k.plane.lo + s.origin, -rmin, 1e-17);
+    EXPECT_NEAR(k.plane.hi + s.origin, rmin, 1e-17);
+    for (int m = 0; m <= 20; ++m) {
+      const real x = -rmin + 2 * rmin * m / 20, t = x - s.origin;
+      const real un = paper.u_n(x, g.delta, s.theta_i, s.theta_j) + in_t(s.normal, t);
+      const real un0 = paper.u_n(x, s.delta_prev, s.theta_i_prev, s.theta_j_prev);
+      const real size = std::fabs(g.delta) + paper.kappa() * x * x +
+                        (std::fabs(s.theta_i) + std::fabs(s.theta_j)) * (rmin + std::fabs(x));
+      EXPECT_NEAR(k.un(static_cast<double>(t)), static_cast<double>(un),
+                  static_cast<double>(1e-14 * size))
+          << n << " x " << static_cast<double>(x);
+      EXPECT_NEAR(k.dun(static_cast<double>(t)), static_cast<double>(un - in_t(s.normal, t) - un0),
+                  static_cast<double>(1e-14 * size))
+          << n << " x " << static_cast<double>(x);
+    }
+  }
+}
+
+// The tangential spring trial k_s (u_s - s) and the step's change of u_s, with u_s at the total
+// turns (the kept ones plus the common turn) and s the offset the step started from.
+TEST(Kinematics, TheShearSpringIsThePapersAtTheTotalTurns)
+{
+  std::mt19937_64 rng(48);
+  for (int n = 0; n < 2000; ++n) {
+    const Case c = random_case(rng);
+    const PairGeometry &g = c.g;
+    const ContactState &s = c.s;
+    ContactParams p;
+    p.kn = 1e9;
+    p.ks = 4e8;
+    const detail::Kinematics k = detail::kinematics(g, s);
+    const detail::ShearDisplacement us = detail::shear_displacement(p, k, s);
+    const Paper paper{g.ri, g.rj};
+    const double rmin = std::min(g.ri, g.rj);
+    const real ci = s.theta_i + static_cast<real>(s.common),
+               cj = s.theta_j + static_cast<real>(s.common);
+    const real ci0 = s.theta_i_prev + static_cast<real>(s.common),
+               cj0 = s.theta_j_prev + static_cast<real>(s.common);
+    for (int m = 0; m <= 20; ++m) {
+      const real x = -rmin + 2 * rmin * m / 20, t = x - s.origin;
+      const real u = paper.u_s(x, g.delta, ci, cj), u0 = paper.u_s(x, s.delta_prev, ci0, cj0);
+      const real size =
+          (std::fabs(ci) + std::fabs(cj)) * (rmin + std::fabs(x)) + std::fabs(in_t(s.slip_prev, t));
+      EXPECT_NEAR(us.spring_trial(static_cast<double>(t)),
+                  static_cast<double>(p.ks * (u - in_t(s.slip_prev, t))),
+                  static_cast<double>(1e-14 * p.ks * size))
+          << n << " x " << static_cast<double>(x);
+      EXPECT_NEAR(us.dus(static_cast<double>(t)), static_cast<double>(u - u0),
+                  static_cast<double>(1e-14 * size))
+          << n << " x " << static_cast<double>(x);
+    }
+  }
+  // the uniform part of u_s: -(r'_i sin ti + r'_j sin tj)
+  EXPECT_EQ(s0_of(2.0, 3.0, 0.5, -0.25), -(2.0 * 0.5 - 3.0 * 0.25));
 }
