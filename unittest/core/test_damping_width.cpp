@@ -1,4 +1,6 @@
-// The width b* the dashpots are taken from (damping_width.h): the width consistent with its own
+// The width b* the dashpots are taken from (damping_width.h): the dashpot per unit length, the
+// consistent width on a width function with three known roots, the rules of stage 2 on a central
+// contact whose widths are a closed form; through the law, the width consistent with its own
 // damping at first touch and for slivers, a sliver pushed back into compression, a fast first
 // touch on a weak contact, and the root taken where there are several.
 #include "driver.h"
@@ -23,6 +25,18 @@ double rel(double a, double b)
 {
   return std::fabs(a - b) / std::max(std::fabs(b), 1e-300);
 }
+
+// A width function with the roots of excess(b) = width(b) - b at r1 < r2 < r3: excess > 0 below
+// r1 and between r2 and r3, < 0 between r1 and r2 and above r3.
+struct ThreeRoots {
+  double r1, r2, r3;
+  double operator()(double b) const
+  {
+    const double L = std::log(b);
+    const double s = -(L - std::log(r1)) * (L - std::log(r2)) * (L - std::log(r3));
+    return b * (1.0 + 0.5 * std::tanh(s));
+  }
+};
 
 }    // namespace
 
@@ -191,4 +205,85 @@ TEST(DampingWidth, TheRootTakenIsTheFirstAboveTheLaggedWidth)
         << " first " << roots[0];
   }
   EXPECT_GT(multiple, 0);    // cases with several roots were met
+}
+
+// eta = 2 zeta sqrt(m k / b): over the width b it is the dashpot 2 zeta sqrt(m K) of the
+// spring K = k b, the damping ratio zeta of a mass m on that spring.
+TEST(DampingWidth, TheDashpotPerLengthGivesTheDampingRatioOverTheWidth)
+{
+  for (double zeta : {0.05, 0.3, 1.0})
+    for (double b : {1e-6, 1e-3})
+      for (double m : {1e-3, 0.5}) {
+        const double k = 2e9, K = k * b;
+        const double critical = 2.0 * std::sqrt(m * K);    // zeta = 1
+        EXPECT_NEAR(dashpot_per_length(zeta, k, b, m) * b, zeta * critical, 1e-14 * critical);
+      }
+  EXPECT_EQ(dashpot_per_length(0.0, 1e9, 1e-3, 1.0), 0.0);
+}
+
+// consistent_width takes the first root of width(b) = b above the lagged width, by the scan and
+// the bisection in log b (r1 and r2 a factor 8 apart: more than the scan's step, sqrt(10)); no
+// root above it where the excess is not positive there (0), and the plane's full width 2 r_min
+// where the excess stays positive up to it.
+TEST(DampingWidth, TheConsistentWidthIsTheFirstRootAboveTheLaggedWidth)
+{
+  const double rmin = 1e-3;
+  ThreeRoots f{2e-9, 1.6e-8, 2e-5};
+  auto root_of = [&](double lagged) {
+    return detail::consistent_width([&](double b) { return f(b); }, lagged, rmin);
+  };
+  EXPECT_NEAR(std::log(root_of(0.0) / f.r1), 0.0, 1e-9);    // from 1e-12 r_min
+  EXPECT_NEAR(std::log(root_of(1e-11) / f.r1), 0.0, 1e-9);
+  EXPECT_NEAR(std::log(root_of(3e-8) / f.r3), 0.0, 1e-9);    // past the second root
+  EXPECT_EQ(root_of(5e-9), 0.0);                             // between r1 and r2: excess < 0
+  EXPECT_EQ(root_of(1e-4), 0.0);                             // above the last root
+  // the excess positive up to the plane's width: the root is 2 r_min
+  const double whole = detail::consistent_width([&](double) { return 2.0 * rmin; }, 1e-9, rmin);
+  EXPECT_NEAR(whole, 2.0 * rmin, 1e-10 * rmin);
+}
+
+// The width of the dashpots in the law (stage 2) on a central contact, where the width of
+// {f_n >= 0} for a damping width b is a closed form: f_n = kn (delta - kappa x^2 / 2) + eta(b)
+// d_delta / dt, width 2 sqrt(2 h / (kn kappa)) with h = f_n(0). Without a dashpot b* is the
+// lagged width, or the elastic width 2 sqrt(2 delta / kappa) without one; a lagged width that
+// its dashpot widens less than tenfold stands; one it widens more gives way to the consistent
+// width, width(b*) = b*.
+TEST(DampingWidth, OnACentralContactTheWidthFollowsTheRules)
+{
+  using F = Features<true, false, false, true>;
+  const double r = 0.01, kn = 1e9, m = 0.1, dt = 1e-6, kappa = 2.0 / r;
+  const double delta = 2e-6, rate = 0.2;    // approaching at 0.2 m/s
+  PairGeometry g;
+  g.ri = g.rj = r;
+  g.mean_mass = m;
+  g.dt = dt;
+  g.delta = delta;
+  ContactState s = first_touch(1.0, 0.0, delta - rate * dt);
+  s.delta = delta;
+  const detail::Kinematics k = detail::kinematics(g, s);
+  const double elastic = 2.0 * std::sqrt(2.0 * delta / kappa);
+  auto width_for = [&](double zeta, double b) {
+    const double h = kn * delta + zeta * 2.0 * std::sqrt(m * kn / b) * rate;
+    return 2.0 * std::sqrt(2.0 * h / (kn * kappa));
+  };
+  ContactParams p;
+  p.kn = kn;
+  // no dashpot
+  EXPECT_NEAR(detail::damping_width<F>(p, g, k, -1.0, true).bstar, elastic, 1e-12 * elastic);
+  EXPECT_EQ(detail::damping_width<F>(p, g, k, 3e-5, true).bstar, 3e-5);
+  // a lagged width its dashpot widens about fourfold: it stands
+  p.zeta_n = 0.3;
+  const double lagged = 4e-4;
+  ASSERT_GT(width_for(0.3, lagged), 2.0 * lagged);
+  ASSERT_LT(width_for(0.3, lagged), 10.0 * lagged);
+  const detail::DampingWidth kept = detail::damping_width<F>(p, g, k, lagged, true);
+  EXPECT_EQ(kept.bstar, lagged);
+  ASSERT_TRUE(kept.have_compressed);
+  EXPECT_NEAR(kept.compressed.width(), width_for(0.3, lagged), 1e-9 * lagged);
+  // a sliver it widens more than tenfold, and a first touch: the consistent width
+  for (double from : {1e-8, -1.0}) {
+    const double b = detail::damping_width<F>(p, g, k, from, true).bstar;
+    EXPECT_NEAR(width_for(0.3, b), b, 1e-9 * b) << from;
+    EXPECT_GT(b, elastic);
+  }
 }
