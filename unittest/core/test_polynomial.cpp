@@ -1,5 +1,6 @@
-// The quadratics of the law (polynomial.h): the real roots against the roots a quadratic was
-// built from.
+// The quadratics of the law (polynomial.h): sums, differences, multiples and values against the
+// coefficients written out; the real roots, the superlevel set of a concave quadratic and the
+// roots inside an interval against the roots a quadratic was built from.
 #include "polynomial.h"
 
 #include <gtest/gtest.h>
@@ -42,4 +43,62 @@ TEST(Quadratic, RootsAreThoseItWasBuiltFrom)
   EXPECT_EQ(r[0], 0.5);
   EXPECT_EQ(real_roots(1.0, 0.0, 1.0, r), 0);
   EXPECT_EQ(real_roots(0.0, 0.0, 0.0, r), 0);
+}
+
+// Sums, differences and multiples of quadratics, and their values, against the coefficients
+// written out.
+TEST(Quadratic, ArithmeticAndValues)
+{
+  const Poly p = Poly::quadratic(1.5, -2.0, 0.25), q = Poly::quadratic(-0.5, 4.0, 3.0);
+  for (double t : {-3.0, -0.5, 0.0, 1.0, 2.5}) {
+    EXPECT_DOUBLE_EQ(p(t), 1.5 - 2.0 * t + 0.25 * t * t);
+    EXPECT_DOUBLE_EQ((p + q)(t), 1.0 + 2.0 * t + 3.25 * t * t);
+    EXPECT_DOUBLE_EQ((p - q)(t), 2.0 - 6.0 * t - 2.75 * t * t);
+    EXPECT_DOUBLE_EQ((-2.0 * q)(t), 1.0 - 8.0 * t - 6.0 * t * t);
+  }
+  EXPECT_EQ(Poly()(7.0), 0.0);
+  const Poly l = detail::linear(3.0, -1.0);
+  EXPECT_EQ(l.c[2], 0.0);
+  EXPECT_EQ(l(2.0), 1.0);
+}
+
+// The superlevel set of a concave quadratic built from its roots, -a (t - r1)(t - r2) + level:
+// [r1, r2] at that level, empty above its peak.
+TEST(Quadratic, SuperlevelSetOfAConcaveQuadraticIsBetweenItsRoots)
+{
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 10000; ++trial) {
+    const double a = std::pow(10.0, 3 * u(rng)), r1 = u(rng), r2 = r1 + 0.01 + std::fabs(u(rng));
+    const double level = a * u(rng);
+    const Poly p = Poly::quadratic(-a * r1 * r2 + level, a * (r1 + r2), -a);
+    const Interval s = detail::superlevel(p, level);
+    // the round-off of the coefficients moves the roots by about eps (1 + |r|)^2 / (r2 - r1)
+    const double moved = 1e-15 * std::pow(1.0 + std::fabs(r1) + std::fabs(r2), 2) / (r2 - r1);
+    EXPECT_NEAR(s.lo, r1, 10.0 * moved);
+    EXPECT_NEAR(s.hi, r2, 10.0 * moved);
+    const double peak = level + a * 0.25 * (r2 - r1) * (r2 - r1);
+    EXPECT_TRUE(detail::superlevel(p, peak + 1e-9 * (std::fabs(peak) + a)).empty());
+  }
+}
+
+// add_roots appends the roots of a quadratic that lie strictly inside (a, b), and no others.
+TEST(Quadratic, AddRootsKeepsTheRootsStrictlyInside)
+{
+  const Poly p = Poly::quadratic(0.5, -2.5, 2.0);    // 2 (t - 0.25)(t - 1)
+  double pts[4];
+  int n = 0;
+  detail::add_roots(p, 0.0, 2.0, pts, n);
+  ASSERT_EQ(n, 2);
+  EXPECT_DOUBLE_EQ(pts[0], 0.25);
+  EXPECT_DOUBLE_EQ(pts[1], 1.0);
+  n = 0;
+  detail::add_roots(p, 0.5, 2.0, pts, n);
+  ASSERT_EQ(n, 1);
+  EXPECT_DOUBLE_EQ(pts[0], 1.0);
+  n = 0;
+  detail::add_roots(p, 0.25, 1.0, pts, n);    // roots at the ends: not inside
+  EXPECT_EQ(n, 0);
+  detail::add_roots(Poly::quadratic(1.0, 0.0, 1.0), -5.0, 5.0, pts, n);    // no real root
+  EXPECT_EQ(n, 0);
 }
