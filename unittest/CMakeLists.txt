@@ -11,8 +11,8 @@ endfunction()
 # the contact-law core: one test file per header of src/core, core/test_<header>.cpp
 # (contact_result.h, plain structs, is covered by test_plane_contact)
 foreach(header contact_params contact_state contact_step damping_width history_layout interval_set
-               kinematics least_squares normal_profile normal_resultants polynomial quadrature
-               reanchor region_rule stable_timestep tangential_cap trig work)
+               kinematics least_squares material_table normal_profile normal_resultants polynomial
+               quadrature reanchor region_rule stable_timestep tangential_cap trig work)
   add_unit_test(test_${header} core/test_${header}.cpp)
 endforeach()
 add_unit_test(test_plane_contact core/test_plane_contact.cpp)
