@@ -137,7 +137,7 @@ Trace run_exact(const Scenario &sc, int reference_every, int per_piece, bool ene
     tr.Fn.push_back(r.Fn);
     tr.Fs.push_back(r.Fs);
     tr.M.push_back(r.M);
-    tr.sliding_steps += s.sliding != 0.0;
+    tr.sliding_steps += s.gross_sliding;
     const IntervalSet R = region_in_plane(s);
     if (k == 0) tr.width_first = R.width();
     tr.width_last = R.width();

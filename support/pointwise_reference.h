@@ -63,8 +63,9 @@ inline Output integrate(const Input &in, int per_piece = 4096)
     const real a = pc.first, b = pc.second, h = (b - a) / per_piece;
     for (int m = 0; m < per_piece; ++m) {
       const real x = a + (m + 0.5L) * h;
-      const real un = u_n(x, in.delta, in.ti, in.tj), un0 = u_n(x, in.delta0, in.ti0, in.tj0);
-      const real fn = in.kn * un + eta_n * (un - un0) / in.dt;
+      const real overlap = u_n(x, in.delta, in.ti, in.tj),
+                 overlap_before = u_n(x, in.delta0, in.ti0, in.tj0);
+      const real fn = in.kn * overlap + eta_n * (overlap - overlap_before) / in.dt;
       real fs = 0;
       const real cap = fn > 0 ? coh + in.mu * fn : coh;
       if (in.tangential && in.ks > 0) {

@@ -137,12 +137,12 @@ struct Law {
     // the x-dependent parts, once per step (sin, cos are not per element)
     // (sin and 1 - cos by the core's small-angle series, src/core/trig.h, so that both laws pay
     // the same for them: what the comparison times is the integration)
-    const planedem::SinOmc ai = planedem::sin_omc(theta_i), aj = planedem::sin_omc(theta_j);
-    const planedem::SinOmc bi = planedem::sin_omc(TI), bj = planedem::sin_omc(TJ);
+    const planedem::TurnTrig ai = planedem::turn_trig(theta_i), aj = planedem::turn_trig(theta_j);
+    const planedem::TurnTrig bi = planedem::turn_trig(TI), bj = planedem::turn_trig(TJ);
     const double kappa = (ri + rj) / (ri * rj), si = ai.sin, sj = aj.sin;
-    const double n0 = d - rp_i(d) * ai.omc - rp_j(d) * aj.omc;
+    const double n0 = d - rp_i(d) * ai.one_minus_cos - rp_j(d) * aj.one_minus_cos;
     const double s0 = -rp_i(d) * bi.sin - rp_j(d) * bj.sin;
-    const double s1 = bi.omc - bj.omc;
+    const double s1 = bi.one_minus_cos - bj.one_minus_cos;
     const bool tangential = p.ks > 0;
     bool all_at_cap = true;
     has_region = false;

@@ -37,9 +37,9 @@ struct ContactState {
   double common = 0.0;
   double width_prev = 0.0;      // b*: region width one step before; -1 at first touch
   double nx = 0.0, ny = 0.0;    // n direction now
-  // 1 where the last evaluation found the whole region sliding (gross sliding): the common
+  // true where the last evaluation found the whole region sliding (gross sliding): the common
   // turn then moves into the offset when the next step re-anchors (reanchor.h)
-  double sliding = 0.0;
+  bool gross_sliding = false;
   // Resultants of the last evaluation (F_n, F_s, M): the start of the trapezoid that gives the
   // work of the next step (ContactResult::work).
   double Fn_last = 0.0, Fs_last = 0.0, M_last = 0.0;

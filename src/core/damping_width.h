@@ -71,14 +71,15 @@ namespace detail {
     DampingWidth out;
     double elastic = -1.0;    // width of {u_n >= 0}, found once when first needed
     auto elastic_width = [&]() {
-      if (elastic < 0.0) elastic = intersect(superlevel(k.un, 0.0), k.plane).width();
+      if (elastic < 0.0) elastic = intersect(superlevel(k.overlap, 0.0), k.plane).width();
       return elastic;
     };
     double bstar = lagged;
     if constexpr (F::damping) {
       if (p.zeta_n > 0.0 && g.dt > 0.0 && regrow) {
         auto compressed_for = [&](double b) {    // {f_n >= 0}, eta from b
-          return superlevel(p.kn * k.un + eta_over_dt(p.zeta_n, p.kn, b, g) * k.dun, 0.0);
+          return superlevel(p.kn * k.overlap + eta_over_dt(p.zeta_n, p.kn, b, g) * k.overlap_change,
+                            0.0);
         };
         auto width_for = [&](double b) {    // its width on the plane
           return intersect(compressed_for(b), k.plane).width();

@@ -23,7 +23,7 @@ namespace planedem {
 #define PLANEDEM_TANGENTIAL_FIELDS(X)                                                           \
   X(slip[0], even, _) X(slip[1], odd, _) X(slip[2], even, _) X(slip_prev[0], even, _)          \
   X(slip_prev[1], odd, _) X(slip_prev[2], even, _) X(common, even, _) X(Fs_last, even, _)      \
-  X(sliding, even, _)
+  X(gross_sliding, even, _)
 #define PLANEDEM_COHESION_FIELDS(X) X(normal[0], even, _) X(normal[1], odd, _) X(normal[2], even, _)
 // clang-format on
 

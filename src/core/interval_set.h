@@ -50,14 +50,14 @@ struct IntervalSet {
   {
     if (b.empty()) return false;
     Interval out[capacity + 1];
-    int m = 0, held = -1;
+    int m = 0, kept = -1;
     for (int k = 0; k < n; ++k) {
       const Interval &c = piece[k];
       if (c.hi < b.lo) {
         out[m++] = c;
       } else if (b.hi < c.lo) {
-        if (held < 0) {
-          held = m;
+        if (kept < 0) {
+          kept = m;
           out[m++] = b;
         }
         out[m++] = c;
@@ -66,15 +66,15 @@ struct IntervalSet {
         b.hi = std::max(b.hi, c.hi);
       }
     }
-    if (held < 0) {
-      held = m;
+    if (kept < 0) {
+      kept = m;
       out[m++] = b;
     }
     bool overflowed = false;
     if (m > capacity) {
-      int drop = held == 0 ? 1 : 0;
+      int drop = kept == 0 ? 1 : 0;
       for (int k = 0; k < m; ++k)
-        if (k != held && out[k].width() < out[drop].width()) drop = k;
+        if (k != kept && out[k].width() < out[drop].width()) drop = k;
       for (int k = drop; k + 1 < m; ++k) out[k] = out[k + 1];
       --m;
       overflowed = true;

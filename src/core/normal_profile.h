@@ -20,7 +20,7 @@ namespace detail {
     double bstar = 0.0, eta_n_dt = 0.0, eta_s_dt = 0.0;    // eta / dt, and the b* it comes from
     bool have_compressed = false;
     Interval compressed;    // {f_n >= 0}, where the damping width found it on the way
-    Poly dashpot_n, fn;
+    Quadratic dashpot_n, fn;
   };
 
   template <class F>
@@ -33,7 +33,7 @@ namespace detail {
     // emptied it would empty it again, and the lagged damping law would make the region flicker
     // on and off from step to step (docs/model.md, open point 8).
     const bool dormant = s.width_prev == 0.0 && s.region.empty();
-    n.regrow = !dormant || k.dun(-s.origin) > 0.0;
+    n.regrow = !dormant || k.overlap_change(-s.origin) > 0.0;
     if constexpr (F::damping) {
       const DampingWidth dw = damping_width<F>(p, g, k, s.width_prev, n.regrow);
       n.bstar = dw.bstar;
@@ -44,8 +44,8 @@ namespace detail {
         n.eta_s_dt = eta_over_dt(p.zeta_s, p.ks, n.bstar, g);
       }
     }
-    n.dashpot_n = n.eta_n_dt * k.dun;
-    n.fn = p.kn * k.un + n.dashpot_n;
+    n.dashpot_n = n.eta_n_dt * k.overlap_change;
+    n.fn = p.kn * k.overlap + n.dashpot_n;
     return n;
   }
 

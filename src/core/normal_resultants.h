@@ -13,14 +13,15 @@ namespace detail {
   // Stage 5, normal resultants over the region: F_n, the moment about t = 0, int x^2, energy
   // and dashpot work.
   struct NormalResultants {
-    double Fn = 0.0, Mt = 0.0, width = 0.0, X2 = 0.0, compressed = 0.0;
+    double Fn = 0.0, Mt = 0.0, width = 0.0, second_moment = 0.0, compressed = 0.0;
     double energy = 0.0, dissipated = 0.0;
   };
 
   template <class F>
   inline NormalResultants normal_resultants(const IntervalSet &R, const Interval &region_I,
-                                            const Poly &fn, const Poly &un, const Poly &dashpot_n,
-                                            const Poly &dun, double xo, bool energy)
+                                            const Quadratic &fn, const Quadratic &overlap,
+                                            const Quadratic &dashpot_n,
+                                            const Quadratic &overlap_change, double xo, bool energy)
   {
     NormalResultants r;
     for (int m = 0; m < R.n; ++m) {
@@ -31,14 +32,14 @@ namespace detail {
         r.Fn += w * f;
         r.Mt += w * f * t;
         if (energy) {
-          const double u = un(t);
+          const double u = overlap(t);
           r.energy += w * u * u;
         }
-        if constexpr (F::damping) r.dissipated += w * dashpot_n(t) * dun(t);
+        if constexpr (F::damping) r.dissipated += w * dashpot_n(t) * overlap_change(t);
       }
       r.width += b - a;
       const double xa = a + xo, xb = b + xo;
-      r.X2 += (xb * xb * xb - xa * xa * xa) / 3.0;
+      r.second_moment += (xb * xb * xb - xa * xa * xa) / 3.0;
       r.compressed += intersect(R.piece[m], region_I).width();
     }
     return r;

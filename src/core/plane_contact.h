@@ -52,7 +52,7 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   s.delta = g.delta;
   const detail::Kinematics k = detail::kinematics(g, s);
   if (g.delta > k.rmin) out.flags |= beyond_validity;
-  if (!(k.rpi > 0.0 && k.rpj > 0.0)) {
+  if (!(k.arm_i > 0.0 && k.arm_j > 0.0)) {
     out.flags |= too_deep;
     out.alive = true;
     return out;
@@ -68,7 +68,7 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   out.released = region.released;
 
   const detail::NormalResultants nr = detail::normal_resultants<F>(
-      R, region.compressed, n.fn, k.un, n.dashpot_n, k.dun, s.origin, g.energy);
+      R, region.compressed, n.fn, k.overlap, n.dashpot_n, k.overlap_change, s.origin, g.energy);
   out.Fn = nr.Fn;
   out.width = nr.width;
   out.M = nr.Mt + s.origin * nr.Fn;    // M = int f_n x dx = int f_n t dt + xo F_n
@@ -76,7 +76,7 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   out.energy = 0.5 * p.kn * nr.energy;
   out.dissipated_damping = nr.dissipated;
   out.stiff_n = p.kn * nr.width;
-  out.stiff_r = p.kn * nr.X2;
+  out.stiff_r = p.kn * nr.second_moment;
 
   bool gross_sliding = false;
   if constexpr (F::tangential) {
@@ -94,15 +94,15 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
     }
   }
 
-  out.Ti = out.M + k.rpi * out.Fs;
-  out.Tj = -out.M + k.rpj * out.Fs;
+  out.Ti = out.M + k.arm_i * out.Fs;
+  out.Tj = -out.M + k.arm_j * out.Fs;
   out.work = detail::work_of(out, k, s);
   s.Fn_last = out.Fn;
   s.Fs_last = out.Fs;
   s.M_last = out.M;
   out.alive = !R.empty() || g.delta > 0.0;
   out.broken = had_region && R.empty() && F::cohesion && p.tension > 0.0;
-  if constexpr (F::tangential) s.sliding = gross_sliding ? 1.0 : 0.0;
+  if constexpr (F::tangential) s.gross_sliding = gross_sliding;
   return out;
 }
 

@@ -9,12 +9,12 @@
 
 namespace planedem {
 
-struct Poly {
+struct Quadratic {
   double c[3] = {0.0, 0.0, 0.0};    // c[k] multiplies t^k
 
-  static Poly quadratic(double c0, double c1, double c2)
+  static Quadratic of(double c0, double c1, double c2)
   {
-    Poly p;
+    Quadratic p;
     p.c[0] = c0;
     p.c[1] = c1;
     p.c[2] = c2;
@@ -24,19 +24,19 @@ struct Poly {
   double operator()(double t) const { return (c[2] * t + c[1]) * t + c[0]; }
 };
 
-inline Poly operator+(const Poly &p, const Poly &q)
+inline Quadratic operator+(const Quadratic &p, const Quadratic &q)
 {
-  return Poly::quadratic(p.c[0] + q.c[0], p.c[1] + q.c[1], p.c[2] + q.c[2]);
+  return Quadratic::of(p.c[0] + q.c[0], p.c[1] + q.c[1], p.c[2] + q.c[2]);
 }
 
-inline Poly operator-(const Poly &p, const Poly &q)
+inline Quadratic operator-(const Quadratic &p, const Quadratic &q)
 {
-  return Poly::quadratic(p.c[0] - q.c[0], p.c[1] - q.c[1], p.c[2] - q.c[2]);
+  return Quadratic::of(p.c[0] - q.c[0], p.c[1] - q.c[1], p.c[2] - q.c[2]);
 }
 
-inline Poly operator*(double a, const Poly &p)
+inline Quadratic operator*(double a, const Quadratic &p)
 {
-  return Poly::quadratic(a * p.c[0], a * p.c[1], a * p.c[2]);
+  return Quadratic::of(a * p.c[0], a * p.c[1], a * p.c[2]);
 }
 
 // Real roots of c2 x^2 + c1 x + c0 = 0 (numerically stable form); returns how many (0..2),
@@ -68,20 +68,20 @@ inline int real_roots(double c2, double c1, double c0, double roots[2])
 namespace detail {
 
   // {t : p(t) >= level} for a concave quadratic p (c[2] < 0): one interval or empty.
-  inline Interval superlevel(const Poly &p, double level)
+  inline Interval superlevel(const Quadratic &p, double level)
   {
     double r[2];
     if (real_roots(p.c[2], p.c[1], p.c[0] - level, r) != 2) return {};
     return {r[0], r[1]};
   }
 
-  inline Poly linear(double c0, double c1)
+  inline Quadratic linear(double c0, double c1)
   {
-    return Poly::quadratic(c0, c1, 0.0);
+    return Quadratic::of(c0, c1, 0.0);
   }
 
   // Adds the roots of the quadratic p lying strictly inside (a, b) to pts.
-  inline void add_roots(const Poly &p, double a, double b, double *pts, int &n)
+  inline void add_roots(const Quadratic &p, double a, double b, double *pts, int &n)
   {
     double r[2];
     const int k = real_roots(p.c[2], p.c[1], p.c[0], r);

@@ -53,14 +53,14 @@ namespace detail {
   };
 
   template <class F>
-  inline ReanchorChoice reanchor_choice(const ContactParams &p, double rpi, double rpj,
+  inline ReanchorChoice reanchor_choice(const ContactParams &p, double arm_i, double arm_j,
                                         const ContactState &s)
   {
     ReanchorChoice c;
     const double ti = s.theta_i, tj = s.theta_j;
     const bool has_region = !s.region.empty();
     const double width = s.region.width();
-    const bool gross_sliding = s.sliding != 0.0;
+    const bool gross_sliding = s.gross_sliding;
     // a bond: a pair that can hold tension and has a region, compressed or not (a bond that is
     // fully compressed for a moment keeps its bending)
     c.bond = F::cohesion && can_bond(p) && has_region;
@@ -69,14 +69,14 @@ namespace detail {
     // rolling moment is switched off for contacts that cannot hold tension)
     c.turns = has_region && (c.bond || p.rolling);
     // the turns without the common one: the relative turn that bends (and rolls) the contact
-    const double common = (rpi * ti + rpj * tj) / (rpi + rpj);
+    const double common = (arm_i * ti + arm_j * tj) / (arm_i + arm_j);
     c.bent_i = ti - common;
     c.bent_j = tj - common;
     // how far the faces rolled: r'_i bent_i = -r'_j bent_j. Past the region's width, a bond
     // moves its reference with its material; a contact that cannot hold tension restarts its
     // plane (the material rolling in arrives undeformed, not carrying the offset, whose normal
     // force would otherwise grow without bound as the disc rolls on)
-    c.rolled_off = c.turns && std::fabs(rpi * c.bent_i) > width;
+    c.rolled_off = c.turns && std::fabs(arm_i * c.bent_i) > width;
     c.keep_i = c.turns && !c.rolled_off ? c.bent_i : 0.0;
     c.keep_j = c.turns && !c.rolled_off ? c.bent_j : 0.0;
     // the common turn goes on as an angle while some point sticks; under gross sliding (and
@@ -90,37 +90,38 @@ namespace detail {
   // u_s = a + b x = (a + b xo) + b t. Zero while the relative and the common turn are both kept
   // (the totals are the same); nothing to keep without tangential springs or a region.
   template <class F>
-  inline Poly reanchored_slip(const ReanchorChoice &c, double rpi, double rpj,
-                              const ContactState &s)
+  inline Quadratic reanchored_slip(const ReanchorChoice &c, double arm_i, double arm_j,
+                                   const ContactState &s)
   {
-    if (s.region.empty()) return Poly();
+    if (s.region.empty()) return Quadratic();
     double ca = 0.0, cb = 0.0;
     if (F::tangential && !(c.turns && !c.rolled_off && c.keep_common != 0.0)) {
-      const SinOmc ai = sin_omc(s.theta_i + s.common), aj = sin_omc(s.theta_j + s.common);
-      const SinOmc ni = sin_omc(c.keep_i + c.keep_common), nj = sin_omc(c.keep_j + c.keep_common);
-      ca = s0_of(rpi, rpj, ai.sin, aj.sin) - s0_of(rpi, rpj, ni.sin, nj.sin);
-      cb = (ai.omc - aj.omc) - (ni.omc - nj.omc);
+      const TurnTrig ai = turn_trig(s.theta_i + s.common), aj = turn_trig(s.theta_j + s.common);
+      const TurnTrig ni = turn_trig(c.keep_i + c.keep_common),
+                     nj = turn_trig(c.keep_j + c.keep_common);
+      ca = turn_offset(arm_i, arm_j, ai.sin, aj.sin) - turn_offset(arm_i, arm_j, ni.sin, nj.sin);
+      cb = (ai.one_minus_cos - aj.one_minus_cos) - (ni.one_minus_cos - nj.one_minus_cos);
     }
-    return Poly::quadratic(s.slip[0], s.slip[1], s.slip[2]) - linear(ca + cb * s.origin, cb);
+    return Quadratic::of(s.slip[0], s.slip[1], s.slip[2]) - linear(ca + cb * s.origin, cb);
   }
 
   // A bond that rolled off moves its reference to where its material is now: material at old x
   // is at x + shift, the mean tangential move of the two faces, and the normal displacement the
   // dropped (bent) turns carried goes into the normal offset.
-  inline Poly rolled_off_normal(const ReanchorChoice &c, double ri, double rj, double rpi,
-                                double rpj, const ContactState &s, double &shift)
+  inline Quadratic rolled_off_normal(const ReanchorChoice &c, double ri, double rj, double arm_i,
+                                     double arm_j, const ContactState &s, double &shift)
   {
-    const SinOmc bi = sin_omc(c.bent_i), bj = sin_omc(c.bent_j);
+    const TurnTrig bi = turn_trig(c.bent_i), bj = turn_trig(c.bent_j);
     const double xo = s.origin;
-    shift = 0.5 * (rpi * bi.sin - rpj * bj.sin);
+    shift = 0.5 * (arm_i * bi.sin - arm_j * bj.sin);
     // N_new(x) = q(x - shift) + kappa x^2 / 2, q = u_n - delta in the old labels (kept turns
     // only: the common turn's parting of the faces is not carried), written in the new local
     // coordinate t' = x - (xo + shift): the kappa terms leave a linear part
-    const double A = -rpi * bi.omc - rpj * bj.omc;
+    const double A = -arm_i * bi.one_minus_cos - arm_j * bj.one_minus_cos;
     const double B = bj.sin - bi.sin;
     const double kappa = (ri + rj) / (ri * rj);
-    return Poly::quadratic(A + B * xo + kappa * (xo + 0.5 * shift) * shift + s.normal[0],
-                           B + kappa * shift + s.normal[1], s.normal[2]);
+    return Quadratic::of(A + B * xo + kappa * (xo + 0.5 * shift) * shift + s.normal[0],
+                         B + kappa * shift + s.normal[1], s.normal[2]);
   }
 
 }    // namespace detail
@@ -131,21 +132,22 @@ inline Reanchor reanchor_of(const ContactParams &p, double ri, double rj, const 
 {
   Reanchor r;
   const double ti = s.theta_i, tj = s.theta_j, sum = ri + rj, inv = 1.0 / sum;
-  const double rpi = ri - s.delta * rj * inv, rpj = rj - s.delta * ri * inv;
+  const double arm_i = ri - s.delta * rj * inv, arm_j = rj - s.delta * ri * inv;
   const bool has_normal = s.normal[0] != 0.0 || s.normal[1] != 0.0 || s.normal[2] != 0.0;
   if (!(ti != 0.0 || tj != 0.0 || has_normal || s.common != 0.0)) return r;
-  if (!(rpi > 0.0 && rpj > 0.0)) return r;    // too deep: nothing was evaluated
-  const detail::ReanchorChoice c = detail::reanchor_choice<F>(p, rpi, rpj, s);
+  if (!(arm_i > 0.0 && arm_j > 0.0)) return r;    // too deep: nothing was evaluated
+  const detail::ReanchorChoice c = detail::reanchor_choice<F>(p, arm_i, arm_j, s);
   if (!(c.keep_i != ti || c.keep_j != tj || c.keep_common != s.common || (!c.bond && has_normal)))
     return r;
   r.active = true;
   r.theta_i = c.keep_i;
   r.theta_j = c.keep_j;
   r.common = c.keep_common;
-  const Poly slip = detail::reanchored_slip<F>(c, rpi, rpj, s);
+  const Quadratic slip = detail::reanchored_slip<F>(c, arm_i, arm_j, s);
   // a bond keeps its normal offset, other contacts drop it
-  Poly normal = c.bond ? Poly::quadratic(s.normal[0], s.normal[1], s.normal[2]) : Poly();
-  if (c.rolled_off && c.bond) normal = detail::rolled_off_normal(c, ri, rj, rpi, rpj, s, r.shift);
+  Quadratic normal = c.bond ? Quadratic::of(s.normal[0], s.normal[1], s.normal[2]) : Quadratic();
+  if (c.rolled_off && c.bond)
+    normal = detail::rolled_off_normal(c, ri, rj, arm_i, arm_j, s, r.shift);
   for (int m = 0; m < 3; ++m) {
     r.slip[m] = slip.c[m];
     r.normal[m] = normal.c[m];

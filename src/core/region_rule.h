@@ -23,9 +23,9 @@ namespace detail {
   inline double released_energy(double kn, const Kinematics &k, const IntervalSet &before,
                                 const IntervalSet &now)
   {
-    const Poly un0 = k.un - k.dun;
+    const Quadratic overlap_before = k.overlap - k.overlap_change;
     double released = 0.0;
-    auto spring = [&](double t) { return un0(t) * k.un(t); };
+    auto spring = [&](double t) { return overlap_before(t) * k.overlap(t); };
     if (before.n == 1 && now.n == 1) {
       // dropped minus added = int over before - int over now = int_a0^a + int_b^b0, oriented:
       // two slivers at the ends, without asking which end grew (a single-piece region: every

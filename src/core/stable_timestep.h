@@ -81,17 +81,17 @@ inline void stiffen_to_reach(ContactModes &c, double kn, double kappa, double de
       std::pow(15.0 / 16.0 * mred * speed * speed / (kn * std::sqrt(2.0 / kappa)), 0.4);
   const double zeta = c.Cn / (2.0 * std::sqrt(c.Kn * mred));
   const double reach = std::max(delta, 0.0) + damped_overshoot(zeta) * std::min(linear, chord);
-  const double w = std::min(2.0 * std::sqrt(2.0 * reach / kappa), 2.0 * rmin);
-  if (!(w > width)) return;
-  const double f = w / width, soften = 1.0 / std::sqrt(f);
+  const double reach_width = std::min(2.0 * std::sqrt(2.0 * reach / kappa), 2.0 * rmin);
+  if (!(reach_width > width)) return;
+  const double f = reach_width / width, soften = 1.0 / std::sqrt(f);
   const double eta_n = c.Cn / width * soften, eta_s = c.Cs / width * soften;
-  const double X2 = std::max(c.Kr / kn, w * w * w / 12.0);
+  const double second_moment = std::max(c.Kr / kn, reach_width * reach_width * reach_width / 12.0);
   c.Kn *= f;
   c.Ks *= f;
-  c.Kr = kn * X2;
-  c.Cn = eta_n * w;
-  c.Cs = eta_s * w;
-  c.Cr = eta_n * X2;
+  c.Kr = kn * second_moment;
+  c.Cn = eta_n * reach_width;
+  c.Cs = eta_s * reach_width;
+  c.Cr = eta_n * second_moment;
 }
 
 // A disc's moment of inertia about its centre, per unit thickness.

@@ -2,7 +2,7 @@
 // f_n <= 0) on the spring-dashpot, integrated piece by piece between the break points of its
 // branches, and the slip offset it leaves (stage 7).
 //
-// slip plastic: the spring is held at the cap point by point and the dashpot acts only within
+// slip plastic: the spring is clamp at the cap point by point and the dashpot acts only within
 // it, f_s = clamp(clamp(spring) + dashpot), so a point that slid keeps its spring at the cap when
 // the motion stops. slip elastic (the paper's literal rule): f_s = clamp(spring + dashpot),
 // nothing remembered.
@@ -43,7 +43,7 @@ namespace detail {
   }
 
   // the branch of clamp(v, -cap, cap) at tm
-  inline Poly clamp_branch(const Poly &v, const Poly &cap, double tm)
+  inline Quadratic clamp_branch(const Quadratic &v, const Quadratic &cap, double tm)
   {
     const double vm = v(tm), capm = cap(tm);
     return vm > capm ? cap : (vm < -capm ? -1.0 * cap : v);
@@ -51,7 +51,7 @@ namespace detail {
 
   // |q| <= c on [a, b]: at both ends, and at the extremum where it lies inside (found without a
   // division: q' changes sign there, and q(v) = c0 - c1^2 / (4 c2))
-  inline bool within(const Poly &q, double c, double a, double b)
+  inline bool within(const Quadratic &q, double c, double a, double b)
   {
     if (!(std::fabs(q(a)) <= c && std::fabs(q(b)) <= c)) return false;
     const double da = 2.0 * q.c[2] * a + q.c[1], db = 2.0 * q.c[2] * b + q.c[1];
@@ -62,14 +62,14 @@ namespace detail {
   // The integrals of one evaluation's tangential part, gathered segment by segment.
   template <class F> struct ShearIntegrals {
     const ContactParams &p;
-    const Poly &spring_trial, &dashpot_s, &dus;
+    const Quadratic &spring_trial, &dashpot_s, &dus;
     bool energy;
-    Poly total;                 // spring trial + dashpot: the force before the cap
+    Quadratic total;            // spring trial + dashpot: the force before the cap
     double centre, inv_half;    // xi = (t - centre) / half the region: the slip moments' scale
     TangentialResult out;
 
-    ShearIntegrals(const ContactParams &p_, const IntervalSet &R, const Poly &spring_trial_,
-                   const Poly &dashpot_s_, const Poly &dus_, bool energy_)
+    ShearIntegrals(const ContactParams &p_, const IntervalSet &R, const Quadratic &spring_trial_,
+                   const Quadratic &dashpot_s_, const Quadratic &dus_, bool energy_)
         : p(p_), spring_trial(spring_trial_), dashpot_s(dashpot_s_), dus(dus_), energy(energy_)
     {
       total = spring_trial + dashpot_s;
@@ -80,11 +80,11 @@ namespace detail {
     }
 
     // one segment on which every branch is fixed: `spring` the spring's branch, `f` the force's
-    void segment(double t0, double t1, const Poly &spring, const Poly &f)
+    void segment(double t0, double t1, const Quadratic &spring, const Quadratic &f)
     {
       // the dashpot's work: all of it in the literal mode, the part within the cap here
-      const Poly damper = F::plastic ? f - spring : dashpot_s;
-      const Poly dslip = (1.0 / p.ks) * (spring_trial - spring);    // point-wise slip
+      const Quadratic damper = F::plastic ? f - spring : dashpot_s;
+      const Quadratic dslip = (1.0 / p.ks) * (spring_trial - spring);    // point-wise slip
       const bool slips =
           F::plastic && (dslip.c[0] != 0.0 || dslip.c[1] != 0.0 || dslip.c[2] != 0.0);
       const GaussNodes g = gauss_nodes(t0, t1);
@@ -114,11 +114,11 @@ namespace detail {
   }
 
   // slip plastic, (t0, t1) under one cap: first the zones of the spring (stuck: |spring trial|
-  // <= cap, or held at +cap or -cap), then within each zone the crossings of the force's clamp
+  // <= cap, or clamp at +cap or -cap), then within each zone the crossings of the force's clamp
   // that can occur there: spring + dashpot = +-cap where stuck; dashpot = 0 and dashpot = -+2 cap
-  // where held at +-cap.
+  // where clamp at +-cap.
   template <class F>
-  inline void plastic_crossings(ShearIntegrals<F> &in, double t0, double t1, const Poly &cap)
+  inline void plastic_crossings(ShearIntegrals<F> &in, double t0, double t1, const Quadratic &cap)
   {
     double z[6];
     int nz = 0;
@@ -128,24 +128,24 @@ namespace detail {
     z[nz++] = t1;
     for_each_segment(z, nz, [&](double z0, double z1) {
       const double zm = 0.5 * (z0 + z1), spring_mid = in.spring_trial(zm), cap_mid = cap(zm);
-      const int held = spring_mid > cap_mid ? 1 : (spring_mid < -cap_mid ? -1 : 0);
-      const Poly spring = held == 0 ? in.spring_trial : (held > 0 ? cap : -1.0 * cap);
+      const int clamp = spring_mid > cap_mid ? 1 : (spring_mid < -cap_mid ? -1 : 0);
+      const Quadratic spring = clamp == 0 ? in.spring_trial : (clamp > 0 ? cap : -1.0 * cap);
       double pts[6];
       int np = 0;
       pts[np++] = z0;
-      if (held == 0) {
+      if (clamp == 0) {
         if constexpr (F::damping) {    // without dashpots the force is the stuck spring
           add_roots(in.total - cap, z0, z1, pts, np);
           add_roots(in.total + cap, z0, z1, pts, np);
         }
         in.out.gross_sliding = false;
       } else if constexpr (F::damping) {
-        // held at +cap, the force leaves the cap only where the (linear) dashpot pulls back,
+        // clamp at +cap, the force leaves the cap only where the (linear) dashpot pulls back,
         // d < 0: where d >= 0 at both ends of the zone, f = cap throughout
         const double d0 = in.dashpot_s(z0), d1 = in.dashpot_s(z1);
-        if (held > 0 ? (d0 < 0.0 || d1 < 0.0) : (d0 > 0.0 || d1 > 0.0)) {
+        if (clamp > 0 ? (d0 < 0.0 || d1 < 0.0) : (d0 > 0.0 || d1 > 0.0)) {
           add_roots(in.dashpot_s, z0, z1, pts, np);
-          add_roots(held > 0 ? in.dashpot_s + 2.0 * cap : in.dashpot_s - 2.0 * cap, z0, z1, pts,
+          add_roots(clamp > 0 ? in.dashpot_s + 2.0 * cap : in.dashpot_s - 2.0 * cap, z0, z1, pts,
                     np);
         }
       }
@@ -158,7 +158,7 @@ namespace detail {
 
   // slip elastic, (t0, t1) under one cap: split where spring + dashpot crosses +-cap.
   template <class F>
-  inline void elastic_crossings(ShearIntegrals<F> &in, double t0, double t1, const Poly &cap)
+  inline void elastic_crossings(ShearIntegrals<F> &in, double t0, double t1, const Quadratic &cap)
   {
     double pts[6];
     int np = 0;
@@ -168,7 +168,7 @@ namespace detail {
     pts[np++] = t1;
     for_each_segment(pts, np, [&](double s0, double s1) {
       const double sm = 0.5 * (s0 + s1);
-      const Poly f = clamp_branch(in.total, cap, sm);
+      const Quadratic f = clamp_branch(in.total, cap, sm);
       if (std::fabs(in.total(sm)) <= cap(sm)) in.out.gross_sliding = false;
       in.segment(s0, s1, f - in.dashpot_s, f);
     });
@@ -195,12 +195,12 @@ namespace detail {
   // `compressed` = {f_n >= 0} (the region rule's part I: f_n changes sign there; without
   // cohesion the region is that set, with no end inside), then at the crossings of the clamps.
   template <class F>
-  inline void general_path(ShearIntegrals<F> &in, const IntervalSet &R, const Poly &fn,
+  inline void general_path(ShearIntegrals<F> &in, const IntervalSet &R, const Quadratic &fn,
                            const Interval &compressed)
   {
     const double coh = F::cohesion ? in.p.cohesion : 0.0;
-    const Poly cohesion_cap = linear(coh, 0.0);                 // where f_n <= 0
-    const Poly compressed_cap = cohesion_cap + in.p.mu * fn;    // where f_n > 0
+    const Quadratic cohesion_cap = linear(coh, 0.0);                 // where f_n <= 0
+    const Quadratic compressed_cap = cohesion_cap + in.p.mu * fn;    // where f_n > 0
     for (int m = 0; m < R.n; ++m) {
       const double a = R.piece[m].lo, b = R.piece[m].hi;
       double pts[4];
@@ -214,7 +214,7 @@ namespace detail {
       }
       pts[np++] = b;
       for_each_segment(pts, np, [&](double t0, double t1) {
-        const Poly &cap = fn(0.5 * (t0 + t1)) > 0.0 ? compressed_cap : cohesion_cap;
+        const Quadratic &cap = fn(0.5 * (t0 + t1)) > 0.0 ? compressed_cap : cohesion_cap;
         if constexpr (F::plastic)
           plastic_crossings(in, t0, t1, cap);
         else
@@ -226,9 +226,10 @@ namespace detail {
   // The tangential resultants over the region R: the stuck bond's path where it applies, the
   // general one elsewhere.
   template <class F>
-  inline TangentialResult tangential(const ContactParams &p, const IntervalSet &R, const Poly &fn,
-                                     const Interval &compressed, const Poly &spring_trial,
-                                     const Poly &dashpot_s, const Poly &dus, bool energy)
+  inline TangentialResult tangential(const ContactParams &p, const IntervalSet &R,
+                                     const Quadratic &fn, const Interval &compressed,
+                                     const Quadratic &spring_trial, const Quadratic &dashpot_s,
+                                     const Quadratic &dus, bool energy)
   {
     ShearIntegrals<F> in(p, R, spring_trial, dashpot_s, dus, energy);
     if constexpr (F::cohesion)
@@ -240,10 +241,10 @@ namespace detail {
   // The same by the general path alone, where the stuck bond's would apply too: what that path
   // is checked against.
   template <class F>
-  inline TangentialResult tangential_general(const ContactParams &p, const IntervalSet &R,
-                                             const Poly &fn, const Interval &compressed,
-                                             const Poly &spring_trial, const Poly &dashpot_s,
-                                             const Poly &dus, bool energy)
+  inline TangentialResult
+  tangential_general(const ContactParams &p, const IntervalSet &R, const Quadratic &fn,
+                     const Interval &compressed, const Quadratic &spring_trial,
+                     const Quadratic &dashpot_s, const Quadratic &dus, bool energy)
   {
     ShearIntegrals<F> in(p, R, spring_trial, dashpot_s, dus, energy);
     general_path(in, R, fn, compressed);

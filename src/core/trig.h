@@ -13,15 +13,15 @@ namespace planedem {
 constexpr double small_angle = 0.25;
 
 // sin t and 1 - cos t (the latter without the cancellation of 1 - cos t near zero)
-struct SinOmc {
-  double sin = 0.0, omc = 0.0;
+struct TurnTrig {
+  double sin = 0.0, one_minus_cos = 0.0;
 };
 
 // Below this |t| three terms of each series are exact to round-off (the first term left out is
 // below 1e-20 of the result); a contact's turns are nearly always this small.
 constexpr double tiny_angle = 2e-3;
 
-inline SinOmc sin_omc(double t)
+inline TurnTrig turn_trig(double t)
 {
   const double at = std::fabs(t);
   if (at < tiny_angle) {

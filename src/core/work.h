@@ -18,8 +18,8 @@ namespace detail {
     const double dd = s.delta - s.delta_prev, dti = s.theta_i - s.theta_i_prev,
                  dtj = s.theta_j - s.theta_j_prev;
     return 0.5 * ((now.Fn + s.Fn_last) * dd - (now.M + s.M_last) * (dti - dtj) -
-                  (now.Fs * k.rpi + s.Fs_last * k.rpi0) * dti -
-                  (now.Fs * k.rpj + s.Fs_last * k.rpj0) * dtj);
+                  (now.Fs * k.arm_i + s.Fs_last * k.arm_i0) * dti -
+                  (now.Fs * k.arm_j + s.Fs_last * k.arm_j0) * dtj);
   }
 
 }    // namespace detail

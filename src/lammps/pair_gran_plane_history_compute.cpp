@@ -34,27 +34,27 @@ inline void PairGranPlaneHistory::tally(const pd::StepOutcome &out, bool advanci
                                         bool owns_j, double *stat)
 {
   const pd::ContactResult &res = out.result;
-  const double w = owns_j ? 1.0 : 0.5;
-  if (out.bond) stat[BONDS] += w;
-  if (out.formed) stat[FORMED] += w;
+  const double share = owns_j ? 1.0 : 0.5;
+  if (out.bond) stat[BONDS] += share;
+  if (out.formed) stat[FORMED] += share;
   if (advancing) {
-    if (res.broken) stat[BROKEN] += w;
-    if (res.flags & pd::region_overflow) stat[OVERFLOW] += w;
-    if (res.flags & pd::too_wide) stat[CLIPPED] += w;
-    stat[DISS_DAMPING] += w * res.dissipated_damping;
-    stat[DISS_SLIP] += w * res.dissipated_slip;
-    stat[RELEASED] += w * res.released;
-    stat[WORK] += w * res.work;
+    if (res.broken) stat[BROKEN] += share;
+    if (res.flags & pd::region_overflow) stat[OVERFLOW] += share;
+    if (res.flags & pd::too_wide) stat[CLIPPED] += share;
+    stat[DISS_DAMPING] += share * res.dissipated_damping;
+    stat[DISS_SLIP] += share * res.dissipated_slip;
+    stat[RELEASED] += share * res.released;
+    stat[WORK] += share * res.work;
   }
   if (!res.alive) return;
   if (res.width > 0.0) {
-    stat[CONTACTS] += w;
+    stat[CONTACTS] += share;
     if (damage) {
       contact_count[i] += 1.0;
       if (owns_j) contact_count[j] += 1.0;
     }
   }
-  if (res.tension_width > 0.0) stat[TENSION] += w;
+  if (res.tension_width > 0.0) stat[TENSION] += share;
 }
 
 template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)

@@ -92,13 +92,13 @@ template <class F> void PairGranPlaneHistory::settle_dropped_bonds_with(double *
   const double *radius = atom->radius;
   const int *type = atom->type;
   const double skin = neighbor->skin, dt = update->dt;
-  const int dnum = size_history, ntypes1 = atom->ntypes + 1;
+  const int nvalues = size_history, ntypes1 = atom->ntypes + 1;
   // A partner that is not even a ghost moved out of reach within the step (and broke, as no
   // rotation holds a bond open that far), unless atoms were deleted: then the bookkeeping
   // counts its bond as lost. Its type is unknown here: the bond broke if every type pair of
   // this atom's type has a tensile strength; if some have none, it may not have been a bond.
   const bool none_deleted = atom->natoms == natoms_last;
-  partner_buf.resize(1 + static_cast<size_t>(fix_history->get_maxpartner()) * (dnum + 1));
+  partner_buf.resize(1 + static_cast<size_t>(fix_history->get_maxpartner()) * (nvalues + 1));
   pd::StepInput in;
   in.check_history = false;    // each partner's entry is its own
   in.max_gap = -HUGE_VAL;      // a dropped bond that still holds is lost
@@ -107,7 +107,7 @@ template <class F> void PairGranPlaneHistory::settle_dropped_bonds_with(double *
     fix_history->pack_exchange(i, partner_buf.data());
     const int npartner = static_cast<int>(partner_buf[0]);
     for (int k = 0; k < npartner; ++k) {
-      double *entry = &partner_buf[1 + k * (dnum + 1)];
+      double *entry = &partner_buf[1 + k * (nvalues + 1)];
       int j = atom->map(static_cast<tagint>(ubuf(entry[0]).i));
       const bool bonded = !pd::unpack<F::tangential, F::cohesion>(entry + 1).region.empty();
       if (j < 0) {
@@ -183,20 +183,20 @@ void PairGranPlaneHistory::write_contacts_for_data_file()
 // (in i's view).
 std::vector<double> PairGranPlaneHistory::gather_contacts()
 {
-  const int dnum = size_history;
+  const int nvalues = size_history;
   std::vector<double> mine,
-      entry(1 + static_cast<size_t>(fix_history->get_maxpartner()) * (dnum + 1));
+      entry(1 + static_cast<size_t>(fix_history->get_maxpartner()) * (nvalues + 1));
   tagint *tag = atom->tag;
   for (int i = 0; i < atom->nlocal; ++i) {
     fix_history->pack_exchange(i, entry.data());
     const int n = static_cast<int>(entry[0]);
     for (int k = 0; k < n; ++k) {
-      const double *e = &entry[1 + k * (dnum + 1)];
+      const double *e = &entry[1 + k * (nvalues + 1)];
       const tagint j = static_cast<tagint>(ubuf(e[0]).i);
       if (j < tag[i]) continue;
       mine.push_back(static_cast<double>(tag[i]));
       mine.push_back(static_cast<double>(j));
-      mine.insert(mine.end(), e + 1, e + 1 + dnum);
+      mine.insert(mine.end(), e + 1, e + 1 + nvalues);
     }
   }
   int count = static_cast<int>(mine.size());
@@ -216,7 +216,7 @@ std::vector<double> PairGranPlaneHistory::gather_contacts()
 void PairGranPlaneHistory::write_contacts_file(const std::string &path,
                                                const std::vector<double> &all)
 {
-  const int dnum = size_history, row = dnum + 2;
+  const int nvalues = size_history, row = nvalues + 2;
   int ok = 1;
   if (comm->me == 0) {
     FILE *fp = fopen(path.c_str(), "w");
@@ -227,7 +227,7 @@ void PairGranPlaneHistory::write_contacts_file(const std::string &path,
                  "{}, written by write_data at step {}; read_data of the data file reads it "
                  "back through its pair coefficients (contacts {})\n",
                  HEADER, update->ntimestep, platform::path_basename(path));
-      fmt::print(fp, "layout {} tangential {} cohesion {} contacts {}\n", dnum,
+      fmt::print(fp, "layout {} tangential {} cohesion {} contacts {}\n", nvalues,
                  stored.tangential ? 1 : 0, stored.cohesion ? 1 : 0, all.size() / row);
       fmt::print(fp,
                  "totals broken {:.17g} damping {:.17g} slip {:.17g} released {:.17g} work "
@@ -235,7 +235,7 @@ void PairGranPlaneHistory::write_contacts_file(const std::string &path,
                  broken_total, diss_damping_total, diss_slip_total, released_total, work_total);
       for (size_t r = 0; r < all.size(); r += row) {
         fmt::print(fp, "{} {}", static_cast<tagint>(all[r]), static_cast<tagint>(all[r + 1]));
-        for (int k = 0; k < dnum; ++k) fmt::print(fp, " {:.17g}", all[r + 2 + k]);
+        for (int k = 0; k < nvalues; ++k) fmt::print(fp, " {:.17g}", all[r + 2 + k]);
         fputc('\n', fp);
       }
       ok = fclose(fp) == 0;
@@ -445,19 +445,20 @@ void PairGranPlaneHistory::keep_local_contacts(const std::vector<double> &chunk,
 // replaced).
 void PairGranPlaneHistory::merge_contacts(ContactsByAtom &add)
 {
-  const int dnum = size_history;
+  const int nvalues = size_history;
   fix_history->init();    // its per-atom pages, as before unpack_restart
   std::vector<double> merged;
   for (auto &kv : add) {
     const int i = kv.first;
     merged.resize(1 + (static_cast<size_t>(fix_history->get_maxpartner()) + kv.second.size()) *
-                          (dnum + 1));
+                          (nvalues + 1));
     fix_history->pack_exchange(i, merged.data());
     int n = static_cast<int>(merged[0]);
     for (auto &entry : kv.second) {
       int k = 0;
-      while (k < n && static_cast<tagint>(ubuf(merged[1 + k * (dnum + 1)]).i) != entry.first) ++k;
-      double *slot = &merged[1 + k * (dnum + 1)];
+      while (k < n && static_cast<tagint>(ubuf(merged[1 + k * (nvalues + 1)]).i) != entry.first)
+        ++k;
+      double *slot = &merged[1 + k * (nvalues + 1)];
       slot[0] = ubuf(entry.first).d;
       std::copy(entry.second.begin(), entry.second.end(), slot + 1);
       if (k == n) ++n;

@@ -145,7 +145,7 @@ TEST(ContactState, FirstTouchStartsFromRest)
   const double zero[] = {s.theta_i,      s.theta_j,      s.theta_i_prev, s.theta_j_prev,
                          s.origin,       s.slip[0],      s.slip[1],      s.slip[2],
                          s.slip_prev[0], s.slip_prev[1], s.slip_prev[2], s.normal[0],
-                         s.normal[1],    s.normal[2],    s.common,       s.sliding,
+                         s.normal[1],    s.normal[2],    s.common,       double(s.gross_sliding),
                          s.Fn_last,      s.Fs_last,      s.M_last,       s.pair_key};
   for (double z : zero) EXPECT_EQ(z, 0.0);
   EXPECT_TRUE(s.region.empty());

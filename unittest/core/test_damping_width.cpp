@@ -85,17 +85,17 @@ TEST(FirstTouch, ASliverOfRegionGetsTheSelfConsistentWidthToo)
   const ContactResult a = evaluate<Full>(p, g, sliver);
   const ContactResult b = evaluate<Full>(p, g, fresh);
   // what the lagged width would give: the width of {f_n >= 0}, f_n = kn u_n + eta du_n/dt
-  const double kappa = (ri + rj) / (ri * rj), rpi = ri + 3.3e-6 * rj / (ri + rj);
-  const double rpj = rj + 3.3e-6 * ri / (ri + rj);
+  const double kappa = (ri + rj) / (ri * rj), arm_i = ri + 3.3e-6 * rj / (ri + rj);
+  const double arm_j = rj + 3.3e-6 * ri / (ri + rj);
   const double eta = zn * 2 * std::sqrt(m * kn / 1e-8);
   double lagged_width = 0.0;
   const int n = 200000;
   for (int k = 0; k < n; ++k) {
     const double x = -ri + (k + 0.5) * 2 * ri / n;
-    const double un =
-        g.delta - 0.5 * kappa * x * x + 2 * std::sin(4e-4) * x - (rpi + rpj) * (1 - std::cos(4e-4));
-    const double dun = 2 * std::sin(4e-4) * x - (rpi + rpj) * (1 - std::cos(4e-4));
-    if (kn * un + eta * dun / dt >= 0) lagged_width += 2 * ri / n;
+    const double overlap = g.delta - 0.5 * kappa * x * x + 2 * std::sin(4e-4) * x -
+                           (arm_i + arm_j) * (1 - std::cos(4e-4));
+    const double overlap_change = 2 * std::sin(4e-4) * x - (arm_i + arm_j) * (1 - std::cos(4e-4));
+    if (kn * overlap + eta * overlap_change / dt >= 0) lagged_width += 2 * ri / n;
   }
   EXPECT_GT(lagged_width, 0.5 * ri);    // the case the rule is for
   EXPECT_LT(a.width, 0.1 * lagged_width);
@@ -176,12 +176,12 @@ TEST(DampingWidth, TheRootTakenIsTheFirstAboveTheLaggedWidth)
     const ContactResult res = evaluate<Features<true, true, false, true>>(p, g, t);
     // the width {f_n >= 0} for a damping width b, independently: f_n = A + B x + C x^2
     const double kappa = 2 / r, rp = r - delta / 2, rp0 = r - delta0 / 2;
-    const double un0 = delta - 2 * rp * (1 - std::cos(th)), un1 = -2 * std::sin(th);
-    const double dn0 = un0 - (delta0 - 2 * rp0 * (1 - std::cos(th0))),
+    const double overlap_before = delta - 2 * rp * (1 - std::cos(th)), un1 = -2 * std::sin(th);
+    const double dn0 = overlap_before - (delta0 - 2 * rp0 * (1 - std::cos(th0))),
                  dn1 = un1 + 2 * std::sin(th0);
     auto width = [&](double b) {
       const double e = zn * 2 * std::sqrt(m * kn / b) / dt;
-      const double A = kn * un0 + e * dn0, B = kn * un1 + e * dn1, C = -0.5 * kn * kappa;
+      const double A = kn * overlap_before + e * dn0, B = kn * un1 + e * dn1, C = -0.5 * kn * kappa;
       const double disc = B * B - 4 * A * C;
       if (disc <= 0) return 0.0;
       const double x1 = (-B + std::sqrt(disc)) / (2 * C), x2 = (-B - std::sqrt(disc)) / (2 * C);

@@ -20,8 +20,8 @@ namespace {
 
 using AllOn = Features<true, true, true, true>;
 
-// A state whose every field holds its own value (none zero, no two alike), with a region of
-// `pieces` pieces.
+// A state whose every field holds its own value (none zero, no two alike; the sliding flag, a bool,
+// is true and stored as 1), with a region of `pieces` pieces.
 ContactState distinct_state(int pieces)
 {
   ContactState s;
@@ -30,7 +30,7 @@ ContactState distinct_state(int pieces)
   s.theta_i = next(), s.theta_j = next(), s.theta_i_prev = next(), s.theta_j_prev = next();
   s.delta = next(), s.delta_prev = next(), s.origin = next();
   for (int k = 0; k < 3; ++k) s.slip[k] = next(), s.slip_prev[k] = next(), s.normal[k] = next();
-  s.common = next(), s.width_prev = next(), s.nx = next(), s.ny = next(), s.sliding = next();
+  s.common = next(), s.width_prev = next(), s.nx = next(), s.ny = next(), s.gross_sliding = true;
   s.Fn_last = next(), s.Fs_last = next(), s.M_last = next(), s.pair_key = next();
   s.region.n = pieces;
   for (int m = 0; m < pieces; ++m) s.region.piece[m] = {-100.0 + 10.0 * m, -95.0 + 10.0 * m};
@@ -83,7 +83,7 @@ TEST(Layout, RoundTripAndSwapInvolution)
         for (int k = 0; k < 3; ++k) s.slip[k] = U(rng), s.slip_prev[k] = U(rng);
         s.common = U(rng);
         s.Fs_last = U(rng);
-        s.sliding = 1.0;
+        s.gross_sliding = true;
       }
       if (c)
         for (int k = 0; k < 3; ++k) s.normal[k] = U(rng);
@@ -139,7 +139,7 @@ TEST(Layout, EveryLayoutStoresItsFieldsOnceAndZeroesTheRest)
                                   s.Fn_last,    s.M_last,  s.pair_key};
       if (t) {
         for (int k = 0; k < 3; ++k) want.push_back(s.slip[k]), want.push_back(s.slip_prev[k]);
-        want.insert(want.end(), {s.common, s.Fs_last, s.sliding});
+        want.insert(want.end(), {s.common, s.Fs_last, double(s.gross_sliding)});
       }
       if (c)
         for (int k = 0; k < 3; ++k) want.push_back(s.normal[k]);
@@ -160,7 +160,7 @@ TEST(Layout, EveryLayoutStoresItsFieldsOnceAndZeroesTheRest)
       }
       EXPECT_EQ(r.common, t ? s.common : 0.0);
       EXPECT_EQ(r.Fs_last, t ? s.Fs_last : 0.0);
-      EXPECT_EQ(r.sliding, t ? s.sliding : 0.0);
+      EXPECT_EQ(r.gross_sliding, t && s.gross_sliding);
       ASSERT_EQ(r.region.n, s.region.n);
       for (int m = 0; m < r.region.n; ++m) {
         EXPECT_EQ(r.region.piece[m].lo, s.region.piece[m].lo);
@@ -208,7 +208,7 @@ TEST(Layout, SwapViewSwapsTheTurnsAndMirrorsThePlane)
     ContactState s;
     s.theta_i = U(rng), s.theta_j = U(rng), s.theta_i_prev = U(rng), s.theta_j_prev = U(rng);
     s.delta = U(rng), s.delta_prev = U(rng), s.width_prev = U(rng), s.origin = 1e-3 * U(rng);
-    s.nx = U(rng), s.ny = U(rng), s.common = U(rng), s.sliding = 1.0, s.pair_key = U(rng);
+    s.nx = U(rng), s.ny = U(rng), s.common = U(rng), s.gross_sliding = true, s.pair_key = U(rng);
     s.Fn_last = U(rng), s.Fs_last = U(rng), s.M_last = U(rng);
     for (int k = 0; k < 3; ++k) s.slip[k] = U(rng), s.slip_prev[k] = U(rng), s.normal[k] = U(rng);
     s.region.n = 2;
@@ -224,8 +224,8 @@ TEST(Layout, SwapViewSwapsTheTurnsAndMirrorsThePlane)
     EXPECT_EQ(w.ny, -s.ny);
     EXPECT_EQ(w.M_last, -s.M_last);
     for (double same : {w.delta - s.delta, w.delta_prev - s.delta_prev, w.width_prev - s.width_prev,
-                        w.common - s.common, w.sliding - s.sliding, w.pair_key - s.pair_key,
-                        w.Fn_last - s.Fn_last, w.Fs_last - s.Fs_last})
+                        w.common - s.common, double(w.gross_sliding) - double(s.gross_sliding),
+                        w.pair_key - s.pair_key, w.Fn_last - s.Fn_last, w.Fs_last - s.Fs_last})
       EXPECT_EQ(same, 0.0);
     IntervalSet rs = s.region, rw = w.region;
     rs.shift(s.origin);

@@ -113,20 +113,21 @@ TEST(Kinematics, TheNormalDisplacementIsThePapersOnThePlane)
     const double rmin = std::min(g.ri, g.rj);
     EXPECT_NEAR(k.kappa, static_cast<double>(paper.kappa()), 1e-14 * k.kappa);
     EXPECT_EQ(k.rmin, rmin);
-    EXPECT_NEAR(k.rpi, static_cast<double>(paper.arm_i(g.delta)), 1e-17);
-    EXPECT_NEAR(k.rpj0, static_cast<double>(paper.arm_j(s.delta_prev)), 1e-17);
+    EXPECT_NEAR(k.arm_i, static_cast<double>(paper.arm_i(g.delta)), 1e-17);
+    EXPECT_NEAR(k.arm_j0, static_cast<double>(paper.arm_j(s.delta_prev)), 1e-17);
     EXPECT_NEAR(k.plane.lo + s.origin, -rmin, 1e-17);
     EXPECT_NEAR(k.plane.hi + s.origin, rmin, 1e-17);
     for (int m = 0; m <= 20; ++m) {
       const real x = -rmin + 2 * rmin * m / 20, t = x - s.origin;
-      const real un = paper.u_n(x, g.delta, s.theta_i, s.theta_j) + in_t(s.normal, t);
-      const real un0 = paper.u_n(x, s.delta_prev, s.theta_i_prev, s.theta_j_prev);
+      const real overlap = paper.u_n(x, g.delta, s.theta_i, s.theta_j) + in_t(s.normal, t);
+      const real overlap_before = paper.u_n(x, s.delta_prev, s.theta_i_prev, s.theta_j_prev);
       const real size = std::fabs(g.delta) + paper.kappa() * x * x +
                         (std::fabs(s.theta_i) + std::fabs(s.theta_j)) * (rmin + std::fabs(x));
-      EXPECT_NEAR(k.un(static_cast<double>(t)), static_cast<double>(un),
+      EXPECT_NEAR(k.overlap(static_cast<double>(t)), static_cast<double>(overlap),
                   static_cast<double>(1e-14 * size))
           << n << " x " << static_cast<double>(x);
-      EXPECT_NEAR(k.dun(static_cast<double>(t)), static_cast<double>(un - in_t(s.normal, t) - un0),
+      EXPECT_NEAR(k.overlap_change(static_cast<double>(t)),
+                  static_cast<double>(overlap - in_t(s.normal, t) - overlap_before),
                   static_cast<double>(1e-14 * size))
           << n << " x " << static_cast<double>(x);
     }
@@ -168,5 +169,5 @@ TEST(Kinematics, TheShearSpringIsThePapersAtTheTotalTurns)
     }
   }
   // the uniform part of u_s: -(r'_i sin ti + r'_j sin tj)
-  EXPECT_EQ(s0_of(2.0, 3.0, 0.5, -0.25), -(2.0 * 0.5 - 3.0 * 0.25));
+  EXPECT_EQ(turn_offset(2.0, 3.0, 0.5, -0.25), -(2.0 * 0.5 - 3.0 * 0.25));
 }

@@ -17,7 +17,7 @@ using real = long double;
 
 // the integral of the product of two quadratics over [a, b], expanded and integrated in closed
 // form (long double)
-real product_integral(const Poly &p, const Poly &q, real a, real b)
+real product_integral(const Quadratic &p, const Quadratic &q, real a, real b)
 {
   real c[5] = {0, 0, 0, 0, 0};
   for (int i = 0; i < 3; ++i)
@@ -27,10 +27,10 @@ real product_integral(const Poly &p, const Poly &q, real a, real b)
   return sum;
 }
 
-Poly random_poly(std::mt19937_64 &rng, double size, double w)
+Quadratic random_poly(std::mt19937_64 &rng, double size, double w)
 {
   std::uniform_real_distribution<double> U(-1.0, 1.0);
-  return Poly::quadratic(size * U(rng), size / w * U(rng), size / (w * w) * U(rng));
+  return Quadratic::of(size * U(rng), size / w * U(rng), size / (w * w) * U(rng));
 }
 
 }    // namespace
@@ -51,28 +51,28 @@ TEST(NormalResultants, AreTheIntegralsOfTheProfilesOverTheRegion)
       R.piece[m] = {w * (-1.0 + 2.0 * m / R.n + 0.3 * U(rng) / R.n),
                     w * (-1.0 + 2.0 * (m + 1) / R.n - 0.3 * U(rng) / R.n)};
     const Interval I = {w * (U(rng) - 0.5), w * (U(rng) + 0.5)};
-    const Poly fn = random_poly(rng, 1e6, w), un = random_poly(rng, 1e-5, w);
-    const Poly dashpot = random_poly(rng, 1e5, w), dun = random_poly(rng, 1e-7, w);
-    const Poly one = Poly::quadratic(1.0, 0.0, 0.0), t = Poly::quadratic(0.0, 1.0, 0.0);
-    const Poly x = Poly::quadratic(xo, 1.0, 0.0);
-    real Fn = 0, Mt = 0, X2 = 0, width = 0, compressed = 0, energy = 0, work = 0;
+    const Quadratic fn = random_poly(rng, 1e6, w), overlap = random_poly(rng, 1e-5, w);
+    const Quadratic dashpot = random_poly(rng, 1e5, w), overlap_change = random_poly(rng, 1e-7, w);
+    const Quadratic one = Quadratic::of(1.0, 0.0, 0.0), t = Quadratic::of(0.0, 1.0, 0.0);
+    const Quadratic x = Quadratic::of(xo, 1.0, 0.0);
+    real Fn = 0, Mt = 0, second_moment = 0, width = 0, compressed = 0, energy = 0, work = 0;
     for (int m = 0; m < R.n; ++m) {
       const real a = R.piece[m].lo, b = R.piece[m].hi;
       Fn += product_integral(fn, one, a, b);
       Mt += product_integral(fn, t, a, b);
-      X2 += product_integral(x, x, a, b);
+      second_moment += product_integral(x, x, a, b);
       width += b - a;
       compressed += std::max(real(0), std::min(b, real(I.hi)) - std::max(a, real(I.lo)));
-      energy += product_integral(un, un, a, b);
-      work += product_integral(dashpot, dun, a, b);
+      energy += product_integral(overlap, overlap, a, b);
+      work += product_integral(dashpot, overlap_change, a, b);
     }
     const double sizeF = 1e6 * 2 * w;    // |f_n| <~ 3e6 over the region
     using Damped = Features<true, true, true, true>;
     const detail::NormalResultants r =
-        detail::normal_resultants<Damped>(R, I, fn, un, dashpot, dun, xo, true);
+        detail::normal_resultants<Damped>(R, I, fn, overlap, dashpot, overlap_change, xo, true);
     EXPECT_NEAR(r.Fn, static_cast<double>(Fn), 1e-14 * sizeF);
     EXPECT_NEAR(r.Mt, static_cast<double>(Mt), 1e-14 * sizeF * w);
-    EXPECT_NEAR(r.X2, static_cast<double>(X2),
+    EXPECT_NEAR(r.second_moment, static_cast<double>(second_moment),
                 1e-14 * (w + std::fabs(xo)) * (w + std::fabs(xo)) * w);
     EXPECT_NEAR(r.width, static_cast<double>(width), 1e-15 * w);
     EXPECT_NEAR(r.compressed, static_cast<double>(compressed), 1e-15 * w);
@@ -81,7 +81,7 @@ TEST(NormalResultants, AreTheIntegralsOfTheProfilesOverTheRegion)
     // no dashpots compiled in: no dashpot work; no energy asked for: none computed
     using Undamped = Features<false, true, true, true>;
     const detail::NormalResultants u =
-        detail::normal_resultants<Undamped>(R, I, fn, un, dashpot, dun, xo, false);
+        detail::normal_resultants<Undamped>(R, I, fn, overlap, dashpot, overlap_change, xo, false);
     EXPECT_EQ(u.dissipated, 0.0);
     EXPECT_EQ(u.energy, 0.0);
     EXPECT_NEAR(u.Fn, static_cast<double>(Fn), 1e-14 * sizeF);

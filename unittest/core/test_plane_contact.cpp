@@ -357,10 +357,10 @@ TEST(Symmetry, ARolledOffBondLooksTheSameFromBothSides)
     a.step(2e-5 * k / 10);
     b.step(2e-5 * k / 10);
   }
-  const double rpi = ri - delta * rj / (ri + rj), rpj = rj - delta * ri / (ri + rj);
+  const double arm_i = ri - delta * rj / (ri + rj), arm_j = rj - delta * ri / (ri + rj);
   int reanchored = 0;
   for (int k = 0; k < 150; ++k) {
-    const double dtj = -dti * rpi / rpj * (1 + 0.1 * std::sin(0.3 * k));    // some slip
+    const double dtj = -dti * arm_i / arm_j * (1 + 0.1 * std::sin(0.3 * k));    // some slip
     const ContactResult ra = a.step(delta, dti, dtj);
     const ContactResult rb = b.step(delta, dtj, dti);
     if (reanchor_of<Full>(p, ri, rj, a.s).shift != 0.0) ++reanchored;

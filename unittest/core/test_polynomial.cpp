@@ -49,15 +49,15 @@ TEST(Quadratic, RootsAreThoseItWasBuiltFrom)
 // written out.
 TEST(Quadratic, ArithmeticAndValues)
 {
-  const Poly p = Poly::quadratic(1.5, -2.0, 0.25), q = Poly::quadratic(-0.5, 4.0, 3.0);
+  const Quadratic p = Quadratic::of(1.5, -2.0, 0.25), q = Quadratic::of(-0.5, 4.0, 3.0);
   for (double t : {-3.0, -0.5, 0.0, 1.0, 2.5}) {
     EXPECT_DOUBLE_EQ(p(t), 1.5 - 2.0 * t + 0.25 * t * t);
     EXPECT_DOUBLE_EQ((p + q)(t), 1.0 + 2.0 * t + 3.25 * t * t);
     EXPECT_DOUBLE_EQ((p - q)(t), 2.0 - 6.0 * t - 2.75 * t * t);
     EXPECT_DOUBLE_EQ((-2.0 * q)(t), 1.0 - 8.0 * t - 6.0 * t * t);
   }
-  EXPECT_EQ(Poly()(7.0), 0.0);
-  const Poly l = detail::linear(3.0, -1.0);
+  EXPECT_EQ(Quadratic()(7.0), 0.0);
+  const Quadratic l = detail::linear(3.0, -1.0);
   EXPECT_EQ(l.c[2], 0.0);
   EXPECT_EQ(l(2.0), 1.0);
 }
@@ -71,7 +71,7 @@ TEST(Quadratic, SuperlevelSetOfAConcaveQuadraticIsBetweenItsRoots)
   for (int trial = 0; trial < 10000; ++trial) {
     const double a = std::pow(10.0, 3 * u(rng)), r1 = u(rng), r2 = r1 + 0.01 + std::fabs(u(rng));
     const double level = a * u(rng);
-    const Poly p = Poly::quadratic(-a * r1 * r2 + level, a * (r1 + r2), -a);
+    const Quadratic p = Quadratic::of(-a * r1 * r2 + level, a * (r1 + r2), -a);
     const Interval s = detail::superlevel(p, level);
     // the round-off of the coefficients moves the roots by about eps (1 + |r|)^2 / (r2 - r1)
     const double moved = 1e-15 * std::pow(1.0 + std::fabs(r1) + std::fabs(r2), 2) / (r2 - r1);
@@ -85,7 +85,7 @@ TEST(Quadratic, SuperlevelSetOfAConcaveQuadraticIsBetweenItsRoots)
 // add_roots appends the roots of a quadratic that lie strictly inside (a, b), and no others.
 TEST(Quadratic, AddRootsKeepsTheRootsStrictlyInside)
 {
-  const Poly p = Poly::quadratic(0.5, -2.5, 2.0);    // 2 (t - 0.25)(t - 1)
+  const Quadratic p = Quadratic::of(0.5, -2.5, 2.0);    // 2 (t - 0.25)(t - 1)
   double pts[4];
   int n = 0;
   detail::add_roots(p, 0.0, 2.0, pts, n);
@@ -99,6 +99,6 @@ TEST(Quadratic, AddRootsKeepsTheRootsStrictlyInside)
   n = 0;
   detail::add_roots(p, 0.25, 1.0, pts, n);    // roots at the ends: not inside
   EXPECT_EQ(n, 0);
-  detail::add_roots(Poly::quadratic(1.0, 0.0, 1.0), -5.0, 5.0, pts, n);    // no real root
+  detail::add_roots(Quadratic::of(1.0, 0.0, 1.0), -5.0, 5.0, pts, n);    // no real root
   EXPECT_EQ(n, 0);
 }

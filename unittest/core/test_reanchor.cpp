@@ -60,19 +60,20 @@ TEST(Rolling, AnUnbondedDiscRollingOnAnotherFeelsThePapersMomentAndStaysStable)
   const double ri = 0.01, rj = 0.02, kn = 1e9, delta = 2e-5, kappa = (ri + rj) / (ri * rj);
   Driver<Undamped> d(params(kn, 5e8, 0.5), ri, rj);
   d.step(delta);
-  const double rpi = ri - delta * rj / (ri + rj), rpj = rj - delta * ri / (ri + rj);
+  const double arm_i = ri - delta * rj / (ri + rj), arm_j = rj - delta * ri / (ri + rj);
   const double dti = 1e-4, a = std::sqrt(2 * delta / kappa);
   const double Fn0 = 4.0 / 3.0 * kn * a * delta;
   int restarts = 0;
   double sum_m = 0.0, most_m = 0.0, prev_m = 0.0, work = 0.0;
   const int n = 200000;
   for (int k = 0; k < n; ++k) {
-    const ContactResult res = d.step(delta, dti, -dti * rpi / rpj);
+    const ContactResult res = d.step(delta, dti, -dti * arm_i / arm_j);
     work += res.work;
     const double ti = d.s.theta_i, tj = d.s.theta_j;
     const double xs = (std::sin(tj) - std::sin(ti)) / kappa;
     const double un_peak = delta - 0.5 * kappa * xs * xs - std::sin(ti) * xs -
-                           rpi * (1 - std::cos(ti)) + std::sin(tj) * xs - rpj * (1 - std::cos(tj));
+                           arm_i * (1 - std::cos(ti)) + std::sin(tj) * xs -
+                           arm_j * (1 - std::cos(tj));
     const double ap = std::sqrt(2 * un_peak / kappa);
     ASSERT_LT(rel(res.Fn, 4.0 / 3.0 * kn * ap * un_peak), 1e-9) << k;
     ASSERT_LT(std::fabs(res.M - res.Fn * xs), 1e-9 * res.Fn * a) << k;
@@ -89,7 +90,7 @@ TEST(Rolling, AnUnbondedDiscRollingOnAnotherFeelsThePapersMomentAndStaysStable)
   EXPECT_NEAR(-sum_m / n / (Fn0 * a), 1.0, 0.1);
   // the work the rolling disc did on the contact is the moment's (no stored energy is left
   // over, no dashpot or slip): the mean moment times the relative turn, the rolling resistance
-  const double relative_turn = n * dti * (1 + rpi / rpj);
+  const double relative_turn = n * dti * (1 + arm_i / arm_j);
   EXPECT_NEAR(work, -sum_m / n * relative_turn, 1e-3 * work);
   EXPECT_GT(work, 0.0);
 }
@@ -118,18 +119,18 @@ TEST(Reanchor, ASlidingBondKeepsItsGapAndItsRelativeTurn)
   // the small turns kept (the odd part of u_n integrates to zero): without re-anchoring the
   // common turn would part them by (r'_i + r'_j)(1 - cos 0.3) = 1.3e-3 m and break the bond
   const double a = std::sqrt(2 * 2e-5 / kappa);
-  const double rpi = ri - delta * rj / (ri + rj), rpj = rj - delta * ri / (ri + rj);
-  const double lift = rpi * (1 - std::cos(d.s.theta_i)) + rpj * (1 - std::cos(d.s.theta_j));
+  const double arm_i = ri - delta * rj / (ri + rj), arm_j = rj - delta * ri / (ri + rj);
+  const double lift = arm_i * (1 - std::cos(d.s.theta_i)) + arm_j * (1 - std::cos(d.s.theta_j));
   const double Fn0 = kn * (2 * a * (delta - lift) - kappa * a * a * a / 3);
   EXPECT_NEAR(res.width, 2 * a, 1e-9);
   EXPECT_LT(rel(res.Fn, Fn0), 1e-3) << res.Fn << " " << Fn0;
   // the sliding stays in the tangential spring: the paper's u_s at the total turns (the
   // common turn is kept as an angle while nothing slips), uniform over the centred region
-  const double us = -(rpi * std::sin(n * common) + rpj * std::sin(n * (common + rel_turn)));
+  const double us = -(arm_i * std::sin(n * common) + arm_j * std::sin(n * (common + rel_turn)));
   EXPECT_LT(rel(res.Fs, ks * res.width * us), 1e-3) << res.Fs << " " << ks * res.width * us;
   // the common turn kept as an angle, plus the one this step has not yet dropped
-  EXPECT_NEAR(d.s.common + (rpi * d.s.theta_i + rpj * d.s.theta_j) / (rpi + rpj),
-              n * (common + rpj / (rpi + rpj) * rel_turn), 1e-12);
+  EXPECT_NEAR(d.s.common + (arm_i * d.s.theta_i + arm_j * d.s.theta_j) / (arm_i + arm_j),
+              n * (common + arm_j / (arm_i + arm_j) * rel_turn), 1e-12);
 }
 
 TEST(Reanchor, ABondInTensionKeepsItsRotations)
@@ -154,16 +155,16 @@ TEST(Reanchor, ABondThatRolledOffItsWidthMovesWithItsMaterial)
   Driver<Undamped> d(params(kn, ks, 0.0, 1e9, T), ri, rj);
   for (int k = 0; k <= 10; ++k) d.step(2e-5 * k / 10);
   const double delta = -1e-6, dti = 2e-3;
-  const double rpi = ri - delta * rj / (ri + rj), rpj = rj - delta * ri / (ri + rj);
+  const double arm_i = ri - delta * rj / (ri + rj), arm_j = rj - delta * ri / (ri + rj);
   ContactResult res;
   int k = 0;
   for (; k < 200 && reanchor_of<Undamped>(d.p, ri, rj, d.s).shift == 0.0; ++k)
-    res = d.step(delta, dti, -dti * rpi / rpj);
+    res = d.step(delta, dti, -dti * arm_i / arm_j);
   ASSERT_LT(k, 200) << "never re-anchored";
   ASSERT_GT(res.tension_width, 0.0);
-  EXPECT_GT(rpi * std::fabs(d.s.theta_i), res.width);                // rolled past the width
-  EXPECT_LT(rpi * std::fabs(d.s.theta_i), res.width + rpi * dti);    // by less than a step
-  const double m = 0.5 * (rpi * std::sin(d.s.theta_i) - rpj * std::sin(d.s.theta_j));
+  EXPECT_GT(arm_i * std::fabs(d.s.theta_i), res.width);                  // rolled past the width
+  EXPECT_LT(arm_i * std::fabs(d.s.theta_i), res.width + arm_i * dti);    // by less than a step
+  const double m = 0.5 * (arm_i * std::sin(d.s.theta_i) - arm_j * std::sin(d.s.theta_j));
   EXPECT_NEAR(reanchor_of<Undamped>(d.p, ri, rj, d.s).shift, m, 1e-15);
   const IntervalSet before = region_in_plane(d.s);
   // the same configuration from the new reference: no further turn, same approach
@@ -181,7 +182,7 @@ TEST(Reanchor, ABondThatRolledOffItsWidthMovesWithItsMaterial)
   EXPECT_NEAR(after.hi(), before.hi() + m, 1e-12);
   EXPECT_LT(std::fabs(again.M - (res.M + m * res.Fn)), 1e-9 * std::fabs(res.Fn) * res.width);
   // and it goes on rolling from there
-  const ContactResult next = d.step(delta, dti, -dti * rpi / rpj);
+  const ContactResult next = d.step(delta, dti, -dti * arm_i / arm_j);
   EXPECT_GT(next.tension_width, 0.0);
   EXPECT_NEAR(d.s.theta_i, dti, 1e-15);
   // pressed for a moment so hard that no point is in tension, it stays a bond: it keeps its

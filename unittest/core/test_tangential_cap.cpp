@@ -165,15 +165,15 @@ template <class F> void stuck_path_agrees(unsigned seed)
     for (int m = 0; m < R.n; ++m)    // pieces in order, with gaps between them
       R.piece[m] = {w * (-1.0 + 2.0 * m / R.n + 0.1 / R.n), w * (-1.0 + 2.0 * (m + 1) / R.n)};
     const double r0 = w * (2.0 * U(rng) - 1.0), r1 = r0 + w * U(rng);
-    const Poly fn = -1e12 * Poly::quadratic(r0 * r1, -(r0 + r1), 1.0);    // > 0 on (r0, r1)
+    const Quadratic fn = -1e12 * Quadratic::of(r0 * r1, -(r0 + r1), 1.0);    // > 0 on (r0, r1)
     const Interval compressed = {r0, r1};
     auto random_poly = [&](double size) {
-      return Poly::quadratic(size * (2.0 * U(rng) - 1.0), size / w * (2.0 * U(rng) - 1.0),
-                             0.3 * size / (w * w) * (2.0 * U(rng) - 1.0));
+      return Quadratic::of(size * (2.0 * U(rng) - 1.0), size / w * (2.0 * U(rng) - 1.0),
+                           0.3 * size / (w * w) * (2.0 * U(rng) - 1.0));
     };
     const double size = p.cohesion * 1.5 * U(rng);
-    const Poly spring = random_poly(size), dashpot = random_poly(0.3 * size);
-    const Poly dus = Poly::quadratic(1e-7 * U(rng), 1e-5 * U(rng), 0.0);
+    const Quadratic spring = random_poly(size), dashpot = random_poly(0.3 * size);
+    const Quadratic dus = Quadratic::of(1e-7 * U(rng), 1e-5 * U(rng), 0.0);
     const detail::TangentialResult fast =
         detail::tangential<F>(p, R, fn, compressed, spring, dashpot, dus, true);
     const detail::TangentialResult general =
@@ -210,7 +210,7 @@ TEST(StuckBond, WithinAgreesWithSamplingTheQuadratic)
     // a vertex somewhere near the interval, a random curvature and level
     const double v = a + (b - a) * 1.5 * U(rng), k = std::pow(10.0, 6.0 + 2.0 * U(rng)) * U(rng);
     const double level = 1.2 * U(rng);
-    const Poly q = Poly::quadratic(level + k * v * v, -2.0 * k * v, k);
+    const Quadratic q = Quadratic::of(level + k * v * v, -2.0 * k * v, k);
     double worst = 0.0;
     for (int m = 0; m <= 2000; ++m) worst = std::max(worst, std::fabs(q(a + (b - a) * m / 2000)));
     if (std::fabs(worst - c) < 1e-6) continue;    // too close to tell by sampling

@@ -37,17 +37,17 @@ TEST(SmallAngle, SinAndOneMinusCosAgreeWithLibmToTwoUlp)
   double worst_sin = 0.0, worst_omc = 0.0;
   for (int k = 0; k < 200000; ++k) {
     const double t = (U(rng) < 0.5 ? -1.0 : 1.0) * std::pow(10.0, -12.0 + 11.6 * U(rng));
-    const SinOmc f = sin_omc(t);
+    const TurnTrig f = turn_trig(t);
     const double h = std::sin(0.5 * t);
     worst_sin = std::max(worst_sin, ulp_error(f.sin, std::sin(t)));
-    worst_omc = std::max(worst_omc, ulp_error(f.omc, 2.0 * h * h));
+    worst_omc = std::max(worst_omc, ulp_error(f.one_minus_cos, 2.0 * h * h));
   }
   EXPECT_LE(worst_sin, 2.0);
   EXPECT_LE(worst_omc, 4.0);    // the reference itself carries 2 roundings of sin and squaring
   // at and beyond the polynomials' range: libm
   for (double t : {small_angle, -small_angle, 1.0, -3.0, 100.0}) {
-    EXPECT_EQ(sin_omc(t).sin, std::sin(t));
-    EXPECT_EQ(sin_omc(t).omc, 2.0 * std::sin(0.5 * t) * std::sin(0.5 * t));
+    EXPECT_EQ(turn_trig(t).sin, std::sin(t));
+    EXPECT_EQ(turn_trig(t).one_minus_cos, 2.0 * std::sin(0.5 * t) * std::sin(0.5 * t));
   }
 }
 
@@ -79,21 +79,21 @@ TEST(Trig, SinOmcIsAccurateOnBothSidesOfItsBranchPoints)
   for (double edge : {tiny_angle, small_angle}) {
     for (int k = 0; k < 20000; ++k) {
       const double t = edge * (1.0 + 1e-3 * U(rng));
-      const SinOmc f = sin_omc(t);
+      const TurnTrig f = turn_trig(t);
       const long double lt = t, h = std::sin(0.5L * lt);
       worst_sin = std::max(worst_sin, ulps_from(f.sin, std::sin(lt)));
-      worst_omc = std::max(worst_omc, ulps_from(f.omc, 2.0L * h * h));
+      worst_omc = std::max(worst_omc, ulps_from(f.one_minus_cos, 2.0L * h * h));
       if (std::fabs(t) < small_angle) {
-        const SinOmc g = sin_omc(-t);
+        const TurnTrig g = turn_trig(-t);
         EXPECT_EQ(g.sin, -f.sin) << t;
-        EXPECT_EQ(g.omc, f.omc) << t;
+        EXPECT_EQ(g.one_minus_cos, f.one_minus_cos) << t;
       }
     }
   }
   EXPECT_LE(worst_sin, 1.5);
   EXPECT_LE(worst_omc, 1.5);
-  EXPECT_EQ(sin_omc(0.0).sin, 0.0);
-  EXPECT_EQ(sin_omc(0.0).omc, 0.0);
+  EXPECT_EQ(turn_trig(0.0).sin, 0.0);
+  EXPECT_EQ(turn_trig(0.0).one_minus_cos, 0.0);
 }
 
 // The series of turn_angle (|cross| < 1e-2 dot) and atan2 beyond it give the angle between two

@@ -57,8 +57,8 @@ TEST(Work, IsMinusTheWorkOfTheContactOnTheElements)
     s.theta_i = 1e-3 * U(rng), s.theta_i_prev = 1e-3 * U(rng);
     s.theta_j = 1e-3 * U(rng), s.theta_j_prev = 1e-3 * U(rng);
     detail::Kinematics k;
-    k.rpi = 0.01 + 1e-3 * U(rng), k.rpj = 0.02 + 1e-3 * U(rng);
-    k.rpi0 = k.rpi + 1e-6 * U(rng), k.rpj0 = k.rpj + 1e-6 * U(rng);
+    k.arm_i = 0.01 + 1e-3 * U(rng), k.arm_j = 0.02 + 1e-3 * U(rng);
+    k.arm_i0 = k.arm_i + 1e-6 * U(rng), k.arm_j0 = k.arm_j + 1e-6 * U(rng);
     // the frame: n at any angle; j moves towards i along n by the change of approach
     const double phi = M_PI * U(rng), nx = std::cos(phi), ny = std::sin(phi), tx = -ny, ty = nx;
     const double dd = s.delta - s.delta_prev;
@@ -68,7 +68,7 @@ TEST(Work, IsMinusTheWorkOfTheContactOnTheElements)
     for (int end = 0; end < 2; ++end) {    // the trapezoid: half of each end's forces
       const double Fn = end ? now.Fn : s.Fn_last, Fs = end ? now.Fs : s.Fs_last,
                    M = end ? now.M : s.M_last;
-      const double ai = end ? k.rpi : k.rpi0, aj = end ? k.rpj : k.rpj0;
+      const double ai = end ? k.arm_i : k.arm_i0, aj = end ? k.arm_j : k.arm_j0;
       const double fi[2] = {-Fn * nx + Fs * tx, -Fn * ny + Fs * ty};
       const double Ti = M + ai * Fs, Tj = -M + aj * Fs;
       on_elements +=
