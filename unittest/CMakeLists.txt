@@ -37,6 +37,11 @@ target_link_libraries(fuzz_coefficients PRIVATE planedem_core)
 add_test(NAME fuzz_coefficients_short COMMAND fuzz_coefficients --executions 50000 --seed 1)
 set_tests_properties(fuzz_coefficients_short PROPERTIES LABELS "unit" TIMEOUT 300)
 
+# --- no function of src/ longer than 80 lines, signature to closing brace (tools/function_lengths.py)
+add_test(NAME function_lengths COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/function_lengths.py
+  --max 80 ${PROJECT_SOURCE_DIR}/src)
+set_tests_properties(function_lengths PROPERTIES LABELS "unit")
+
 # --- AddressSanitizer and UndefinedBehaviorSanitizer: a second build in build-sanitize/ with the
 # core tests, the fuzz driver, the LAMMPS tests and three decks (tools/sanitize.sh, ~2 minutes)
 if(PLANEDEM_HAVE_LAMMPS)
