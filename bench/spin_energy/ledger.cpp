@@ -39,23 +39,23 @@ static double ri, rj, kn, ks;
 static Integrals integrate(const Frozen &z)
 {
   const double sum = ri + rj, kappa = sum / (ri * rj);
-  const double rpi = ri - z.delta * rj / sum, rpj = rj - z.delta * ri / sum;
-  const SinOmc a = sin_omc(z.ti), b = sin_omc(z.tj), A = sin_omc(z.ti + z.common),
-               B = sin_omc(z.tj + z.common);
+  const double arm_i = ri - z.delta * rj / sum, arm_j = rj - z.delta * ri / sum;
+  const TurnTrig a = turn_trig(z.ti), b = turn_trig(z.tj), A = turn_trig(z.ti + z.common),
+               B = turn_trig(z.tj + z.common);
   Integrals o;
   for (int m = 0; m < z.region.n; ++m) {
     const detail::GaussNodes g = detail::gauss_nodes(z.region.piece[m].lo, z.region.piece[m].hi);
     for (int k = 0; k < 3; ++k) {
       const double t = g.t[k], w = g.w[k], x = t + z.origin;
-      const double un = z.delta - 0.5 * kappa * x * x - a.sin * x - rpi * a.omc + b.sin * x -
-                        rpj * b.omc + z.normal[0] + (z.normal[1] + z.normal[2] * t) * t;
-      const double us = A.omc * x - rpi * A.sin - B.omc * x - rpj * B.sin;
+      const double overlap = z.delta - 0.5 * kappa * x * x - a.sin * x - arm_i * a.one_minus_cos + b.sin * x -
+                        arm_j * b.one_minus_cos + z.normal[0] + (z.normal[1] + z.normal[2] * t) * t;
+      const double us = A.one_minus_cos * x - arm_i * A.sin - B.one_minus_cos * x - arm_j * B.sin;
       const double e = us - (z.slip[0] + (z.slip[1] + z.slip[2] * t) * t);
-      o.Fn += w * kn * un;
-      o.M += w * kn * un * x;
+      o.Fn += w * kn * overlap;
+      o.M += w * kn * overlap * x;
       o.Fs += w * ks * e;
       o.Ms += w * ks * e * x;
-      o.En += w * 0.5 * kn * un * un;
+      o.En += w * 0.5 * kn * overlap * overlap;
       o.Es += w * 0.5 * ks * e * e;
     }
   }
@@ -70,20 +70,20 @@ struct Terms {
 static Terms terms(const Frozen &z)
 {
   const double sum = ri + rj;
-  const double rpi = ri - z.delta * rj / sum, rpj = rj - z.delta * ri / sum;
-  const SinOmc a = sin_omc(z.ti), b = sin_omc(z.tj), A = sin_omc(z.ti + z.common),
-               B = sin_omc(z.tj + z.common);
+  const double arm_i = ri - z.delta * rj / sum, arm_j = rj - z.delta * ri / sum;
+  const TurnTrig a = turn_trig(z.ti), b = turn_trig(z.tj), A = turn_trig(z.ti + z.common),
+               B = turn_trig(z.tj + z.common);
   const Integrals I = integrate(z);
   Terms t;
-  t.A[0] = -a.omc * I.M;
-  t.A[1] = b.omc * I.M;
-  t.B[0] = rpi * a.sin * I.Fn;
-  t.B[1] = rpj * b.sin * I.Fn;
+  t.A[0] = -a.one_minus_cos * I.M;
+  t.A[1] = b.one_minus_cos * I.M;
+  t.B[0] = arm_i * a.sin * I.Fn;
+  t.B[1] = arm_j * b.sin * I.Fn;
   t.C[0] = -A.sin * I.Ms;
   t.C[1] = B.sin * I.Ms;
-  t.D[0] = -rpi * A.omc * I.Fs;
-  t.D[1] = -rpj * B.omc * I.Fs;
-  t.E = -I.Fn * (rj * a.omc + ri * b.omc) / sum;
+  t.D[0] = -arm_i * A.one_minus_cos * I.Fs;
+  t.D[1] = -arm_j * B.one_minus_cos * I.Fs;
+  t.E = -I.Fn * (rj * a.one_minus_cos + ri * b.one_minus_cos) / sum;
   t.Fd = -I.Fs * (rj * A.sin + ri * B.sin) / sum;
   t.q[0] = t.E + t.Fd;
   t.q[1] = t.A[0] + t.B[0] + t.C[0] + t.D[0];
@@ -152,8 +152,8 @@ int main(int argc, char **argv)
     } else {
       const ContactState end_before = s;
       const double sum = ri + rj;
-      const double rpi = ri - s.delta * rj / sum, rpj = rj - s.delta * ri / sum;
-      const detail::ReanchorChoice c = detail::reanchor_choice<F>(p, rpi, rpj, s);
+      const double arm_i = ri - s.delta * rj / sum, arm_j = rj - s.delta * ri / sum;
+      const detail::ReanchorChoice c = detail::reanchor_choice<F>(p, arm_i, arm_j, s);
       advance<F>(p, ri, rj, s, 0.0, rot_j, nx, ny);
       const double E_before = r.energy;
       const Integrals Ib = integrate(frozen_end(end_before));
