@@ -79,17 +79,59 @@ namespace detail {
 
 }    // namespace detail
 
+namespace detail {
+
+  // The evaluation and what follows it: what counts as a bond, what is stored. The result is
+  // built in place (one step per pair: no copy of it, no coefficients copied unless resolved).
+  template <class F>
+  inline StepOutcome finish_step(const ContactParams &p, const StepInput &in, ContactState &s,
+                                 double *history, bool was_bond)
+  {
+    const PairGeometry &g = in.geometry;
+    const bool advancing = in.mode == StepMode::advance;
+    StepOutcome out{evaluate<F>(p, g, s)};
+    const ContactResult &res = out.result;
+    out.problem = problem_of<F>(res, g.delta, in.max_gap);
+    out.touching = in.touching;
+    // a setup keeps the stored state of an existing contact: it is a bond as stored, and one
+    // that forms only in the setup's evaluation (after a change of timestep or coefficients)
+    // forms at the first step
+    const bool counts_now = advancing || !in.touching;
+    out.bond = F::cohesion && can_bond(p) && (counts_now ? res.width > 0.0 : was_bond);
+    out.formed = out.bond && !was_bond && counts_now;
+    if (in.mode == StepMode::report) return out;
+    if (advancing && !res.alive) {
+      out.touching = false;
+      for (int k = 0; k < state_size(F::tangential, F::cohesion); ++k) history[k] = 0.0;
+    } else if (res.alive && (advancing || !in.touching)) {
+      // setup: a pair that touches now starts its contact here (nothing is advanced; the first
+      // step accumulates from this state, and run 0 again re-evaluates it)
+      pack<F::tangential, F::cohesion>(s, history);
+      out.touching = true;
+    }
+    return out;
+  }
+
+  inline StepOutcome refused(StepProblem problem)
+  {
+    StepOutcome out;
+    out.problem = problem;
+    out.touching = true;
+    return out;
+  }
+
+}    // namespace detail
+
 // One step of the contact whose history (in the layout of F) is `history`, with the type pair's
 // kernel coefficients `ptype`. `s` is scratch that holds the contact's state on return (one
 // state serves every contact: nothing is constructed per pair).
+// Always inlined into the adaptor's force loop: left to the compiler's heuristics it stayed a
+// call per pair (+15-20% pair time on bench/compare.py).
 template <class F>
-inline StepOutcome step(const ContactParams &ptype, const StepInput &in, ContactState &s,
-                        double *history)
+[[gnu::always_inline]] inline StepOutcome step(const ContactParams &ptype, const StepInput &in,
+                                               ContactState &s, double *history)
 {
-  StepOutcome out;
   const PairGeometry &g = in.geometry;
-  const bool advancing = in.mode == StepMode::advance;
-  out.touching = in.touching;
   if (!in.touching) {
     s = first_touch(in.nx, in.ny, g.delta, in.vn, g.dt);
     s.pair_key = in.pair_key;
@@ -97,45 +139,19 @@ inline StepOutcome step(const ContactParams &ptype, const StepInput &in, Contact
     unpack_into<F::tangential, F::cohesion>(history, s);
     if (in.check_history) {
       // the history is found by the atom IDs: renumbering hands it to whichever pair has them
-      if (s.pair_key != in.pair_key) {
-        out.problem = StepProblem::other_pair;
-        return out;
-      }
+      if (s.pair_key != in.pair_key) return detail::refused(StepProblem::other_pair);
       // it is the last step's: its approach differs from the pair's by one step's motion
-      if (std::fabs(s.delta - g.delta) > in.max_jump) {
-        out.problem = StepProblem::misfit;
-        return out;
-      }
+      if (std::fabs(s.delta - g.delta) > in.max_jump) return detail::refused(StepProblem::misfit);
     }
-    if (advancing)
+    if (in.mode == StepMode::advance)
       advance<F>(ptype, g.ri, g.rj, s, in.rot_i, in.rot_j, in.nx, in.ny);
     else if (follow_move_between_runs(s, g.delta, g.ri + g.rj) && in.mode == StepMode::setup)
       pack<F::tangential, F::cohesion>(s, history);
   }
   const bool was_bond = in.touching && !s.region.empty();
-  ContactParams scratch;
-  const ContactParams &p = at_radii(ptype, g.ri, g.rj, scratch);
-  out.result = evaluate<F>(p, g, s);
-  const ContactResult &res = out.result;
-  out.problem = detail::problem_of<F>(res, g.delta, in.max_gap);
-
-  // a setup keeps the stored state of an existing contact: it is a bond as stored, and one that
-  // forms only in the setup's evaluation (after a change of timestep or coefficients) forms at
-  // the first step
-  const bool counts_now = advancing || !in.touching;
-  out.bond = F::cohesion && can_bond(p) && (counts_now ? res.width > 0.0 : was_bond);
-  out.formed = out.bond && !was_bond && counts_now;
-  if (in.mode == StepMode::report) return out;
-  if (advancing && !res.alive) {
-    out.touching = false;
-    for (int k = 0; k < state_size(F::tangential, F::cohesion); ++k) history[k] = 0.0;
-  } else if (res.alive && (advancing || !in.touching)) {
-    // setup: a pair that touches now starts its contact here (nothing is advanced; the first
-    // step accumulates from this state, and run 0 again re-evaluates it)
-    pack<F::tangential, F::cohesion>(s, history);
-    out.touching = true;
-  }
-  return out;
+  if (ptype.modulus > 0.0)
+    return detail::finish_step<F>(at_radii(ptype, g.ri, g.rj), in, s, history, was_bond);
+  return detail::finish_step<F>(ptype, in, s, history, was_bond);
 }
 
 }    // namespace planedem

@@ -157,8 +157,9 @@ inline Reanchor reanchor_of(const ContactParams &p, double ri, double rj, const 
 
 // Moves "now" to "before" and adds one step's increments: the re-anchoring r, rot_i, rot_j
 // the rotations of the elements over the step, (nx, ny) the new n direction.
-inline void advance(ContactState &s, const Reanchor &r, double rot_i, double rot_j, double nx,
-                    double ny)
+// (always inlined into the step: see step() in contact_step.h)
+[[gnu::always_inline]] inline void advance(ContactState &s, const Reanchor &r, double rot_i,
+                                           double rot_j, double nx, double ny)
 {
   if (r.active) {
     // the material (region and offsets, kept in t) moves along the plane with the origin
@@ -196,8 +197,9 @@ inline void advance(ContactState &s, const Reanchor &r, double rot_i, double rot
 
 // advance() with the re-anchoring of the contact's last evaluation.
 template <class F>
-inline void advance(const ContactParams &p, double ri, double rj, ContactState &s, double rot_i,
-                    double rot_j, double nx, double ny)
+[[gnu::always_inline]] inline void advance(const ContactParams &p, double ri, double rj,
+                                           ContactState &s, double rot_i, double rot_j, double nx,
+                                           double ny)
 {
   advance(s, reanchor_of<F>(p, ri, rj, s), rot_i, rot_j, nx, ny);
 }

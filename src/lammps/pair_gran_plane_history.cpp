@@ -237,19 +237,6 @@ pd::FeatureSet PairGranPlaneHistory::features_in_use() const
   return used;
 }
 
-// The kernel compiled for the run: the dashpots where they run, cohesion and the tangential part
-// as the history layout stores them (a feature that does not run is then its coefficients at
-// zero), and the slip rule.
-pd::FeatureSet PairGranPlaneHistory::kernel_features() const
-{
-  pd::FeatureSet f;
-  f.damping = running.damping;
-  f.cohesion = stored.cohesion;
-  f.tangential = stored.tangential;
-  f.plastic = keywords.plastic;
-  return f;
-}
-
 // The kernel that runs leaves out what no type pair uses: dashpots where every zeta is 0,
 // cohesion where every c and T is 0, the tangential part where every ks is 0. The results are
 // the same as with the feature compiled in (its terms vanish); only the cost differs. Cohesion

@@ -18,6 +18,8 @@
 
 #include "contact_step.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <utility>
@@ -57,8 +59,16 @@ class PairGranPlaneHistory : public Pair {
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
-  // the key each contact history carries: a hash of the pair's atom IDs, the same from both sides
-  static double pair_key(tagint a, tagint b);
+  // The key each contact history carries: a hash of the pair's atom IDs, the same from both
+  // sides, that a double holds exactly (53 bits of a 64-bit mix of the IDs; 0 is left for "no
+  // key"). Inline: the force loop takes it for every pair.
+  static double pair_key(tagint a, tagint b)
+  {
+    const uint64_t lo = static_cast<uint64_t>(std::min(a, b));
+    const uint64_t hi = static_cast<uint64_t>(std::max(a, b));
+    const uint64_t mixed = (lo * 0x9E3779B97F4A7C15ULL) ^ (hi * 0xBF58476D1CE4E5B9ULL + (lo << 7));
+    return static_cast<double>(mixed >> 11) + 1.0;
+  }
 
   // compute pair gran/plane/history entries (pvector)
   enum Stat {
@@ -107,7 +117,18 @@ class PairGranPlaneHistory : public Pair {
   FixNeighHistory *fix_history = nullptr;
 
   planedem::FeatureSet features_in_use() const;
-  planedem::FeatureSet kernel_features() const;
+  // The kernel compiled for the run: the dashpots where they run, cohesion and the tangential
+  // part as the history layout stores them (a feature that does not run is then its
+  // coefficients at zero), and the slip rule.
+  planedem::FeatureSet kernel_features() const
+  {
+    planedem::FeatureSet f;
+    f.damping = running.damping;
+    f.cohesion = stored.cohesion;
+    f.tangential = stored.tangential;
+    f.plastic = keywords.plastic;
+    return f;
+  }
   void choose_history_layout();
   void check_neighbor_skin();
 
@@ -134,7 +155,6 @@ class PairGranPlaneHistory : public Pair {
   void stop_on(planedem::StepProblem problem, int i, int j, const planedem::ContactState &state,
                const planedem::StepInput &in);
   void warn_clipped(int i, int j);
-  planedem::PairGeometry geometry_of(int i, int j, double delta, bool energy) const;
 
   // ---- the per-contact history outside the force loop (pair_gran_plane_history_contacts.cpp)
   std::vector<double> partner_buf;    // one atom's partners (FixNeighHistory::pack_exchange)

@@ -29,9 +29,10 @@ void PairGranPlaneHistory::compute(int eflag, int vflag)
 }
 
 // Adds a pair's step to this step's statistics; a pair seen from both sides (newton off, ghost
-// j) counts half on each side.
-inline void PairGranPlaneHistory::tally(const pd::StepOutcome &out, bool advancing, int i, int j,
-                                        bool owns_j, double *stat)
+// j) counts half on each side. Always inlined, as gather_pair and the step (contact_step.h).
+[[gnu::always_inline]] inline void PairGranPlaneHistory::tally(const pd::StepOutcome &out,
+                                                               bool advancing, int i, int j,
+                                                               bool owns_j, double *stat)
 {
   const pd::ContactResult &res = out.result;
   const double share = owns_j ? 1.0 : 0.5;
@@ -125,15 +126,21 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
 
 // What the step takes of the pair (i, j), rsq apart along (dx, dy) from i to j: its geometry, its
 // n axis and normal relative speed, the turns of the discs over the step and its key.
-inline void PairGranPlaneHistory::gather_pair(int i, int j, double rsq, double dx, double dy,
-                                              bool touching, pd::StepInput &in)
+[[gnu::always_inline]] inline void PairGranPlaneHistory::gather_pair(int i, int j, double rsq,
+                                                                     double dx, double dy,
+                                                                     bool touching,
+                                                                     pd::StepInput &in)
 {
-  const double *radius = atom->radius;
+  const double *radius = atom->radius, *rmass = atom->rmass;
   if (!(radius[i] > 0.0) || !(radius[j] > 0.0) || !(rsq > 0.0)) stop_on_bad_geometry(i, j);
   const double r = std::sqrt(rsq), dt = update->dt;
   double **v = atom->v, **omega = atom->omega;
-  const bool energy = in.geometry.energy;
-  in.geometry = geometry_of(i, j, radius[i] + radius[j] - r, energy);
+  pd::PairGeometry &g = in.geometry;    // its energy flag is the step's
+  g.ri = radius[i];
+  g.rj = radius[j];
+  g.delta = g.ri + g.rj - r;
+  g.mean_mass = 0.5 * (rmass[i] + rmass[j]);
+  g.dt = dt;
   in.nx = dx / r;
   in.ny = dy / r;
   in.vn = (v[j][0] - v[i][0]) * in.nx + (v[j][1] - v[i][1]) * in.ny;    // > 0 apart
@@ -141,19 +148,6 @@ inline void PairGranPlaneHistory::gather_pair(int i, int j, double rsq, double d
   in.rot_j = omega[j][2] * dt;
   in.pair_key = pair_key(atom->tag[i], atom->tag[j]);
   in.touching = touching;
-}
-
-// What the law takes of the pair (i, j) at approach delta this step.
-pd::PairGeometry PairGranPlaneHistory::geometry_of(int i, int j, double delta, bool energy) const
-{
-  pd::PairGeometry g;
-  g.ri = atom->radius[i];
-  g.rj = atom->radius[j];
-  g.delta = delta;
-  g.mean_mass = 0.5 * (atom->rmass[i] + atom->rmass[j]);
-  g.dt = update->dt;
-  g.energy = energy;
-  return g;
 }
 
 // Stops the run where a pair has no plane contact: a disc without a radius, or two discs without

@@ -32,16 +32,6 @@ namespace pd = planedem;
 
 static const char *const HEADER = "# planedem per-contact history (pair_style gran/plane/history)";
 
-// The pair's key in its history: a hash of the two atom IDs, the same from both sides, that a
-// double holds exactly (53 bits of a 64-bit mix of the IDs; 0 is left for "no key").
-double PairGranPlaneHistory::pair_key(tagint a, tagint b)
-{
-  const uint64_t lo = static_cast<uint64_t>(std::min(a, b));
-  const uint64_t hi = static_cast<uint64_t>(std::max(a, b));
-  const uint64_t mixed = (lo * 0x9E3779B97F4A7C15ULL) ^ (hi * 0xBF58476D1CE4E5B9ULL + (lo << 7));
-  return static_cast<double>(mixed >> 11) + 1.0;
-}
-
 void PairGranPlaneHistory::transfer_history(double *source, double *target, int, int)
 {
   pd::ContactState s = pd::unpack(stored.tangential, stored.cohesion, source);
