@@ -5,7 +5,16 @@
 #include "plane_contact.h"
 #include "pointwise_reference.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace test_support {
+
+// |a - b| relative to |b| (b = 0 is taken as the smallest positive double's scale)
+inline double rel(double a, double b)
+{
+  return std::fabs(a - b) / std::max(std::fabs(b), 1e-300);
+}
 
 inline planedem::ContactParams params(double kn, double ks = 0.0, double mu = 0.0, double c = 0.0,
                                       double T = 0.0, double zn = 0.0, double zs = 0.0)

@@ -113,6 +113,14 @@ namespace detail {
       if (wide(pts[r], pts[r + 1])) fn(pts[r], pts[r + 1]);
   }
 
+  // Adds to pts the points of (t0, t1) where q crosses +cap or -cap.
+  inline void add_cap_crossings(const Quadratic &q, const Quadratic &cap, double t0, double t1,
+                                double *pts, int &np)
+  {
+    add_roots(q - cap, t0, t1, pts, np);
+    add_roots(q + cap, t0, t1, pts, np);
+  }
+
   // slip plastic, (t0, t1) under one cap: first the zones of the spring (stuck: |spring trial|
   // <= cap, or clamp at +cap or -cap), then within each zone the crossings of the force's clamp
   // that can occur there: spring + dashpot = +-cap where stuck; dashpot = 0 and dashpot = -+2 cap
@@ -123,8 +131,7 @@ namespace detail {
     double z[6];
     int nz = 0;
     z[nz++] = t0;
-    add_roots(in.spring_trial - cap, t0, t1, z, nz);
-    add_roots(in.spring_trial + cap, t0, t1, z, nz);
+    add_cap_crossings(in.spring_trial, cap, t0, t1, z, nz);
     z[nz++] = t1;
     for_each_segment(z, nz, [&](double z0, double z1) {
       const double zm = 0.5 * (z0 + z1), spring_mid = in.spring_trial(zm), cap_mid = cap(zm);
@@ -134,10 +141,8 @@ namespace detail {
       int np = 0;
       pts[np++] = z0;
       if (clamp == 0) {
-        if constexpr (F::damping) {    // without dashpots the force is the stuck spring
-          add_roots(in.total - cap, z0, z1, pts, np);
-          add_roots(in.total + cap, z0, z1, pts, np);
-        }
+        // without dashpots the force is the stuck spring
+        if constexpr (F::damping) add_cap_crossings(in.total, cap, z0, z1, pts, np);
         in.out.gross_sliding = false;
       } else if constexpr (F::damping) {
         // clamp at +cap, the force leaves the cap only where the (linear) dashpot pulls back,
@@ -163,8 +168,7 @@ namespace detail {
     double pts[6];
     int np = 0;
     pts[np++] = t0;
-    add_roots(in.total - cap, t0, t1, pts, np);
-    add_roots(in.total + cap, t0, t1, pts, np);
+    add_cap_crossings(in.total, cap, t0, t1, pts, np);
     pts[np++] = t1;
     for_each_segment(pts, np, [&](double s0, double s1) {
       const double sm = 0.5 * (s0 + s1);

@@ -16,15 +16,11 @@
 using namespace planedem;
 using test_support::Driver;
 using test_support::params;
+using test_support::rel;
 
 namespace {
 
 using Full = Features<true, true, true, true>;    // everything on, plastic slip
-
-double rel(double a, double b)
-{
-  return std::fabs(a - b) / std::max(std::fabs(b), 1e-300);
-}
 
 // A width function with the roots of excess(b) = width(b) - b at r1 < r2 < r3: excess > 0 below
 // r1 and between r2 and r3, < 0 between r1 and r2 and above r3.

@@ -22,6 +22,7 @@ using test_support::geometry_of;
 using test_support::logu_spread;
 using test_support::params;
 using test_support::random_trajectory;
+using test_support::rel;
 using test_support::Trajectory;
 
 namespace {
@@ -30,11 +31,6 @@ using Full = Features<true, true, true, true>;            // everything on, plas
 using FullElastic = Features<true, true, true, false>;    // the paper's literal cap
 using Undamped = Features<false, true, true, true>;
 using Plain = Features<false, false, false, false>;    // normal springs only
-
-double rel(double a, double b)
-{
-  return std::fabs(a - b) / std::max(std::fabs(b), 1e-300);
-}
 
 }    // namespace
 

@@ -16,6 +16,7 @@
 using namespace planedem;
 using test_support::Driver;
 using test_support::params;
+using test_support::rel;
 
 namespace {
 
@@ -24,11 +25,6 @@ using Undamped = Features<false, true, true, true>;
 using Full = Features<true, true, true, true>;
 
 using FullElastic = Features<true, true, true, false>;
-
-double rel(double a, double b)
-{
-  return std::fabs(a - b) / std::max(std::fabs(b), 1e-300);
-}
 
 // The point-wise law on the region the core returned, for the step just taken.
 template <class F> pointwise::Output pointwise_of(const Driver<F> &d, const ContactResult &r)

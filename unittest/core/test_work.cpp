@@ -12,15 +12,11 @@
 using namespace planedem;
 using test_support::Driver;
 using test_support::params;
+using test_support::rel;
 
 namespace {
 
 using Undamped = Features<false, true, true, true>;
-
-double rel(double a, double b)
-{
-  return std::fabs(a - b) / std::max(std::fabs(b), 1e-300);
-}
 
 }    // namespace
 
