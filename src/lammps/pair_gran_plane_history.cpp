@@ -18,6 +18,7 @@
 #include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
+#include "update.h"
 #include "utils.h"
 
 #include <cmath>
@@ -164,11 +165,35 @@ void PairGranPlaneHistory::init_style()
   MPI_Allreduce(local.data(), maxrad, n + 1, MPI_DOUBLE, MPI_MAX, world);
 
   check_neighbor_skin();
+  check_radii_and_timestep();
   warned_dt = warned_wide = false;
 
   find_damage_properties();
   if (!contacts_to_load.empty()) load_contacts();
   write_contacts_for_data_file();
+}
+
+// A disc of zero or negative radius would pass through the others without a contact or a word
+// (read_data takes a negative diameter), and a timestep that is not positive would run the
+// contact histories backwards: both stop here, for the atoms of the types this style serves.
+void PairGranPlaneHistory::check_radii_and_timestep()
+{
+  if (!(update->dt > 0.0))
+    error->all(FLERR,
+               "Pair {}: timestep {} is not positive: contact histories (bonds, slip, turns) "
+               "advance forward in time; set a positive timestep",
+               STYLE, update->dt);
+  const int ntypes = atom->ntypes;
+  std::vector<char> served(ntypes + 1, 0);
+  for (int a = 1; a <= ntypes; ++a)
+    for (int b = 1; b <= ntypes; ++b)
+      if (setflag[std::min(a, b)][std::max(a, b)]) served[a] = 1;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (served[atom->type[i]] && !(atom->radius[i] > 0.0))
+      error->one(FLERR,
+                 "Pair {}: atom {} has radius {}: plane contacts need discs of positive radius "
+                 "(set ... diameter, or the diameter column of the data file)",
+                 STYLE, atom->tag[i], atom->radius[i]);
 }
 
 // Until the first force computation stores contacts, the history layout follows the

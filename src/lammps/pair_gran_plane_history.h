@@ -131,6 +131,7 @@ class PairGranPlaneHistory : public Pair {
   }
   void choose_history_layout();
   void check_neighbor_skin();
+  void check_radii_and_timestep();
 
   // ---- coefficients (pair_gran_plane_history_coefficients.cpp)
   planedem::ContactParams **params = nullptr;    // per type pair

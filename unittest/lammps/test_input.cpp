@@ -136,6 +136,28 @@ TEST(BadInput, MessagesNameTheRealCause)
   }
 }
 
+// A disc without a positive radius passed through the others without a contact or a word
+// when it touched none at the start (read_data takes a negative diameter), and a negative
+// timestep was accepted: both stop at the run's start, naming the atom or the timestep.
+TEST(BadInput, ADiscWithoutRadiusOrANegativeTimestepStops)
+{
+  std::string msg = error_of(good_setup() + ps + good_coeff +
+                             "create_atoms 1 single 0.09 0.05 0\nset atom 2 diameter 0\nrun 0");
+  EXPECT_NE(msg.find("atom 2 has radius 0"), std::string::npos) << msg;
+  const std::string data = tmpdir() + "/negative_diameter.data";
+  write_text(data, "negative diameter\n\n2 atoms\n1 atom types\n0 0.1 xlo xhi\n0 0.1 ylo yhi\n"
+                   "-0.001 0.001 zlo zhi\n\nAtoms # sphere\n\n1 1 0.02 2600 0.03 0.05 0\n"
+                   "2 1 -0.02 2600 0.07 0.05 0\n");
+  msg = error_of("units si\ndimension 2\natom_style sphere\nboundary p p p\ncomm_modify vel yes\n"
+                 "read_data " +
+                 data + "\nneighbor 0.001 bin\n" + ps + good_coeff + "run 0");
+  EXPECT_NE(msg.find("atom 2 has radius -0.01"), std::string::npos) << msg;
+  msg = error_of(good_setup() + ps + good_coeff + "timestep -1e-6\nrun 0");
+  EXPECT_NE(msg.find("timestep -1e-06 is not positive"), std::string::npos) << msg;
+  // the same deck with a positive timestep and discs of positive radius runs
+  EXPECT_EQ(error_of(good_setup() + ps + good_coeff + "timestep 1e-6\nrun 0"), "");
+}
+
 // rerun would evaluate every dump frame as fresh contacts (its frames are setups, the history
 // never advances): it ran without a word, with wrong energies and contact counts
 TEST(BadInput, RerunStopsWithAnError)
