@@ -86,7 +86,17 @@ void PairGranPlaneHistory::settings(int narg, char **arg)
   damage = false;
   for (int iarg = 0; iarg < narg; iarg += 2) {
     const std::string key = arg[iarg];
-    if (iarg + 1 >= narg) error->all(FLERR, "Pair style {}: keyword {} needs a value", STYLE, key);
+    // a stray word (a value without its keyword, a number) is named as such, not as a keyword
+    // that lacks its value
+    static const char *const known = "damping, cohesion, tangential, damage, rolling, slip";
+    if (key != "damping" && key != "cohesion" && key != "tangential" && key != "damage" &&
+        key != "rolling" && key != "slip")
+      error->all(FLERR,
+                 "Pair style {}: unknown keyword {} (the keywords are {}, each with a value)",
+                 STYLE, key, known);
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "Pair style {}: keyword {} needs a value ({})", STYLE, key,
+                 key == "slip" ? "plastic or elastic" : "yes or no");
     if (key == "damping")
       keywords.damping = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     else if (key == "cohesion")
@@ -105,8 +115,7 @@ void PairGranPlaneHistory::settings(int narg, char **arg)
         keywords.plastic = false;
       else
         error->all(FLERR, "Pair style {}: slip must be plastic or elastic, not {}", STYLE, v);
-    } else
-      error->all(FLERR, "Pair style {}: unknown keyword {}", STYLE, key);
+    }
   }
   // fix property/atom may precede the box: damage yes before read_data lets read_data read the
   // PLANEDEM_DAMAGE section of a data file written with it (read_data ... fix PLANEDEM_DAMAGE

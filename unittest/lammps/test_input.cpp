@@ -158,6 +158,23 @@ TEST(BadInput, ADiscWithoutRadiusOrANegativeTimestepStops)
   EXPECT_EQ(error_of(good_setup() + ps + good_coeff + "timestep 1e-6\nrun 0"), "");
 }
 
+// A stray word after the style's keywords (a value without its keyword, a number) was "keyword
+// yes needs a value"; it is an unknown keyword, and the message lists the keywords.
+TEST(BadInput, AStrayWordAfterTheKeywordsIsNamedAsSuch)
+{
+  for (const char *style :
+       {"pair_style gran/plane/history damping no yes", "pair_style gran/plane/history 0.5",
+        "pair_style gran/plane/history yes"}) {
+    const std::string msg = error_of(good_setup() + style);
+    EXPECT_NE(msg.find("unknown keyword"), std::string::npos) << style << ": " << msg;
+    EXPECT_NE(msg.find("the keywords are damping"), std::string::npos) << style << ": " << msg;
+  }
+  std::string msg = error_of(good_setup() + "pair_style gran/plane/history damping");
+  EXPECT_NE(msg.find("keyword damping needs a value (yes or no)"), std::string::npos) << msg;
+  msg = error_of(good_setup() + "pair_style gran/plane/history slip");
+  EXPECT_NE(msg.find("keyword slip needs a value (plastic or elastic)"), std::string::npos) << msg;
+}
+
 // rerun would evaluate every dump frame as fresh contacts (its frames are setups, the history
 // never advances): it ran without a word, with wrong energies and contact counts
 TEST(BadInput, RerunStopsWithAnError)
