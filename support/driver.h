@@ -93,10 +93,13 @@ pointwise::Input pointwise_input(const planedem::ContactParams &p, const planede
   in.tj0 = before.theta_j_prev;
   in.origin = before.origin;
   in.common = before.common;
-  for (int k = 0; k < 3; ++k) {
-    in.slip[k] = before.slip_prev[k];
-    in.normal[k] = before.normal[k];
-  }
+  for (int k = 0; k < 3; ++k) in.normal[k] = before.normal[k];
+  const planedem::SlipProfile &sp = before.slip_prev;
+  for (int m = 0; m <= sp.cuts; ++m)
+    in.slip.push_back({m == 0 ? -1e300L : static_cast<pointwise::real>(sp.cut[m - 1]),
+                       {sp.piece[m].c[0], sp.piece[m].c[1], sp.piece[m].c[2]}});
+  in.joined_lo = sp.lo;
+  in.joined_hi = sp.hi;
   in.bstar = r.damping_width;
   const planedem::IntervalSet region = planedem::region_in_plane(after);
   for (int k = 0; k < region.n; ++k) in.pieces.push_back({region.piece[k].lo, region.piece[k].hi});

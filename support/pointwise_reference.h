@@ -17,8 +17,16 @@ struct Input {
   bool damping, cohesive, tangential, plastic;
   // kinematics: now and one step before
   real delta, ti, tj, delta0, ti0, tj0;
-  // offsets (slip at the start of the step, normal offset), in powers of t = x - origin
-  real origin, slip[3], normal[3];
+  // offsets (normal offset; the slip at the start of the step), in powers of t = x - origin
+  real origin, normal[3];
+  // The slip: piecewise, each piece holding from its `from` (ascending) to the next one's;
+  // material outside [joined_lo, joined_hi] (the extent it was left on) joins unstrained (slip
+  // plastic): its offset is its u_s.
+  struct SlipPiece {
+    real from, c[3];
+  };
+  std::vector<SlipPiece> slip;
+  real joined_lo = 0, joined_hi = 0;
   real common = 0;    // the common turn kept as an angle: u_s is taken at theta + common
   real bstar;         // the damping width the core used (0: no damping)
   std::vector<std::pair<real, real>> pieces;    // the region, in plane coordinates x
@@ -59,7 +67,20 @@ inline Output integrate(const Input &in, int per_piece = 4096)
   }
   const real coh = in.cohesive ? in.cohesion : 0;
   Output out;
+  // each piece of the region split where the offset jumps (its cuts, and the ends of where
+  // material joins), so that the midpoint rule sees no jump inside a part
+  std::vector<std::pair<real, real>> parts;
   for (const auto &pc : in.pieces) {
+    std::vector<real> ends = {pc.first};
+    std::vector<real> jumps = {in.joined_lo + in.origin, in.joined_hi + in.origin};
+    for (size_t m = 1; m < in.slip.size(); ++m) jumps.push_back(in.slip[m].from + in.origin);
+    std::sort(jumps.begin(), jumps.end());
+    for (real j : jumps)
+      if (j > pc.first && j < pc.second) ends.push_back(j);
+    ends.push_back(pc.second);
+    for (size_t m = 0; m + 1 < ends.size(); ++m) parts.emplace_back(ends[m], ends[m + 1]);
+  }
+  for (const auto &pc : parts) {
     const real a = pc.first, b = pc.second, h = (b - a) / per_piece;
     for (int m = 0; m < per_piece; ++m) {
       const real x = a + (m + 0.5L) * h;
@@ -70,7 +91,15 @@ inline Output integrate(const Input &in, int per_piece = 4096)
       const real cap = fn > 0 ? coh + in.mu * fn : coh;
       if (in.tangential && in.ks > 0) {
         const real us = u_s(x, in.delta, in.ti, in.tj), us0 = u_s(x, in.delta0, in.ti0, in.tj0);
-        const real spring = in.ks * (us - offset(in.slip, x - in.origin));
+        const real t = x - in.origin;
+        real s = us;
+        if (!in.plastic ||
+            (t >= in.joined_lo && t <= in.joined_hi && in.joined_hi > in.joined_lo)) {
+          size_t m = 0;
+          while (m + 1 < in.slip.size() && t >= in.slip[m + 1].from) ++m;
+          s = in.slip.empty() ? 0 : offset(in.slip[m].c, t);
+        }
+        const real spring = in.ks * (us - s);
         const real dashpot = eta_s * (us - us0) / in.dt;
         if (in.plastic)
           fs = std::clamp(std::clamp(spring, -cap, cap) + dashpot, -cap, cap);

@@ -7,11 +7,12 @@
 //
 // Covered: normal and tangential springs, the region rule (I u III) n II point by point (an
 // element in the region stays in it while f_n >= -T), the point-wise cap c + mu f_n (c where
-// f_n <= 0) with plastic slip per element, and the turn re-anchoring of docs/model.md (the
-// common turn is dropped from the kept turns every step and kept as an angle for u_s, and moved
-// into the offsets under gross sliding). Not covered (the scenarios avoid them): dashpots,
-// re-anchoring after a contact rolled past its width, the dormant-contact rule, the plane's clip
-// at r_min. Frame: n fixed along +X, x along t, as the core's tests drive it.
+// f_n <= 0) with plastic slip per element, material joining unstrained outside the extent of the
+// region of the step before (its offset is its u_s then), and the turn re-anchoring of
+// docs/model.md (the common turn is dropped from the kept turns every step and kept as an angle for
+// u_s, and moved into the offsets under gross sliding). Not covered (the scenarios avoid them):
+// dashpots, re-anchoring after a contact rolled past its width, the dormant-contact rule, the
+// plane's clip at r_min. Frame: n fixed along +X, x along t, as the core's tests drive it.
 #pragma once
 
 #include "plane_contact.h"
@@ -55,8 +56,9 @@ struct Law {
   double delta = 0, theta_i = 0, theta_j = 0, common = 0;
   bool has_region = false, sliding = false;
   // false (a flat joint): each element keeps its own slip. true: the slip increments of a step
-  // are stored as their least-squares quadratic over the region, as the core stores them
-  // (docs/model.md), sampled at every element.
+  // are stored as their least-squares quadratic over the region, sampled at every element, and
+  // material joins with that quadratic extended to it: the slip of the kernel before its
+  // offset became piecewise (docs/quadrature.md), which ratchets under cyclic loads.
   bool project_slip = false;
   std::vector<double> dslip;    // the step's point-wise slip increments (project_slip)
 
@@ -145,11 +147,16 @@ struct Law {
     const double s1 = bi.one_minus_cos - bj.one_minus_cos;
     const bool tangential = p.ks > 0;
     bool all_at_cap = true;
+    // the extent of the region one step before: material outside it joins unstrained
+    int first = n, last = -1;
+    for (int k = 0; k < n; ++k)
+      if (in[k]) first = std::min(first, k), last = std::max(last, k);
     has_region = false;
     for (int k = 0; k < n; ++k) {
       const double xx = -L + (k + 0.5) * h;
       const double fn = p.kn * (n0 + (sj - si) * xx - 0.5 * kappa * xx * xx);
       const bool keep = fn >= 0.0 || (p.tension > 0 && in[k] && fn >= -p.tension);
+      if (keep && (k < first || k > last) && !project_slip) slip[k] = s0 + s1 * xx;
       in[k] = keep;
       if (!keep) continue;
       has_region = true;

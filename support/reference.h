@@ -42,8 +42,9 @@ inline double u_s(const Kinematics &k, double x, double delta, double ti, double
 
 struct Law {
   double kn, ks, eta_n, eta_s, dt, mu, coh;
-  // slip the step starts from: slip0 + slip1 t + slip2 t^2, t = x - slip_origin
-  double slip0 = 0.0, slip1 = 0.0, slip2 = 0.0, slip_origin = 0.0;
+  // the tangential offset the step starts from at x (none if empty): the slip, and u_s itself
+  // where material joins unstrained
+  std::function<double(double)> offset = {};
   // plastic slip: the spring is clamped to the cap and the dashpot acts within it
   // (f_s = clamp(clamp(spring) + dashpot)); otherwise the paper's clamp(spring + dashpot)
   bool plastic = false;
@@ -63,8 +64,7 @@ inline double shear_dashpot(const Kinematics &k, const Law &l, double x)
 
 inline double spring_trial(const Kinematics &k, const Law &l, double x)
 {
-  const double t = x - l.slip_origin;
-  return l.ks * (u_s(k, x, k.delta, k.ti, k.tj) - (l.slip0 + l.slip1 * t + l.slip2 * t * t));
+  return l.ks * (u_s(k, x, k.delta, k.ti, k.tj) - (l.offset ? l.offset(x) : 0.0));
 }
 
 inline double shear_trial(const Kinematics &k, const Law &l, double x)

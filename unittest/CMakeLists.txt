@@ -11,14 +11,17 @@ endfunction()
 # the contact-law core: one test file per header of src/core, core/test_<header>.cpp
 # (contact_result.h, plain structs, is covered by test_plane_contact)
 foreach(header contact_params contact_state contact_step damping_width history_layout interval_set
-               kinematics least_squares material_table normal_profile normal_resultants polynomial
-               quadrature reanchor region_rule stable_timestep tangential_cap trig work)
+               kinematics material_table normal_profile normal_resultants polynomial
+               quadrature reanchor region_rule slip_profile stable_timestep tangential_cap trig work)
   add_unit_test(test_${header} core/test_${header}.cpp)
 endforeach()
 add_unit_test(test_plane_contact core/test_plane_contact.cpp)
 # the N-element (flat-joint) law of support/quadrature_law.h, which bench/quadrature_bench.cpp
 # compares with the kernel
 add_unit_test(test_quadrature_law support/test_quadrature_law.cpp)
+# the kernel against the point-wise history reference (the same elements) through whole
+# trajectories: cycles, reversed loops, material joining, rolling
+add_unit_test(test_pointwise_history support/test_pointwise_history.cpp)
 
 if(PLANEDEM_HAVE_LAMMPS)
   add_subdirectory(lammps)

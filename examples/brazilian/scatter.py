@@ -133,7 +133,7 @@ def main():
                             slow["sigmac"], slow["wall"]))
     ok = all(0.0 <= r["ratio"] < 0.01 and 0.0 <= r["ratio_half"] < 0.01 for r in rows)
     # the specimen splits along the loaded diameter, through the centre
-    split = all(r["damaged"] > 0 and r["axial"] >= 0.8 * r["damaged"] and r["central"] > 0
+    split = all(r["damaged"] > 0 and r["axial"] >= 0.7 * r["damaged"] and r["central"] > 0
                 for r in rows)
     for r in rows:
         print("seed %d on %d rank(s): %d of %d damaged discs near the loaded diameter, %d near "

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "interval_set.h"
+#include "slip_profile.h"
 #include "trig.h"
 
 #include <cmath>
@@ -23,10 +24,10 @@ struct ContactState {
   // the region), so that a narrow region far from the line of centres keeps well-scaled
   // coefficients.
   double origin = 0.0;
-  // Tangential offset s = sum slip[k] t^k: the plastic slip, plus the tangential displacement
-  // that re-anchoring took over from the rotations (so u_s - s is elastic).
-  double slip[3] = {0.0, 0.0, 0.0};         // now
-  double slip_prev[3] = {0.0, 0.0, 0.0};    // the offset the current step started from
+  // Tangential offset s(t), piecewise quadratic: the plastic slip, plus the tangential
+  // displacement that re-anchoring took over from the rotations (so u_s - s is elastic).
+  SlipProfile slip;         // now
+  SlipProfile slip_prev;    // the offset the current step started from
   // Normal offset N = sum normal[k] t^k added to u_n: the normal displacement a bond carried
   // when it was re-anchored after rolling (zero for other contacts).
   double normal[3] = {0.0, 0.0, 0.0};
@@ -65,7 +66,7 @@ inline IntervalSet region_in_plane(const ContactState &s)
   return r;
 }
 
-// Coefficients of an offset (slip or normal) in powers of x rather than t: for tests and
+// Coefficients of the normal offset in powers of x rather than t: for tests and
 // output only (that form is what the local frame exists to avoid).
 inline void offset_in_plane(const ContactState &s, const double q[3], double out[3])
 {

@@ -13,27 +13,30 @@ namespace planedem {
 // swaps_with: trades places with its partner). pack, unpack, swap_view and the sizes are
 // generated from these lists. Every layout stores the core fields; the tangential fields only
 // where tangential springs run, the normal offset only where bonds can form; the region holds
-// one piece without cohesion (it is then {f_n >= 0}, one interval), IntervalSet::capacity with.
+// one piece without cohesion (it is then {f_n >= 0}, one interval), IntervalSet::capacity with;
+// the tangential fields are followed by the slip offset now and before (slip_profile.h: the
+// number of cuts, the cuts, the extent, the pieces), which mirror under the swap.
 // clang-format off
 #define PLANEDEM_CORE_FIELDS(X)                                                                 \
   X(theta_i, swaps_with, theta_j) X(theta_j, swaps_with, theta_i)                              \
   X(theta_i_prev, swaps_with, theta_j_prev) X(theta_j_prev, swaps_with, theta_i_prev)          \
   X(delta, even, _) X(delta_prev, even, _) X(origin, odd, _) X(width_prev, even, _)            \
   X(nx, odd, _) X(ny, odd, _) X(Fn_last, even, _) X(M_last, odd, _) X(pair_key, even, _)
-#define PLANEDEM_TANGENTIAL_FIELDS(X)                                                           \
-  X(slip[0], even, _) X(slip[1], odd, _) X(slip[2], even, _) X(slip_prev[0], even, _)          \
-  X(slip_prev[1], odd, _) X(slip_prev[2], even, _) X(common, even, _) X(Fs_last, even, _)      \
-  X(gross_sliding, even, _)
+#define PLANEDEM_TANGENTIAL_FIELDS(X) X(common, even, _) X(Fs_last, even, _) X(gross_sliding, even, _)
 #define PLANEDEM_COHESION_FIELDS(X) X(normal[0], even, _) X(normal[1], odd, _) X(normal[2], even, _)
 // clang-format on
 
 namespace layout {
 #define PLANEDEM_COUNT(field, rule, other) +1
   constexpr int core = 0 PLANEDEM_CORE_FIELDS(PLANEDEM_COUNT);
-  constexpr int tangential = 0 PLANEDEM_TANGENTIAL_FIELDS(PLANEDEM_COUNT);
+  constexpr int tangential_scalars = 0 PLANEDEM_TANGENTIAL_FIELDS(PLANEDEM_COUNT);
   constexpr int cohesion = 0 PLANEDEM_COHESION_FIELDS(PLANEDEM_COUNT);
 #undef PLANEDEM_COUNT
-  static_assert(core == 13 && tangential == 9 && cohesion == 3, "history fields miscounted");
+  // a slip offset: its number of cuts, the cuts, the extent, 3 coefficients per piece
+  constexpr int slip_profile = 1 + (SlipProfile::capacity - 1) + 2 + 3 * SlipProfile::capacity;
+  constexpr int tangential = tangential_scalars + 2 * slip_profile;
+  static_assert(core == 13 && tangential_scalars == 3 && cohesion == 3,
+                "history fields miscounted");
   // the region: lo, hi of one piece; or the number of pieces and capacity pieces
   constexpr int region(bool cohesion)
   {
@@ -50,6 +53,31 @@ constexpr int state_size(bool tangential, bool cohesion)
 // the layout that stores everything
 constexpr int full_state_size = state_size(true, true);
 
+namespace detail {
+
+  inline void pack_profile(const SlipProfile &p, double *h, int &k)
+  {
+    h[k++] = p.cuts;
+    for (int m = 0; m < SlipProfile::capacity - 1; ++m) h[k++] = m < p.cuts ? p.cut[m] : 0.0;
+    h[k++] = p.lo;
+    h[k++] = p.hi;
+    for (int m = 0; m < SlipProfile::capacity; ++m)
+      for (int e = 0; e < 3; ++e) h[k++] = m <= p.cuts ? p.piece[m].c[e] : 0.0;
+  }
+
+  inline void unpack_profile(const double *h, int &k, SlipProfile &p)
+  {
+    const int cuts = static_cast<int>(h[k++]);
+    p.cuts = (cuts >= 0 && cuts < SlipProfile::capacity) ? cuts : 0;
+    for (int m = 0; m < SlipProfile::capacity - 1; ++m) p.cut[m] = h[k++];
+    p.lo = h[k++];
+    p.hi = h[k++];
+    for (int m = 0; m < SlipProfile::capacity; ++m)
+      for (int e = 0; e < 3; ++e) p.piece[m].c[e] = h[k++];
+  }
+
+}    // namespace detail
+
 template <bool Tangential, bool Cohesion> inline void pack(const ContactState &s, double *h)
 {
   int k = 0;
@@ -57,6 +85,8 @@ template <bool Tangential, bool Cohesion> inline void pack(const ContactState &s
   PLANEDEM_CORE_FIELDS(PLANEDEM_PUT)
   if constexpr (Tangential) {
     PLANEDEM_TANGENTIAL_FIELDS(PLANEDEM_PUT)
+    detail::pack_profile(s.slip, h, k);
+    detail::pack_profile(s.slip_prev, h, k);
   }
   if constexpr (Cohesion) {
     PLANEDEM_COHESION_FIELDS(PLANEDEM_PUT)
@@ -84,8 +114,12 @@ template <bool Tangential, bool Cohesion> inline void unpack_into(const double *
   PLANEDEM_CORE_FIELDS(PLANEDEM_GET)
   if constexpr (Tangential) {
     PLANEDEM_TANGENTIAL_FIELDS(PLANEDEM_GET)
+    detail::unpack_profile(h, k, s.slip);
+    detail::unpack_profile(h, k, s.slip_prev);
   } else {
     PLANEDEM_TANGENTIAL_FIELDS(PLANEDEM_ZERO)
+    s.slip.clear();
+    s.slip_prev.clear();
   }
   if constexpr (Cohesion) {
     PLANEDEM_COHESION_FIELDS(PLANEDEM_GET)
@@ -146,6 +180,8 @@ inline void swap_view(ContactState &s)
 #undef PLANEDEM_odd
 #undef PLANEDEM_even
   s.region.mirror();
+  s.slip.mirror();
+  s.slip_prev.mirror();
 }
 
 }    // namespace planedem

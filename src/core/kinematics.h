@@ -61,18 +61,17 @@ namespace detail {
     return k;
   }
 
-  // The tangential displacement on the plane and the spring it loads (used by stage 6):
+  // The tangential displacement on the plane (used by stage 6):
   // u_s(x) = (1 - cos ti) x - r'_i sin ti - (1 - cos tj) x - r'_j sin tj, at the faces' total
   // turns: the kept ones plus the common turn that re-anchoring keeps as an angle
-  // (contact_state.h), so that u_s is the paper's function of (delta, theta). The spring trial
-  // is k_s (u_s - s), the offset s holding what re-anchoring moved out of the rotations plus the
-  // plastic slip.
+  // (contact_state.h), so that u_s is the paper's function of (delta, theta). It loads the
+  // springs as k_s (u_s - s), the offset s (slip_profile.h) holding what re-anchoring moved out
+  // of the rotations plus the plastic slip.
   struct ShearDisplacement {
-    Quadratic spring_trial, dus;    // k_s (u_s - s) and the change of u_s over the step, in t
+    Quadratic us, dus;    // u_s and its change over the step, in t
   };
 
-  inline ShearDisplacement shear_displacement(const ContactParams &p, const Kinematics &k,
-                                              const ContactState &s)
+  inline ShearDisplacement shear_displacement(const Kinematics &k, const ContactState &s)
   {
     TurnTrig ui = k.ti, uj = k.tj, ui0 = k.ti0, uj0 = k.tj0;
     if (s.common != 0.0) {
@@ -96,8 +95,7 @@ namespace detail {
                  s10 = ui0.one_minus_cos - uj0.one_minus_cos;
     ShearDisplacement out;
     out.dus = linear((s0 - s00) + (s1 - s10) * xo, s1 - s10);
-    out.spring_trial = p.ks * (linear(s0 + s1 * xo, s1) -
-                               Quadratic::of(s.slip_prev[0], s.slip_prev[1], s.slip_prev[2]));
+    out.us = linear(s0 + s1 * xo, s1);
     return out;
   }
 

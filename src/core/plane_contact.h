@@ -81,16 +81,16 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   bool gross_sliding = false;
   if constexpr (F::tangential) {
     if (p.ks > 0.0) {
-      const detail::ShearDisplacement us = detail::shear_displacement(p, k, s);
-      const detail::TangentialResult tr = detail::tangential<F>(
-          p, R, n.fn, region.compressed, us.spring_trial, n.eta_s_dt * us.dus, us.dus, g.energy);
+      const detail::ShearDisplacement us = detail::shear_displacement(k, s);
+      const detail::TangentialResult tr =
+          detail::tangential<F>(p, R, n.fn, region.compressed, us.us, n.eta_s_dt * us.dus, us.dus,
+                                s.slip_prev, g.energy, s.slip);
       out.Fs = tr.Fs;
       out.energy += tr.energy / (2.0 * p.ks);
       out.dissipated_damping += tr.dissipated_damping;
       out.dissipated_slip = tr.dissipated_slip;
       out.stiff_s = p.ks * nr.width;
       gross_sliding = tr.gross_sliding;
-      detail::slip_after<F>(R, s.slip_prev, tr, s.slip);
     }
   }
 

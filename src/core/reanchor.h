@@ -38,7 +38,11 @@ namespace planedem {
 struct Reanchor {
   bool active = false;
   double theta_i = 0.0, theta_j = 0.0, common = 0.0, shift = 0.0;
-  double slip[3] = {0.0, 0.0, 0.0}, normal[3] = {0.0, 0.0, 0.0};
+  // the tangential displacement the new reference no longer carries, added to every piece of
+  // the offset; or, without a region, no offset at all
+  Quadratic slip_change;
+  bool clear_slip = false;
+  double normal[3] = {0.0, 0.0, 0.0};
 };
 
 namespace detail {
@@ -85,15 +89,14 @@ namespace detail {
     return c;
   }
 
-  // The slip offset less the tangential displacement that the new reference no longer carries:
-  // u_s at the total turns (ti + common, tj + common) less u_s at the new ones, with
+  // What the slip offset loses: the tangential displacement that the new reference no longer
+  // carries, u_s at the total turns (ti + common, tj + common) less u_s at the new ones, with
   // u_s = a + b x = (a + b xo) + b t. Zero while the relative and the common turn are both kept
-  // (the totals are the same); nothing to keep without tangential springs or a region.
+  // (the totals are the same), and without tangential springs.
   template <class F>
-  inline Quadratic reanchored_slip(const ReanchorChoice &c, double arm_i, double arm_j,
-                                   const ContactState &s)
+  inline Quadratic reanchored_slip_change(const ReanchorChoice &c, double arm_i, double arm_j,
+                                          const ContactState &s)
   {
-    if (s.region.empty()) return Quadratic();
     double ca = 0.0, cb = 0.0;
     if (F::tangential && !(c.turns && !c.rolled_off && c.keep_common != 0.0)) {
       const TurnTrig ai = turn_trig(s.theta_i + s.common), aj = turn_trig(s.theta_j + s.common);
@@ -102,7 +105,7 @@ namespace detail {
       ca = turn_offset(arm_i, arm_j, ai.sin, aj.sin) - turn_offset(arm_i, arm_j, ni.sin, nj.sin);
       cb = (ai.one_minus_cos - aj.one_minus_cos) - (ni.one_minus_cos - nj.one_minus_cos);
     }
-    return Quadratic::of(s.slip[0], s.slip[1], s.slip[2]) - linear(ca + cb * s.origin, cb);
+    return linear(-(ca + cb * s.origin), -cb);
   }
 
   // A bond that rolled off moves its reference to where its material is now: material at old x
@@ -143,15 +146,14 @@ inline Reanchor reanchor_of(const ContactParams &p, double ri, double rj, const 
   r.theta_i = c.keep_i;
   r.theta_j = c.keep_j;
   r.common = c.keep_common;
-  const Quadratic slip = detail::reanchored_slip<F>(c, arm_i, arm_j, s);
+  // without a region nothing is kept
+  r.clear_slip = s.region.empty();
+  if (!r.clear_slip) r.slip_change = detail::reanchored_slip_change<F>(c, arm_i, arm_j, s);
   // a bond keeps its normal offset, other contacts drop it
   Quadratic normal = c.bond ? Quadratic::of(s.normal[0], s.normal[1], s.normal[2]) : Quadratic();
   if (c.rolled_off && c.bond)
     normal = detail::rolled_off_normal(c, ri, rj, arm_i, arm_j, s, r.shift);
-  for (int m = 0; m < 3; ++m) {
-    r.slip[m] = slip.c[m];
-    r.normal[m] = normal.c[m];
-  }
+  for (int m = 0; m < 3; ++m) r.normal[m] = normal.c[m];
   return r;
 }
 
@@ -165,10 +167,11 @@ inline Reanchor reanchor_of(const ContactParams &p, double ri, double rj, const 
     // the material (region and offsets, kept in t) moves along the plane with the origin
     s.theta_i = r.theta_i;
     s.theta_j = r.theta_j;
-    for (int k = 0; k < 3; ++k) {
-      s.slip[k] = r.slip[k];
-      s.normal[k] = r.normal[k];
-    }
+    if (r.clear_slip)
+      s.slip.clear();
+    else
+      s.slip.add(r.slip_change);
+    for (int k = 0; k < 3; ++k) s.normal[k] = r.normal[k];
     s.origin += r.shift;
     s.common = r.common;
   }
@@ -179,7 +182,7 @@ inline Reanchor reanchor_of(const ContactParams &p, double ri, double rj, const 
     if (std::fabs(c) > 0.5 * (s.region.hi() - s.region.lo())) {
       s.origin += c;
       s.region.shift(-c);
-      recentre(s.slip, c);
+      s.slip.recentre(c);
       recentre(s.normal, c);
     }
   }
@@ -189,7 +192,7 @@ inline Reanchor reanchor_of(const ContactParams &p, double ri, double rj, const 
   s.theta_i += rot_i - dphi;
   s.theta_j += rot_j - dphi;
   s.delta_prev = s.delta;
-  for (int k = 0; k < 3; ++k) s.slip_prev[k] = s.slip[k];
+  s.slip_prev = s.slip;
   s.width_prev = s.region.width();
   s.nx = nx;
   s.ny = ny;

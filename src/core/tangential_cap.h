@@ -1,18 +1,19 @@
 // Stage 6 of the law, the tangential part: the point-wise cap |f_s| <= c + mu f_n (c where
 // f_n <= 0) on the spring-dashpot, integrated piece by piece between the break points of its
-// branches, and the slip offset it leaves (stage 7).
+// branches and of the offset, and the slip offset it leaves (stage 7).
 //
 // slip plastic: the spring is clamp at the cap point by point and the dashpot acts only within
 // it, f_s = clamp(clamp(spring) + dashpot), so a point that slid keeps its spring at the cap when
-// the motion stops. slip elastic (the paper's literal rule): f_s = clamp(spring + dashpot),
-// nothing remembered.
+// the motion stops. Material that joins the region (outside the extent of the offset the step
+// started from) joins unstrained: its offset is its u_s. slip elastic (the paper's literal
+// rule): f_s = clamp(spring + dashpot), nothing remembered.
 #pragma once
 
 #include "contact_params.h"
 #include "interval_set.h"
-#include "least_squares.h"
 #include "polynomial.h"
 #include "quadrature.h"
+#include "slip_profile.h"
 
 #include <algorithm>
 #include <cmath>
@@ -24,8 +25,7 @@ namespace detail {
 
   struct TangentialResult {
     double Fs = 0.0, energy = 0.0, dissipated_damping = 0.0, dissipated_slip = 0.0;
-    double slip_moments[3] = {0.0, 0.0, 0.0};    // S[k] of project_quadratic
-    bool gross_sliding = false;                  // every point of the region at the cap
+    bool gross_sliding = false;    // every point of the region at the cap
   };
 
   // sorts the interior points v[1 .. n-2] of a short list whose ends are v[0] and v[n-1]
@@ -59,48 +59,54 @@ namespace detail {
     return std::fabs(4.0 * q.c[2] * q.c[0] - q.c[1] * q.c[1]) <= 4.0 * std::fabs(q.c[2]) * c;
   }
 
-  // The integrals of one evaluation's tangential part, gathered segment by segment.
+  // The integrals of one evaluation's tangential part, gathered segment by segment, and (slip
+  // plastic) the offset the step leaves.
   template <class F> struct ShearIntegrals {
     const ContactParams &p;
-    const Quadratic &spring_trial, &dashpot_s, &dus;
+    const Quadratic &us, &dashpot_s, &dus;
+    const SlipProfile &base;    // the offset the step started from
     bool energy;
-    Quadratic total;            // spring trial + dashpot: the force before the cap
-    double centre, inv_half;    // xi = (t - centre) / half the region: the slip moments' scale
+    Quadratic offset;          // the offset on the current segment
+    Quadratic spring_trial;    // k_s (u_s - offset) there
+    Quadratic total;           // spring trial + dashpot: the force before the cap
     TangentialResult out;
+    SlipBuilder slip;
 
-    ShearIntegrals(const ContactParams &p_, const IntervalSet &R, const Quadratic &spring_trial_,
-                   const Quadratic &dashpot_s_, const Quadratic &dus_, bool energy_)
-        : p(p_), spring_trial(spring_trial_), dashpot_s(dashpot_s_), dus(dus_), energy(energy_)
+    ShearIntegrals(const ContactParams &p_, const IntervalSet &R, const Quadratic &us_,
+                   const Quadratic &dashpot_s_, const Quadratic &dus_, const SlipProfile &base_,
+                   bool energy_)
+        : p(p_), us(us_), dashpot_s(dashpot_s_), dus(dus_), base(base_), energy(energy_)
     {
-      total = spring_trial + dashpot_s;
-      const double half = 0.5 * (R.hi() - R.lo());
-      centre = 0.5 * (R.lo() + R.hi());
-      inv_half = half > 0.0 ? 1.0 / half : 0.0;
       out.gross_sliding = R.n > 0;
     }
 
-    // one segment on which every branch is fixed: `spring` the spring's branch, `f` the force's
-    void segment(double t0, double t1, const Quadratic &spring, const Quadratic &f)
+    // the offset at the point tm of a segment: the piece of the step's start, or (slip plastic)
+    // u_s itself where the material joins the region now (no spring)
+    void use_offset_at(double tm)
+    {
+      offset = !F::plastic || base.covers(tm) ? base.piece[base.piece_at(tm)] : us;
+      spring_trial = p.ks * (us - offset);
+      total = spring_trial + dashpot_s;
+    }
+
+    // one segment on which every branch is fixed: `spring` the spring's branch, `f` the force's,
+    // `stuck` whether the spring is the trial (no slip)
+    void segment(double t0, double t1, const Quadratic &spring, const Quadratic &f, bool stuck)
     {
       // the dashpot's work: all of it in the literal mode, the part within the cap here
       const Quadratic damper = F::plastic ? f - spring : dashpot_s;
+      const bool slips = F::plastic && !stuck;
       const Quadratic dslip = (1.0 / p.ks) * (spring_trial - spring);    // point-wise slip
-      const bool slips =
-          F::plastic && (dslip.c[0] != 0.0 || dslip.c[1] != 0.0 || dslip.c[2] != 0.0);
       const GaussNodes g = gauss_nodes(t0, t1);
       for (int k = 0; k < 3; ++k) {
         const double t = g.t[k], w = g.w[k], sp = spring(t);
         out.Fs += w * f(t);
         if (energy) out.energy += w * sp * sp;
         if constexpr (F::damping) out.dissipated_damping += w * damper(t) * dus(t);
-        if (slips) {
-          const double ds = dslip(t), xi = (t - centre) * inv_half, wds = w * ds;
-          out.dissipated_slip += wds * sp;
-          out.slip_moments[0] += wds;
-          out.slip_moments[1] += wds * xi;
-          out.slip_moments[2] += wds * xi * xi;
-        }
+        if (slips) out.dissipated_slip += w * dslip(t) * sp;
       }
+      // where it slides, the spring sits at the cap: s = u_s - spring / k_s
+      if constexpr (F::plastic) slip.add(t0, t1, stuck ? offset : us - (1.0 / p.ks) * spring);
     }
   };
 
@@ -156,7 +162,8 @@ namespace detail {
       }
       pts[np++] = z1;
       for_each_segment(pts, np, [&](double s0, double s1) {
-        in.segment(s0, s1, spring, clamp_branch(spring + in.dashpot_s, cap, 0.5 * (s0 + s1)));
+        in.segment(s0, s1, spring, clamp_branch(spring + in.dashpot_s, cap, 0.5 * (s0 + s1)),
+                   clamp == 0);
       });
     });
   }
@@ -174,24 +181,59 @@ namespace detail {
       const double sm = 0.5 * (s0 + s1);
       const Quadratic f = clamp_branch(in.total, cap, sm);
       if (std::fabs(in.total(sm)) <= cap(sm)) in.out.gross_sliding = false;
-      in.segment(s0, s1, f - in.dashpot_s, f);
+      in.segment(s0, s1, f - in.dashpot_s, f, true);
+    });
+  }
+
+  // the break points for_each_offset_segment adds: the offset's cuts, its extent's ends, b
+  constexpr int offset_points = SlipProfile::capacity - 1 + 2 + 1;
+
+  // Calls fn(t0, t1) for each segment of the region's piece (a, b) on which the offset is one
+  // quadratic (split at its cuts and, slip plastic, at the ends of its extent, outside which
+  // material joins), with the offset set for it. pts[0 .. np-1] holds a and any other break
+  // points of the caller.
+  template <class F, class Fn>
+  inline void for_each_offset_segment(ShearIntegrals<F> &in, double a, double b, double *pts,
+                                      int np, Fn &&fn)
+  {
+    const SlipProfile &s = in.base;
+    for (int k = 0; k < s.cuts; ++k)
+      if (s.cut[k] > a && s.cut[k] < b) pts[np++] = s.cut[k];
+    if constexpr (F::plastic) {
+      if (s.lo > a && s.lo < b) pts[np++] = s.lo;
+      if (s.hi > a && s.hi < b) pts[np++] = s.hi;
+    }
+    pts[np++] = b;
+    for_each_segment(pts, np, [&](double t0, double t1) {
+      in.use_offset_at(0.5 * (t0 + t1));
+      fn(t0, t1);
     });
   }
 
   // A bond whose spring and force stay within the cohesion c over the whole region is stuck
   // throughout (the cap, c + mu f_n where f_n > 0, is never below c): nothing splits its
-  // pieces. The general path gives the same integrals, split at the ends of {f_n >= 0}. Returns
-  // whether it applied.
+  // pieces but the offset's. The general path gives the same integrals, split at the ends of
+  // {f_n >= 0}. Returns whether it applied.
   template <class F> inline bool stuck_bond(ShearIntegrals<F> &in, const IntervalSet &R)
   {
     const double c = in.p.cohesion;
-    if (!(c > 0.0 && R.n > 0 && within(in.spring_trial, c, R.lo(), R.hi()) &&
-          within(in.total, c, R.lo(), R.hi())))
-      return false;
+    if (!(c > 0.0 && R.n > 0)) return false;
+    bool within_cap = true;
+    for (int m = 0; m < R.n && within_cap; ++m) {
+      double pts[offset_points + 1] = {R.piece[m].lo};
+      for_each_offset_segment(in, R.piece[m].lo, R.piece[m].hi, pts, 1, [&](double t0, double t1) {
+        within_cap =
+            within_cap && within(in.spring_trial, c, t0, t1) && within(in.total, c, t0, t1);
+      });
+    }
+    if (!within_cap) return false;
     in.out.gross_sliding = false;
-    for (int m = 0; m < R.n; ++m)
-      if (wide(R.piece[m].lo, R.piece[m].hi))
-        in.segment(R.piece[m].lo, R.piece[m].hi, in.spring_trial, in.total);
+    for (int m = 0; m < R.n; ++m) {
+      double pts[offset_points + 1] = {R.piece[m].lo};
+      for_each_offset_segment(in, R.piece[m].lo, R.piece[m].hi, pts, 1, [&](double t0, double t1) {
+        in.segment(t0, t1, in.spring_trial, in.total, true);
+      });
+    }
     return true;
   }
 
@@ -207,7 +249,7 @@ namespace detail {
     const Quadratic compressed_cap = cohesion_cap + in.p.mu * fn;    // where f_n > 0
     for (int m = 0; m < R.n; ++m) {
       const double a = R.piece[m].lo, b = R.piece[m].hi;
-      double pts[4];
+      double pts[offset_points + 3];    // and the two ends of {f_n >= 0}
       int np = 0;
       pts[np++] = a;
       if constexpr (F::cohesion) {
@@ -216,8 +258,7 @@ namespace detail {
           if (compressed.hi > a && compressed.hi < b) pts[np++] = compressed.hi;
         }
       }
-      pts[np++] = b;
-      for_each_segment(pts, np, [&](double t0, double t1) {
+      for_each_offset_segment(in, a, b, pts, np, [&](double t0, double t1) {
         const Quadratic &cap = fn(0.5 * (t0 + t1)) > 0.0 ? compressed_cap : cohesion_cap;
         if constexpr (F::plastic)
           plastic_crossings(in, t0, t1, cap);
@@ -230,15 +271,16 @@ namespace detail {
   // The tangential resultants over the region R: the stuck bond's path where it applies, the
   // general one elsewhere.
   template <class F>
-  inline TangentialResult tangential(const ContactParams &p, const IntervalSet &R,
-                                     const Quadratic &fn, const Interval &compressed,
-                                     const Quadratic &spring_trial, const Quadratic &dashpot_s,
-                                     const Quadratic &dus, bool energy)
+  inline TangentialResult
+  tangential(const ContactParams &p, const IntervalSet &R, const Quadratic &fn,
+             const Interval &compressed, const Quadratic &us, const Quadratic &dashpot_s,
+             const Quadratic &dus, const SlipProfile &base, bool energy, SlipProfile &after)
   {
-    ShearIntegrals<F> in(p, R, spring_trial, dashpot_s, dus, energy);
-    if constexpr (F::cohesion)
-      if (stuck_bond(in, R)) return in.out;
-    general_path(in, R, fn, compressed);
+    ShearIntegrals<F> in(p, R, us, dashpot_s, dus, base, energy);
+    bool stuck = false;
+    if constexpr (F::cohesion) stuck = stuck_bond(in, R);
+    if (!stuck) general_path(in, R, fn, compressed);
+    after = F::plastic ? in.slip.profile() : base;
     return in.out;
   }
 
@@ -247,29 +289,13 @@ namespace detail {
   template <class F>
   inline TangentialResult
   tangential_general(const ContactParams &p, const IntervalSet &R, const Quadratic &fn,
-                     const Interval &compressed, const Quadratic &spring_trial,
-                     const Quadratic &dashpot_s, const Quadratic &dus, bool energy)
+                     const Interval &compressed, const Quadratic &us, const Quadratic &dashpot_s,
+                     const Quadratic &dus, const SlipProfile &base, bool energy, SlipProfile &after)
   {
-    ShearIntegrals<F> in(p, R, spring_trial, dashpot_s, dus, energy);
+    ShearIntegrals<F> in(p, R, us, dashpot_s, dus, base, energy);
     general_path(in, R, fn, compressed);
+    after = F::plastic ? in.slip.profile() : base;
     return in.out;
-  }
-
-  // Stage 7, the offset after this step: the one the step started from plus the least-squares
-  // quadratic of the point-wise plastic slip (docs/model.md, open point 3).
-  template <class F>
-  inline void slip_after(const IntervalSet &R, const double before[3], const TangentialResult &tr,
-                         double after[3])
-  {
-    for (int m = 0; m < 3; ++m) after[m] = before[m];
-    if constexpr (F::plastic) {
-      const double *S = tr.slip_moments;
-      if (S[0] != 0.0 || S[1] != 0.0 || S[2] != 0.0) {
-        double ds[3];
-        project_quadratic(R, S, ds);
-        for (int m = 0; m < 3; ++m) after[m] = before[m] + ds[m];
-      }
-    }
   }
 
 }    // namespace detail

@@ -142,13 +142,15 @@ TEST(ContactState, FirstTouchStartsFromRest)
   EXPECT_EQ(s.width_prev, -1.0);
   EXPECT_EQ(s.delta, 3e-7);
   EXPECT_EQ(s.delta_prev, 3e-7);
-  const double zero[] = {s.theta_i,      s.theta_j,      s.theta_i_prev, s.theta_j_prev,
-                         s.origin,       s.slip[0],      s.slip[1],      s.slip[2],
-                         s.slip_prev[0], s.slip_prev[1], s.slip_prev[2], s.normal[0],
-                         s.normal[1],    s.normal[2],    s.common,       double(s.gross_sliding),
-                         s.Fn_last,      s.Fs_last,      s.M_last,       s.pair_key};
+  const double zero[] = {
+      s.theta_i,   s.theta_j,   s.theta_i_prev, s.theta_j_prev, s.origin,
+      s.normal[0], s.normal[1], s.normal[2],    s.common,       double(s.gross_sliding),
+      s.Fn_last,   s.Fs_last,   s.M_last,       s.pair_key};
   for (double z : zero) EXPECT_EQ(z, 0.0);
   EXPECT_TRUE(s.region.empty());
+  // no offset, and no extent: all material that touches joins unstrained
+  EXPECT_TRUE(s.slip.zero() && s.slip_prev.zero());
+  EXPECT_FALSE(s.slip_prev.covers(0.0));
   // approaching at 2 m/s (vn < 0) over dt = 1e-6: one step before, the approach was 2e-6 less
   const ContactState a = first_touch(1.0, 0.0, 5e-6, -2.0, 1e-6);
   EXPECT_DOUBLE_EQ(a.delta_prev, 3e-6);

@@ -20,6 +20,30 @@ namespace {
 
 using AllOn = Features<true, true, true, true>;
 
+// a slip offset with all its pieces, each of its numbers from next()
+template <class Next> SlipProfile full_profile(Next &&next)
+{
+  SlipProfile p;
+  p.cuts = SlipProfile::capacity - 1;
+  p.lo = next();
+  for (int m = 0; m < p.cuts; ++m) p.cut[m] = next();
+  p.hi = next();
+  for (int m = 0; m <= p.cuts; ++m)
+    for (double &c : p.piece[m].c) c = next();
+  return p;
+}
+
+// the numbers a slip offset holds, in the order full_profile() drew them
+std::vector<double> numbers_of(const SlipProfile &p)
+{
+  std::vector<double> v = {p.lo};
+  for (int m = 0; m < p.cuts; ++m) v.push_back(p.cut[m]);
+  v.push_back(p.hi);
+  for (int m = 0; m <= p.cuts; ++m)
+    for (double c : p.piece[m].c) v.push_back(c);
+  return v;
+}
+
 // A state whose every field holds its own value (none zero, no two alike; the sliding flag, a bool,
 // is true and stored as 1), with a region of `pieces` pieces.
 ContactState distinct_state(int pieces)
@@ -29,7 +53,9 @@ ContactState distinct_state(int pieces)
   auto next = [&]() { return v += 0.125; };
   s.theta_i = next(), s.theta_j = next(), s.theta_i_prev = next(), s.theta_j_prev = next();
   s.delta = next(), s.delta_prev = next(), s.origin = next();
-  for (int k = 0; k < 3; ++k) s.slip[k] = next(), s.slip_prev[k] = next(), s.normal[k] = next();
+  for (int k = 0; k < 3; ++k) s.normal[k] = next();
+  s.slip = full_profile(next);
+  s.slip_prev = full_profile(next);
   s.common = next(), s.width_prev = next(), s.nx = next(), s.ny = next(), s.gross_sliding = true;
   s.Fn_last = next(), s.Fs_last = next(), s.M_last = next(), s.pair_key = next();
   s.region.n = pieces;
@@ -42,6 +68,10 @@ double in_plane(const double q[3], double origin, double x)
 {
   const double t = x - origin;
   return q[0] + q[1] * t + q[2] * t * t;
+}
+double in_plane(const SlipProfile &s, double origin, double x)
+{
+  return s(x - origin);
 }
 
 // unpack_into with the layout chosen at run time
@@ -80,7 +110,11 @@ TEST(Layout, RoundTripAndSwapInvolution)
                           &s.Fn_last,    &s.M_last,  &s.pair_key};
       for (double *f : fields) *f = U(rng);
       if (t) {
-        for (int k = 0; k < 3; ++k) s.slip[k] = U(rng), s.slip_prev[k] = U(rng);
+        // sorted cuts in an extent, as the kernel leaves them, and fewer pieces than capacity
+        double v = -1.0;
+        s.slip = full_profile([&]() { return v += 0.1 * (U(rng) + 1.5); });
+        s.slip.cuts = static_cast<int>(2.0 * (U(rng) + 1.0));
+        s.slip_prev = full_profile([&]() { return U(rng); });
         s.common = U(rng);
         s.Fs_last = U(rng);
         s.gross_sliding = true;
@@ -107,16 +141,18 @@ TEST(Layout, RoundTripAndSwapInvolution)
 }
 
 // The sizes, counted from ContactState: 13 fields in every layout (the four turns, the two
-// approaches, origin, b*, n, F_n and M of the last evaluation, the pair's key), 9 for the
-// tangential part (slip and the slip before, the common turn, F_s, the sliding flag), 3 for the
-// normal offset, and the region: one piece (lo, hi), or the count and four pieces.
+// approaches, origin, b*, n, F_n and M of the last evaluation, the pair's key), for the
+// tangential part the common turn, F_s, the sliding flag and two slip offsets (now and before:
+// each its number of cuts, 4 cuts, the extent and 5 quadratics, 22 numbers), 3 for the normal
+// offset, and the region: one piece (lo, hi), or the count and four pieces.
 TEST(Layout, TheSizesOfEveryLayout)
 {
+  const int slip = 1 + 4 + 2 + 5 * 3;
   EXPECT_EQ(state_size(false, false), 13 + 2);
-  EXPECT_EQ(state_size(true, false), 13 + 9 + 2);
+  EXPECT_EQ(state_size(true, false), 13 + 3 + 2 * slip + 2);
   EXPECT_EQ(state_size(false, true), 13 + 3 + 1 + 2 * 4);
-  EXPECT_EQ(state_size(true, true), 13 + 9 + 3 + 1 + 2 * 4);
-  EXPECT_EQ(full_state_size, 34);
+  EXPECT_EQ(state_size(true, true), 13 + 3 + 2 * slip + 3 + 1 + 2 * 4);
+  EXPECT_EQ(full_state_size, 72);
 }
 
 // Each layout writes exactly its size, holds each stored field once (every value of the state
@@ -138,7 +174,8 @@ TEST(Layout, EveryLayoutStoresItsFieldsOnceAndZeroesTheRest)
                                   s.delta_prev, s.origin,  s.width_prev,   s.nx,           s.ny,
                                   s.Fn_last,    s.M_last,  s.pair_key};
       if (t) {
-        for (int k = 0; k < 3; ++k) want.push_back(s.slip[k]), want.push_back(s.slip_prev[k]);
+        for (const SlipProfile *q : {&s.slip, &s.slip_prev})
+          for (double v : numbers_of(*q)) want.push_back(v);
         want.insert(want.end(), {s.common, s.Fs_last, double(s.gross_sliding)});
       }
       if (c)
@@ -153,11 +190,9 @@ TEST(Layout, EveryLayoutStoresItsFieldsOnceAndZeroesTheRest)
       EXPECT_EQ(r.theta_j_prev, s.theta_j_prev);
       EXPECT_EQ(r.origin, s.origin);
       EXPECT_EQ(r.pair_key, s.pair_key);
-      for (int k = 0; k < 3; ++k) {
-        EXPECT_EQ(r.slip[k], t ? s.slip[k] : 0.0);
-        EXPECT_EQ(r.slip_prev[k], t ? s.slip_prev[k] : 0.0);
-        EXPECT_EQ(r.normal[k], c ? s.normal[k] : 0.0);
-      }
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(r.normal[k], c ? s.normal[k] : 0.0);
+      EXPECT_EQ(numbers_of(r.slip), t ? numbers_of(s.slip) : numbers_of(SlipProfile()));
+      EXPECT_EQ(numbers_of(r.slip_prev), t ? numbers_of(s.slip_prev) : numbers_of(SlipProfile()));
       EXPECT_EQ(r.common, t ? s.common : 0.0);
       EXPECT_EQ(r.Fs_last, t ? s.Fs_last : 0.0);
       EXPECT_EQ(r.gross_sliding, t && s.gross_sliding);
@@ -168,7 +203,7 @@ TEST(Layout, EveryLayoutStoresItsFieldsOnceAndZeroesTheRest)
       }
       // read into a state left from another contact (the adaptor keeps one for all): the same
       ContactState reused = distinct_state(4);
-      for (double &v : reused.slip) v = -v;
+      for (double &v : reused.slip.piece[0].c) v = -v;
       unpack_into_layout(t, c, h, reused);
       double a[full_state_size], b[full_state_size];
       pack<true, true>(reused, a);
@@ -210,7 +245,17 @@ TEST(Layout, SwapViewSwapsTheTurnsAndMirrorsThePlane)
     s.delta = U(rng), s.delta_prev = U(rng), s.width_prev = U(rng), s.origin = 1e-3 * U(rng);
     s.nx = U(rng), s.ny = U(rng), s.common = U(rng), s.gross_sliding = true, s.pair_key = U(rng);
     s.Fn_last = U(rng), s.Fs_last = U(rng), s.M_last = U(rng);
-    for (int k = 0; k < 3; ++k) s.slip[k] = U(rng), s.slip_prev[k] = U(rng), s.normal[k] = U(rng);
+    for (int k = 0; k < 3; ++k) s.normal[k] = U(rng);
+    double v = -1.6e-3;    // sorted extents and cuts, anywhere on the plane
+    auto sorted = [&]() { return v += 3e-4 * (U(rng) + 1.0); };
+    auto coefficient = [&]() { return U(rng); };
+    for (SlipProfile *q : {&s.slip, &s.slip_prev}) {
+      v = -1.6e-3;
+      *q = full_profile(coefficient);
+      q->lo = sorted();
+      for (int m = 0; m < q->cuts; ++m) q->cut[m] = sorted();
+      q->hi = sorted();
+    }
     s.region.n = 2;
     s.region.piece[0] = {-4e-4 + 1e-4 * U(rng), -2e-4};
     s.region.piece[1] = {1e-4, 3e-4 + 1e-4 * U(rng)};
@@ -236,8 +281,15 @@ TEST(Layout, SwapViewSwapsTheTurnsAndMirrorsThePlane)
       if (covers(rs, x + edge) == covers(rs, x - edge)) {    // not at an end
         EXPECT_EQ(covers(rw, -x), covers(rs, x)) << x;
       }
-      for (auto q : {&ContactState::slip, &ContactState::slip_prev, &ContactState::normal})
-        EXPECT_NEAR(in_plane(w.*q, w.origin, -x), in_plane(s.*q, s.origin, x), 1e-14) << x;
+      EXPECT_NEAR(in_plane(w.normal, w.origin, -x), in_plane(s.normal, s.origin, x), 1e-14) << x;
+      for (auto q : {&ContactState::slip, &ContactState::slip_prev}) {
+        const SlipProfile &a = s.*q, &b = w.*q;
+        // away from the cuts (at one, the mirrored profile takes the other side's piece)
+        if (a.piece_at(x - s.origin - 1e-12) == a.piece_at(x - s.origin + 1e-12)) {
+          EXPECT_NEAR(in_plane(b, w.origin, -x), in_plane(a, s.origin, x), 1e-14) << x;
+        }
+        EXPECT_EQ(b.covers(-x - w.origin), a.covers(x - s.origin)) << x;
+      }
     }
   }
 }

@@ -65,10 +65,7 @@ Case random_case(std::mt19937_64 &rng)
   s.delta_prev = c.g.delta + 1e-6 * U(rng);
   s.origin = 1e-3 * U(rng);
   s.common = 0.05 * U(rng);
-  for (int k = 0; k < 3; ++k) {
-    s.normal[k] = 1e-6 * U(rng) * std::pow(1e3, k);
-    s.slip_prev[k] = 1e-6 * U(rng) * std::pow(1e3, k);
-  }
+  for (int k = 0; k < 3; ++k) s.normal[k] = 1e-6 * U(rng) * std::pow(1e3, k);
   return c;
 }
 
@@ -76,10 +73,12 @@ Case random_case(std::mt19937_64 &rng)
 
 TEST(Path, AClosedLoopBelowTheCapLeavesNoTangentialForce)
 {
-  // press, turn disc i at delta0, ease to delta0 / 2, turn back, press again: a closed path
-  // in (delta, theta). The paper's u_s = -r'_i sin(theta_i) - r'_j sin(theta_j) returns to
-  // zero. Shear cohesion keeps every point below the cap (no plastic slip); an unbonded
-  // contact and a bond.
+  // press, turn both discs together at delta0 (the faces slide past each other; nothing tilts
+  // u_n, so the region gains no material while sheared), ease to delta0 / 2, turn back, press
+  // again: a closed path in (delta, theta). The paper's u_s = -r'_i sin(theta_i) - r'_j
+  // sin(theta_j) returns to zero. Shear cohesion keeps every point below the cap (no plastic
+  // slip); an unbonded contact and a bond. (Material that joins while the contact is sheared
+  // joins unstrained and keeps the loop's force: test_pointwise_history.cpp.)
   const double ri = 0.01, rj = 0.02, kn = 1e9, ks = 5e8, d0 = 2e-5, turn = 2e-3;
   for (double T : {0.0, 1e9}) {
     Driver<Features<false, true, true, true>> d(params(kn, ks, 0.5, 1e9, T, 0.0, 0.0), ri, rj, 0.8,
@@ -88,9 +87,9 @@ TEST(Path, AClosedLoopBelowTheCapLeavesNoTangentialForce)
     double peak = 0.0;
     ContactResult res;
     for (int k = 0; k <= n; ++k) res = d.step(d0 * k / n);
-    for (int k = 0; k < n; ++k) peak = std::max(peak, std::fabs(d.step(d0, turn / n).Fs));
+    for (int k = 0; k < n; ++k) peak = std::max(peak, std::fabs(d.step(d0, turn / n, turn / n).Fs));
     for (int k = 1; k <= n; ++k) d.step(d0 * (1 - 0.5 * k / n));
-    for (int k = 0; k < n; ++k) d.step(0.5 * d0, -turn / n);
+    for (int k = 0; k < n; ++k) d.step(0.5 * d0, -turn / n, -turn / n);
     for (int k = 1; k <= n; ++k) res = d.step(d0 * (0.5 + 0.5 * k / n));
     ASSERT_GT(peak, 0.0);
     EXPECT_EQ(res.dissipated_slip, 0.0);
@@ -134,20 +133,17 @@ TEST(Kinematics, TheNormalDisplacementIsThePapersOnThePlane)
   }
 }
 
-// The tangential spring trial k_s (u_s - s) and the step's change of u_s, with u_s at the total
-// turns (the kept ones plus the common turn) and s the offset the step started from.
-TEST(Kinematics, TheShearSpringIsThePapersAtTheTotalTurns)
+// The tangential displacement u_s and its change over the step, at the total turns (the kept
+// ones plus the common turn).
+TEST(Kinematics, TheShearDisplacementIsThePapersAtTheTotalTurns)
 {
   std::mt19937_64 rng(48);
   for (int n = 0; n < 2000; ++n) {
     const Case c = random_case(rng);
     const PairGeometry &g = c.g;
     const ContactState &s = c.s;
-    ContactParams p;
-    p.kn = 1e9;
-    p.ks = 4e8;
     const detail::Kinematics k = detail::kinematics(g, s);
-    const detail::ShearDisplacement us = detail::shear_displacement(p, k, s);
+    const detail::ShearDisplacement us = detail::shear_displacement(k, s);
     const Paper paper{g.ri, g.rj};
     const double rmin = std::min(g.ri, g.rj);
     const real ci = s.theta_i + static_cast<real>(s.common),
@@ -157,11 +153,9 @@ TEST(Kinematics, TheShearSpringIsThePapersAtTheTotalTurns)
     for (int m = 0; m <= 20; ++m) {
       const real x = -rmin + 2 * rmin * m / 20, t = x - s.origin;
       const real u = paper.u_s(x, g.delta, ci, cj), u0 = paper.u_s(x, s.delta_prev, ci0, cj0);
-      const real size =
-          (std::fabs(ci) + std::fabs(cj)) * (rmin + std::fabs(x)) + std::fabs(in_t(s.slip_prev, t));
-      EXPECT_NEAR(us.spring_trial(static_cast<double>(t)),
-                  static_cast<double>(p.ks * (u - in_t(s.slip_prev, t))),
-                  static_cast<double>(1e-14 * p.ks * size))
+      const real size = (std::fabs(ci) + std::fabs(cj)) * (rmin + std::fabs(x));
+      EXPECT_NEAR(us.us(static_cast<double>(t)), static_cast<double>(u),
+                  static_cast<double>(1e-14 * size))
           << n << " x " << static_cast<double>(x);
       EXPECT_NEAR(us.dus(static_cast<double>(t)), static_cast<double>(u - u0),
                   static_cast<double>(1e-14 * size))

@@ -150,15 +150,35 @@ template <class F> double check_against_quadrature(const Scenario &sc)
       law.eta_n = sc.zn * 2 * std::sqrt(d.g.mean_mass * sc.kn / b);
       law.eta_s = sc.zs * 2 * std::sqrt(d.g.mean_mass * sc.ks / b);
     }
-    // the tangential offset: plastic slip and what re-anchoring moved out of the rotations
-    law.slip0 = advanced.slip_prev[0];
-    law.slip1 = advanced.slip_prev[1];
-    law.slip2 = advanced.slip_prev[2];
-    law.slip_origin = advanced.origin;
+    // the tangential offset: plastic slip and what re-anchoring moved out of the rotations;
+    // material outside the extent it was left on joins unstrained (slip plastic)
+    law.offset = [&](double x) {
+      const double t = x - advanced.origin;
+      if (F::plastic && !advanced.slip_prev.covers(t))
+        return reference::u_s(k, x, k.delta, k.ti, k.tj);
+      return advanced.slip_prev(t);
+    };
     const IntervalSet region_now = region_in_plane(d.s), region_before = region_in_plane(advanced);
+    // the region split where the offset jumps (its cuts, where material joins), so that the
+    // midpoint rule sees no jump inside a part
+    std::vector<std::pair<double, double>> parts;
+    {
+      const SlipProfile &sp = advanced.slip_prev;
+      std::vector<double> jumps = {sp.lo, sp.hi};
+      for (int m = 0; m < sp.cuts; ++m) jumps.push_back(sp.cut[m]);
+      for (int m = 0; m < region_now.n; ++m) {
+        std::vector<double> ends = {region_now.piece[m].lo};
+        for (double j : jumps)
+          if (j + advanced.origin > ends[0] && j + advanced.origin < region_now.piece[m].hi)
+            ends.push_back(j + advanced.origin);
+        std::sort(ends.begin() + 1, ends.end());
+        ends.push_back(region_now.piece[m].hi);
+        for (size_t q = 0; q + 1 < ends.size(); ++q) parts.emplace_back(ends[q], ends[q + 1]);
+      }
+    }
     double Fn = 0, M = 0, Fs = 0, En = 0, Es = 0, Dd = 0, Dslip = 0;
-    for (int m = 0; m < region_now.n; ++m) {
-      const double a = region_now.piece[m].lo, e = region_now.piece[m].hi;
+    for (const auto &part : parts) {
+      const double a = part.first, e = part.second;
       using reference::quad;
       Fn += quad([&](double x) { return reference::f_n(k, law, x); }, a, e);
       M += quad([&](double x) { return x * reference::f_n(k, law, x); }, a, e);
@@ -331,8 +351,11 @@ TEST(Symmetry, SwappedViewGivesTheSameContact)
     EXPECT_NEAR(t.theta_i, b.s.theta_i, 1e-15);
     EXPECT_NEAR(t.theta_j, b.s.theta_j, 1e-15);
     EXPECT_NEAR(t.origin, b.s.origin, 1e-15);
-    for (int k = 0; k < 3; ++k)
-      EXPECT_NEAR(t.slip[k], b.s.slip[k], 1e-9 * (std::fabs(b.s.slip[k]) + 1e-12)) << k;
+    ASSERT_EQ(t.slip.cuts, b.s.slip.cuts);
+    for (double x : {t.slip.lo, 0.5 * (t.slip.lo + t.slip.hi), t.slip.hi})
+      EXPECT_NEAR(t.slip(x), b.s.slip(x), 1e-9 * (std::fabs(b.s.slip(x)) + 1e-12)) << x;
+    EXPECT_NEAR(t.slip.lo, b.s.slip.lo, 1e-15);
+    EXPECT_NEAR(t.slip.hi, b.s.slip.hi, 1e-15);
     ASSERT_EQ(t.region.n, b.s.region.n);
     for (int m = 0; m < t.region.n; ++m) {
       EXPECT_NEAR(t.region.piece[m].lo, b.s.region.piece[m].lo, 1e-15);
@@ -423,7 +446,8 @@ TEST(Reevaluation, SameStateSameForces)
   EXPECT_EQ(r1.Fn, r2.Fn);
   EXPECT_EQ(r1.Fs, r2.Fs);
   EXPECT_EQ(r1.M, r2.M);
-  EXPECT_EQ(again.slip[0], d.s.slip[0]);
+  EXPECT_EQ(again.slip(0.0), d.s.slip(0.0));
+  EXPECT_EQ(again.slip.cuts, d.s.slip.cuts);
   EXPECT_EQ(again.region.n, d.s.region.n);
 }
 

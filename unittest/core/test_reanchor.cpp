@@ -39,10 +39,13 @@ TEST(Reanchor, UnbondedContactDropsItsCommonTurnAndKeepsItsForces)
   const double Fn0 = 4.0 / 3.0 * kn * std::sqrt(2 / kappa) * std::pow(delta, 1.5);
   EXPECT_LT(rel(res.Fn, Fn0), 1e-3);
   // the tangential spring accumulates all increments through the slip transfer: below the
-  // cap, F_s = ks * width * (-r' * n * dth) (to first order in the angle)
+  // cap, u_s = -r' k dth after k steps over the whole region, to first order in the angle. The
+  // relative turn moves the region by dth / kappa a step, and the material that joins at step k
+  // joins unstrained (its offset is u_s then), so
+  // F_s = ks (-r' n dth width + sum_k (dth / kappa) r' k dth)
   const double rp = r - delta / 2;
-  const double expect = ks * res.width * (-rp * n * dth);
-  EXPECT_LT(rel(res.Fs, expect), 1e-3) << res.Fs << " " << expect;
+  const double expect = ks * rp * dth * (-n * res.width + dth / kappa * n * (n + 1) / 2.0);
+  EXPECT_LT(rel(res.Fs, expect), 2e-4) << res.Fs << " " << expect;
 }
 
 TEST(Rolling, AnUnbondedDiscRollingOnAnotherFeelsThePapersMomentAndStaysStable)

@@ -168,25 +168,56 @@ template <class F> void stuck_path_agrees(unsigned seed)
                            0.3 * size / (w * w) * (2.0 * U(rng) - 1.0));
     };
     const double size = p.cohesion * 1.5 * U(rng);
-    const Quadratic spring = random_poly(size), dashpot = random_poly(0.3 * size);
+    // the offset the step starts from: one to three pieces over the region's extent (nothing
+    // joins), the springs k_s (u_s - piece) of the size above
+    SlipProfile base;
+    base.lo = R.lo();
+    base.hi = R.hi();
+    base.cuts = static_cast<int>(3.0 * U(rng)) % 3;
+    for (int m = 0; m < base.cuts; ++m)
+      base.cut[m] = R.lo() + (R.hi() - R.lo()) * (m + 0.5 + 0.4 * U(rng)) / (base.cuts + 1);
+    const Quadratic us = (1.0 / p.ks) * random_poly(size);
+    for (int m = 0; m <= base.cuts; ++m) base.piece[m] = (1.0 / p.ks) * random_poly(0.3 * size);
+    const Quadratic dashpot = random_poly(0.3 * size);
     const Quadratic dus = Quadratic::of(1e-7 * U(rng), 1e-5 * U(rng), 0.0);
+    SlipProfile after_fast, after_general;
     const detail::TangentialResult fast =
-        detail::tangential<F>(p, R, fn, compressed, spring, dashpot, dus, true);
-    const detail::TangentialResult general =
-        detail::tangential_general<F>(p, R, fn, compressed, spring, dashpot, dus, true);
-    if (detail::within(spring, p.cohesion, R.lo(), R.hi()) &&
-        detail::within(spring + dashpot, p.cohesion, R.lo(), R.hi()))
-      ++taken;
-    // the scales: the force c over the region, the spring energy (c^2 / k_s) over it, the slip
-    // c / k_s over it, and the dashpot's work at the step's displacement (1e-5 w at most)
+        detail::tangential<F>(p, R, fn, compressed, us, dashpot, dus, base, true, after_fast);
+    const detail::TangentialResult general = detail::tangential_general<F>(
+        p, R, fn, compressed, us, dashpot, dus, base, true, after_general);
+    // the stuck path applies where spring and force stay within c on every segment of the
+    // region on which the offset is one piece
+    bool within = true;
+    for (int m = 0; m < R.n; ++m)
+      for (int q = 0; q <= base.cuts; ++q) {
+        const double lo = std::max(R.piece[m].lo, q > 0 ? base.cut[q - 1] : R.piece[m].lo),
+                     hi = std::min(R.piece[m].hi, q < base.cuts ? base.cut[q] : R.piece[m].hi);
+        if (!(hi > lo)) continue;
+        const Quadratic spring = p.ks * (us - base.piece[q]);
+        within = within && detail::within(spring, p.cohesion, lo, hi) &&
+                 detail::within(spring + dashpot, p.cohesion, lo, hi);
+      }
+    if (within) ++taken;
+    // the scales: the force c over the region, the spring energy (c^2 / k_s) over it, and the
+    // dashpot's work at the step's displacement (1e-5 w at most)
     const double force = p.cohesion * 2.0 * w, energy = force * p.cohesion / p.ks;
-    const double slip = 2.0 * w * p.cohesion / p.ks, work = force * 1e-5 * w;
+    const double work = force * 1e-5 * w;
     EXPECT_NEAR(fast.Fs, general.Fs, 1e-12 * force);
     EXPECT_NEAR(fast.energy / p.ks, general.energy / p.ks, 1e-12 * energy);
     EXPECT_NEAR(fast.dissipated_damping, general.dissipated_damping, 1e-12 * work);
     EXPECT_NEAR(fast.dissipated_slip, general.dissipated_slip, 1e-12 * energy);
-    for (int k = 0; k < 3; ++k)
-      EXPECT_NEAR(fast.slip_moments[k], general.slip_moments[k], 1e-12 * slip);
+    // the offset left: where it sticks, the pieces it had, cut where they were
+    ASSERT_EQ(after_fast.cuts, after_general.cuts);
+    for (int q = 0; q <= after_fast.cuts; ++q) {
+      if (q < after_fast.cuts) {
+        EXPECT_NEAR(after_fast.cut[q], after_general.cut[q], 1e-15 * w);
+      }
+      for (int e = 0; e < 3; ++e)
+        EXPECT_EQ(after_fast.piece[q].c[e], after_general.piece[q].c[e]) << q << " " << e;
+    }
+    if (within) {
+      EXPECT_EQ(after_fast.cuts, base.cuts);
+    }
     EXPECT_EQ(fast.gross_sliding, general.gross_sliding);
   }
   EXPECT_GT(taken, count / 5);    // the path was exercised

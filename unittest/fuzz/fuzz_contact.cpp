@@ -159,8 +159,11 @@ void check_evaluation(const Trajectory &t, const PairGeometry &g, const ContactS
     const ContactResult r2 = evaluate<F>(t.p, g, again);
     if (r2.Fn != r.Fn || r2.Fs != r.Fs || r2.M != r.M || again.region.n != s.region.n)
       c.fail("idempotence (Fn)", r2.Fn, r.Fn);
-    for (int k = 0; k < 3; ++k)
-      if (again.slip[k] != s.slip[k]) c.fail("idempotence (slip)", again.slip[k], s.slip[k]);
+    double ha[full_state_size], hb[full_state_size];
+    pack<true, true>(again, ha);
+    pack<true, true>(s, hb);
+    for (int k = 0; k < full_state_size; ++k)
+      if (ha[k] != hb[k]) c.fail("idempotence (state)", ha[k], hb[k]);
   }
 
   // swap symmetry: j's view of the state the step started from
@@ -266,8 +269,9 @@ void dispatch(const Trajectory &t, std::mt19937_64 &rng, const Options &o, Tally
     PLANEDEM_CASE(4)
     PLANEDEM_CASE(5)
     PLANEDEM_CASE(6)
-    PLANEDEM_CASE(7) PLANEDEM_CASE(8) PLANEDEM_CASE(9) PLANEDEM_CASE(10) PLANEDEM_CASE(11)
-        PLANEDEM_CASE(12) PLANEDEM_CASE(13) PLANEDEM_CASE(14) PLANEDEM_CASE(15)
+    PLANEDEM_CASE(7)
+    PLANEDEM_CASE(8) PLANEDEM_CASE(9) PLANEDEM_CASE(10) PLANEDEM_CASE(11) PLANEDEM_CASE(12)
+        PLANEDEM_CASE(13) PLANEDEM_CASE(14) PLANEDEM_CASE(15)
 #undef PLANEDEM_CASE
   }
 }

@@ -183,8 +183,10 @@ TEST(Conservation, KineticEnergyPlusTheWorkOnTheContactsIsConserved)
                "pair_coeff 1 1 1e11 0 0.3 0 0 1e5") +
            "timestep 1e-8\n",
        1e-2},
-      {"disc spinning against a bonded neighbour", spinning_pair("100"),
-       0.05}};    // 2.2% measured: the work of the paper's moment on the turning bond
+      // 7.8% measured: the work of the paper's moment on the turning bond. (2.2% while the
+      // material joining the bond's region came with strained tangential springs, energy
+      // without work that offset most of it: bench/spin_energy.md.)
+      {"disc spinning against a bonded neighbour", spinning_pair("100"), 0.1}};
   for (const Case &c : cases) {
     LammpsSession s;
     s.cmds(c.deck + energy_output(" c_cp[9]"));

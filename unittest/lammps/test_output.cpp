@@ -184,7 +184,7 @@ TEST(Kernel, TheLogNamesTheKernelAndTheHistoryLayout)
   const std::string text = read_text(log);
   EXPECT_NE(text.find("kernel: damping yes, cohesion unused, tangential yes, slip plastic"),
             std::string::npos);
-  EXPECT_NE(text.find("24 history values per contact"), std::string::npos);
+  EXPECT_NE(text.find("62 history values per contact"), std::string::npos);
 }
 
 // A disc dropped under gravity onto a disc held in place, bouncing: the energy of fix gravity

@@ -118,8 +118,9 @@ TEST(Restart, ContinuesLikeTheUninterruptedRun)
 
 // A restart file from a version with another history layout cannot be read as this one's: its
 // stamp (the last settings flag: damage, rolling, and the history size from bit 2) stops
-// read_restart. Files from before the stamp carry 0 there; a layout of 38 values is one an
-// earlier version had. Both are made here by rewriting the stamp of a file this version wrote.
+// read_restart. Files from before the stamp carry 0 there; layouts of 38 and 34 values are ones
+// earlier versions had (34: the slip offset one quadratic). They are made here by rewriting the
+// stamp of a file this version wrote.
 TEST(Restart, AnotherHistoryLayoutStops)
 {
   const std::string file = tmpdir() + "/stamp.restart";
@@ -129,12 +130,12 @@ TEST(Restart, AnotherHistoryLayoutStops)
     s.cmd("write_restart " + file);
   }
   std::string bytes = read_text(file);
-  const int stamp[5] = {1, 1, 1, 1, 34 << 2};    // all features, 34 values, damage no, rolling
+  const int stamp[5] = {1, 1, 1, 1, 72 << 2};    // all features, 72 values, damage no, rolling
   const std::string needle(reinterpret_cast<const char *>(stamp), sizeof(stamp));
   const size_t at = bytes.find(needle);
   ASSERT_NE(at, std::string::npos);
   ASSERT_EQ(bytes.find(needle, at + 1), std::string::npos);
-  for (int old_stamp : {0, 38 << 2}) {
+  for (int old_stamp : {0, 38 << 2, 34 << 2}) {
     std::string patched = bytes;
     std::memcpy(&patched[at + 4 * sizeof(int)], &old_stamp, sizeof(int));
     const std::string old_file = tmpdir() + "/old.restart";
@@ -144,8 +145,9 @@ TEST(Restart, AnotherHistoryLayoutStops)
     }
     LammpsSession s;
     const std::string msg = error_from([&] { s.cmd("read_restart " + old_file); });
-    const std::string stored = old_stamp ? "stores 38 per-contact history values"
-                                         : "stores 38 or fewer (an earlier version)";
+    const std::string stored =
+        old_stamp ? "stores " + std::to_string(old_stamp >> 2) + " per-contact history values"
+                  : "stores 38 or fewer (an earlier version)";
     EXPECT_NE(msg.find(stored), std::string::npos) << msg;
     EXPECT_NE(msg.find("cannot be read"), std::string::npos) << msg;
   }

@@ -169,10 +169,12 @@ TEST(QuadratureLaw, APartlyBrokenBondConvergesToTheKernelAtFirstOrder)
   }
 }
 
-// An unbonded contact held at 1e-5 m and turned into gross sliding (mu = 0.5): with the slip
-// stored as the kernel stores it (a quadratic over the region) the elements converge to the
-// kernel, the onset of sliding included.
-TEST(QuadratureLaw, ASlidingContactConvergesToTheKernelWithTheKernelsSlip)
+// An unbonded contact held at 1e-5 m and turned into gross sliding (mu = 0.5): elements that
+// each keep their own slip converge to the kernel, whose piecewise offset is the point-wise slip,
+// through partial slip and the onset of sliding. (With the slip stored as one quadratic over the
+// region, as the kernel stored it before, the elements' F_s levelled off 2.5% of the force
+// scale away: docs/quadrature.md.)
+TEST(QuadratureLaw, ASlidingContactConvergesToTheKernel)
 {
   planedem::ContactParams p;
   p.kn = kn;
@@ -185,8 +187,8 @@ TEST(QuadratureLaw, ASlidingContactConvergesToTheKernelWithTheKernelsSlip)
     path.push_back({1e-5, com + 0.5 * rel, com - 0.5 * rel});
   }
   using Unbonded = planedem::Features<false, false, true, true>;
-  const std::vector<double> d256 = largest_differences<Unbonded>(p, path, 256, true);
-  const std::vector<double> d4096 = largest_differences<Unbonded>(p, path, 4096, true);
+  const std::vector<double> d256 = largest_differences<Unbonded>(p, path, 256, false);
+  const std::vector<double> d4096 = largest_differences<Unbonded>(p, path, 4096, false);
   for (int m = 0; m < 3; ++m) {
     EXPECT_LT(d4096[m], 2e-5) << m;
     EXPECT_LT(d4096[m], d256[m] / 8.0) << m;

@@ -1,0 +1,243 @@
+// The tangential offset s(t) of a contact: the plastic slip of its material points, plus the
+// tangential displacement that re-anchoring took over from the rotations (so u_s - s is the
+// elastic part). Point-wise plastic slip is piecewise quadratic: where a point slides, its spring
+// sits at the cap and s = u_s -+ cap / k_s (a quadratic, the cap being one); where it sticks, s
+// keeps the piece it had. So s is stored exactly as up to `capacity` quadratic pieces, and only
+// when a step leaves more are the two neighbours that a single quadratic fits best merged
+// (their least-squares quadratic over both). Storing one quadratic for the whole region (the
+// least-squares projection of each step's slip, as an earlier version did) spread the slip of the
+// edges into the part that sticks: under cyclic loads below the cap the force ratcheted up to
+// ten times the point-wise law's.
+#pragma once
+
+#include "polynomial.h"
+#include "quadrature.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace planedem {
+
+struct SlipProfile {
+  // five pieces keep one reversal of a symmetric contact exactly (slip, reversed slip, stick
+  // and the two mirrored); four left 2% of the cap after in-phase cycles (docs/quadrature.md)
+  static constexpr int capacity = 5;
+  // piece k holds on [cut[k - 1], cut[k]) (the first from -infinity, the last to +infinity); a
+  // history of zeros is one zero piece
+  int cuts = 0;
+  double cut[capacity - 1] = {};
+  // The extent of the region the offset was left on (its hull). Material outside it was not in
+  // contact: it joins the region unstrained, with the offset u_s that it has when it joins
+  // (tangential_cap.h), as Mindlin's growing contact does. Empty (lo = hi) before the first
+  // evaluation.
+  double lo = 0.0, hi = 0.0;
+  Quadratic piece[capacity];
+
+  bool covers(double t) const { return t >= lo && t <= hi && hi > lo; }
+
+  int piece_at(double t) const
+  {
+    int k = 0;
+    while (k < cuts && t >= cut[k]) ++k;
+    return k;
+  }
+  double operator()(double t) const { return piece[piece_at(t)](t); }
+  bool zero() const
+  {
+    return cuts == 0 && piece[0].c[0] == 0.0 && piece[0].c[1] == 0.0 && piece[0].c[2] == 0.0;
+  }
+  void clear() { *this = SlipProfile(); }
+  // s := s + q everywhere (a displacement that re-anchoring moved into the offset)
+  void add(const Quadratic &q)
+  {
+    for (int k = 0; k <= cuts; ++k) piece[k] = piece[k] + q;
+  }
+  // s(t) := s(t + d): the same profile in a coordinate whose origin moved by d along the plane
+  void recentre(double d)
+  {
+    for (int k = 0; k <= cuts; ++k) {
+      double *q = piece[k].c;
+      q[0] += (q[1] + q[2] * d) * d;
+      q[1] += 2.0 * q[2] * d;
+    }
+    for (int k = 0; k < cuts; ++k) cut[k] -= d;
+    lo -= d;
+    hi -= d;
+  }
+  // t -> -t (the view from the other element of the pair)
+  void mirror()
+  {
+    const SlipProfile o = *this;
+    for (int k = 0; k <= cuts; ++k) {
+      const Quadratic &q = o.piece[cuts - k];
+      piece[k] = Quadratic::of(q.c[0], -q.c[1], q.c[2]);
+    }
+    for (int k = 0; k < cuts; ++k) cut[k] = -o.cut[cuts - 1 - k];
+    lo = -o.hi;
+    hi = -o.lo;
+  }
+};
+
+namespace detail {
+
+  // The offset a step leaves, built segment by segment in increasing t over the region: each
+  // segment with the quadratic the offset takes there. Neighbours with the same quadratic (a
+  // zone that sticks across several segments, or slides under one cap) are one piece; beyond
+  // the capacity, the neighbours a single quadratic fits best are merged.
+  class SlipBuilder {
+   public:
+    static constexpr int max_pieces = 24;
+
+    void add(double t0, double t1, const Quadratic &q)
+    {
+      if (n > 0) {
+        Piece &last = p[n - 1];
+        if (last.q.c[0] == q.c[0] && last.q.c[1] == q.c[1] && last.q.c[2] == q.c[2]) {
+          extend(last, t0, t1);
+          return;
+        }
+        if (n == max_pieces) merge_best();
+      }
+      Piece &np = p[n++];
+      np.q = q;
+      np.nspans = 0;
+      add_span(np, t0, t1);
+    }
+
+    // the profile: at most `capacity` pieces, cut between neighbours (in the gap of the region
+    // where they do not touch)
+    SlipProfile profile()
+    {
+      while (n > SlipProfile::capacity) merge_best();
+      SlipProfile s;
+      if (n == 0) return s;
+      s.cuts = n - 1;
+      s.lo = p[0].spans[0].lo;
+      s.hi = p[n - 1].spans[p[n - 1].nspans - 1].hi;
+      for (int k = 0; k < n; ++k) s.piece[k] = p[k].q;
+      for (int k = 0; k + 1 < n; ++k)
+        s.cut[k] = 0.5 * (p[k].spans[p[k].nspans - 1].hi + p[k + 1].spans[0].lo);
+      return s;
+    }
+
+   private:
+    struct Span {
+      double lo, hi;
+    };
+    static constexpr int max_spans = 4;    // a piece spans at most the region's pieces
+    struct Piece {
+      Quadratic q;
+      int nspans;
+      Span spans[max_spans];
+    };
+    Piece p[max_pieces];
+    int n = 0;
+
+    // (t0, t1) joins the piece: it continues its last span, or starts one across a gap
+    static void extend(Piece &pc, double t0, double t1)
+    {
+      if (pc.spans[pc.nspans - 1].hi == t0)
+        pc.spans[pc.nspans - 1].hi = t1;
+      else
+        add_span(pc, t0, t1);
+    }
+
+    static void add_span(Piece &pc, double t0, double t1)
+    {
+      if (pc.nspans == max_spans) {    // cannot happen with the region's 4 pieces; keep it safe
+        pc.spans[max_spans - 1].hi = t1;
+        return;
+      }
+      pc.spans[pc.nspans++] = {t0, t1};
+    }
+
+    // The least-squares quadratic of pieces a and a + 1 over their spans, and its residual
+    // int (q - s)^2 (every integrand of degree 4: 3-point Gauss is exact).
+    Quadratic fit(int a, double &residual) const
+    {
+      const double lo = p[a].spans[0].lo, hi = p[a + 1].spans[p[a + 1].nspans - 1].hi;
+      const double centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+      const double inv = half > 0.0 ? 1.0 / half : 0.0;
+      double G[5] = {0, 0, 0, 0, 0}, S[3] = {0, 0, 0};    // int xi^k, int xi^k s
+      for (int m = a; m <= a + 1; ++m)
+        for (int k = 0; k < p[m].nspans; ++k) {
+          const GaussNodes g = gauss_nodes(p[m].spans[k].lo, p[m].spans[k].hi);
+          for (int r = 0; r < 3; ++r) {
+            const double xi = (g.t[r] - centre) * inv, v = p[m].q(g.t[r]);
+            double pw = g.w[r];
+            for (int e = 0; e < 5; ++e, pw *= xi) {
+              G[e] += pw;
+              if (e < 3) S[e] += pw * v;
+            }
+          }
+        }
+      const Quadratic q = least_squares(G, S, centre, inv);
+      residual = 0.0;
+      for (int m = a; m <= a + 1; ++m)
+        for (int k = 0; k < p[m].nspans; ++k) {
+          const GaussNodes g = gauss_nodes(p[m].spans[k].lo, p[m].spans[k].hi);
+          for (int r = 0; r < 3; ++r) {
+            const double d = q(g.t[r]) - p[m].q(g.t[r]);
+            residual += g.w[r] * d * d;
+          }
+        }
+      return q;
+    }
+
+    // Solves the normal equations [G0 G1 G2; G1 G2 G3; G2 G3 G4] c = S in xi = (t - centre) inv,
+    // falling back to lower degrees where they are singular, and returns the quadratic in t.
+    static Quadratic least_squares(const double G[5], const double S[3], double centre, double inv)
+    {
+      double c[3] = {0, 0, 0};
+      const double a00 = G[0], a01 = G[1], a02 = G[2], a11 = G[2], a12 = G[3], a22 = G[4];
+      const double det3 = a00 * (a11 * a22 - a12 * a12) - a01 * (a01 * a22 - a12 * a02) +
+                          a02 * (a01 * a12 - a11 * a02);
+      const double det2 = a00 * a11 - a01 * a01;
+      if (std::fabs(det3) > 1e-10 * G[0] * G[0] * G[0]) {
+        c[0] = (S[0] * (a11 * a22 - a12 * a12) - a01 * (S[1] * a22 - a12 * S[2]) +
+                a02 * (S[1] * a12 - a11 * S[2])) /
+               det3;
+        c[1] = (a00 * (S[1] * a22 - a12 * S[2]) - S[0] * (a01 * a22 - a12 * a02) +
+                a02 * (a01 * S[2] - S[1] * a02)) /
+               det3;
+        c[2] = (a00 * (a11 * S[2] - S[1] * a12) - a01 * (a01 * S[2] - S[1] * a02) +
+                S[0] * (a01 * a12 - a11 * a02)) /
+               det3;
+      } else if (std::fabs(det2) > 1e-10 * G[0] * G[0]) {
+        c[0] = (S[0] * a11 - a01 * S[1]) / det2;
+        c[1] = (a00 * S[1] - a01 * S[0]) / det2;
+      } else if (G[0] > 0.0) {
+        c[0] = S[0] / G[0];
+      }
+      const double v = -centre * inv;    // back to powers of t
+      return Quadratic::of(c[0] + c[1] * v + c[2] * v * v, c[1] * inv + 2.0 * c[2] * inv * v,
+                           c[2] * inv * inv);
+    }
+
+    // merges the two neighbours that one quadratic fits best
+    void merge_best()
+    {
+      int best = 0;
+      double best_residual = 0.0;
+      Quadratic best_q;
+      for (int a = 0; a + 1 < n; ++a) {
+        double residual;
+        const Quadratic q = fit(a, residual);
+        if (a == 0 || residual < best_residual) {
+          best = a;
+          best_residual = residual;
+          best_q = q;
+        }
+      }
+      Piece &m = p[best];
+      const Piece &next = p[best + 1];
+      m.q = best_q;
+      for (int k = 0; k < next.nspans; ++k) extend(m, next.spans[k].lo, next.spans[k].hi);
+      for (int k = best + 1; k + 1 < n; ++k) p[k] = p[k + 1];
+      --n;
+    }
+  };
+
+}    // namespace detail
+
+}    // namespace planedem

@@ -1,0 +1,223 @@
+// The kernel against a point-wise history reference through whole trajectories: the N elements
+// of support/quadrature_law.h, each a material point of the plane carrying its own region flag
+// and plastic slip from step to step under the documented law (docs/model.md), material joining
+// unstrained. Cyclic loads below the cap, with the approach varied out of phase, reversed shear
+// loops, and contacts that roll or turn. The distances measured here are in docs/quadrature.md.
+#include "driver.h"
+#include "plane_contact.h"
+#include "quadrature_law.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace {
+
+using namespace planedem;
+
+const double r = 0.01, kn = 1e10, ks = 5e9, mu = 0.5, kappa = 2.0 / r;
+
+struct Step {
+  double delta, rot_i, rot_j;
+};
+
+struct Trace {
+  std::vector<double> Fn, Fs, M;
+};
+
+// The kernel and N elements along the same path; the elements' interface is the widest extent
+// the kernel's region reaches (an oracle that wastes no element outside the region).
+template <class F>
+void run_both(const ContactParams &p, const std::vector<Step> &path, int N, Trace &kernel,
+              Trace &elements)
+{
+  PairGeometry g;
+  g.ri = g.rj = r;
+  g.mean_mass = 1.0;
+  g.dt = 1e-6;
+  g.energy = false;
+  ContactState s;
+  double L = 0.0;
+  for (size_t k = 0; k < path.size(); ++k) {
+    if (k == 0)
+      s = first_touch(1.0, 0.0, path[k].delta);
+    else
+      advance<F>(p, r, r, s, path[k].rot_i, path[k].rot_j, 1.0, 0.0);
+    g.delta = path[k].delta;
+    const ContactResult res = evaluate<F>(p, g, s);
+    kernel.Fn.push_back(res.Fn);
+    kernel.Fs.push_back(res.Fs);
+    kernel.M.push_back(res.M);
+    const IntervalSet R = region_in_plane(s);
+    L = std::max({L, std::fabs(R.lo()), std::fabs(R.hi())});
+  }
+  quadrature::Law law(quadrature::params_of(p), r, r, L * (1.0 + 1e-9), N);
+  for (size_t k = 0; k < path.size(); ++k) {
+    if (k > 0) {
+      EXPECT_TRUE(law.advance(path[k].rot_i, path[k].rot_j)) << "rolled off at " << k;
+    }
+    const quadrature::Result q = law.evaluate(path[k].delta);
+    elements.Fn.push_back(q.Fn);
+    elements.Fs.push_back(q.Fs);
+    elements.M.push_back(q.M);
+  }
+}
+
+// A closed loop repeated `cycles` times, `per` steps each: the approach d0 (1 + amp sin(phase +
+// phi)) and a shear of 0.2 of the cap at the centre, mu kn d0 / ks, times sin(phi), imposed by
+// turning both discs together (the faces slide; nothing tilts u_n).
+std::vector<Step> cyclic(double amp, double phase, int cycles, int per, double d0)
+{
+  std::vector<Step> path;
+  const double shear = 0.2 * mu * kn * d0 / ks;
+  double turned = 0.0;
+  for (int c = 0; c < cycles; ++c)
+    for (int k = (c == 0 ? 0 : 1); k <= per; ++k) {
+      const double phi = 2.0 * M_PI * k / per, delta = d0 * (1.0 + amp * std::sin(phi + phase));
+      const double turn = -shear * std::sin(phi) / (2.0 * r - delta);
+      const double d = path.empty() ? 0.0 : turn - turned;
+      turned = turn;
+      path.push_back({delta, d, d});
+    }
+  return path;
+}
+
+// The cap of the whole contact at the mean approach: mu F_n with F_n the 3/2-power force.
+double cap_at(double d0)
+{
+  return mu * 4.0 / 3.0 * kn * std::sqrt(2.0 / kappa) * std::pow(d0, 1.5);
+}
+
+}    // namespace
+
+// The loops (approach varied by +-30% at 90 degrees of phase, +-5%, and +-30% in
+// phase), 40 cycles of 100 steps: at the end of every cycle (the same state each time) the
+// kernel's F_s stays within 1% of the cap of the point-wise law's (2048 elements), and it does
+// not drift from cycle 10 to cycle 40. Storing the slip as one quadratic over the region, the
+// kernel climbed from 0.002 to 0.43 of the same scale over the first 20 cycles where the
+// point-wise law settles at 0.044 at once.
+TEST(PointwiseHistory, CyclesBelowTheCapDoNotRatchet)
+{
+  using Unbonded = Features<false, false, true, true>;
+  ContactParams p = test_support::params(kn, ks, mu);
+  const double d0 = 1e-5, cap = cap_at(d0);
+  const int cycles = 40, per = 100;
+  for (auto loop : {std::pair<double, double>{0.3, M_PI / 2}, {0.05, M_PI / 2}, {0.3, 0.0}}) {
+    Trace a, b;
+    run_both<Unbonded>(p, cyclic(loop.first, loop.second, cycles, per, d0), 2048, a, b);
+    double worst = 0.0;
+    for (int c = 1; c <= cycles; ++c) {
+      const int end = c * per;
+      worst = std::max(worst, std::fabs(a.Fs[end] - b.Fs[end]) / cap);
+    }
+    std::printf("loop %.2f at %.2f rad: worst %.3g of the cap, kernel end %.4g, elements %.4g\n",
+                loop.first, loop.second, worst, a.Fs[cycles * per] / cap, b.Fs[cycles * per] / cap);
+    EXPECT_LT(worst, 1e-2) << loop.first << " " << loop.second;
+    EXPECT_LT(std::fabs(a.Fs[cycles * per] - a.Fs[10 * per]) / cap, 1e-3)
+        << loop.first << " " << loop.second;
+  }
+}
+
+// At a fixed approach, a shear reversed 20 times between +-0.6 of the cap at the centre and then
+// taken back to zero: the edges slip each way in turn and the centre sticks (Masing loops). Over
+// the whole path the kernel's F_s stays within 1% of the cap of the point-wise law's.
+TEST(PointwiseHistory, ReversedShearLoopsFollowThePointwiseLaw)
+{
+  using Unbonded = Features<false, false, true, true>;
+  ContactParams p = test_support::params(kn, ks, mu);
+  const double d0 = 1e-5, cap = cap_at(d0), shear = 0.6 * mu * kn * d0 / ks;
+  std::vector<Step> path;
+  double turned = 0.0;
+  const int per = 40, loops = 20;
+  for (int k = 0; k <= loops * per + per / 4; ++k) {
+    // up to +shear, then between -shear and +shear, ending at zero
+    const double u = k <= loops * per ? shear * std::sin(2.0 * M_PI * k / per) : 0.0;
+    const double turn = -u / (2.0 * r - d0), d = k ? turn - turned : 0.0;
+    turned = turn;
+    path.push_back({d0, d, d});
+  }
+  Trace a, b;
+  run_both<Unbonded>(p, path, 2048, a, b);
+  double worst = 0.0, peak = 0.0;
+  for (size_t k = 0; k < path.size(); ++k) {
+    worst = std::max(worst, std::fabs(a.Fs[k] - b.Fs[k]) / cap);
+    peak = std::max(peak, std::fabs(b.Fs[k]));
+  }
+  std::printf("reversed loops: worst %.3g of the cap, end %.4g against %.4g, peak %.3g\n", worst,
+              a.Fs.back() / cap, b.Fs.back() / cap, peak / cap);
+  EXPECT_GT(peak, 0.3 * cap);    // the loops slipped
+  EXPECT_LT(worst, 1e-2);
+  EXPECT_LT(std::fabs(a.Fs.back() - b.Fs.back()) / cap, 1e-2);
+}
+
+// A contact whose region gains material while it is sheared: disc i turned on its own (half a
+// common turn, half a relative one that tilts u_n and moves the region) at a fixed approach, then
+// the approach eased, the turn taken back and the approach restored (the loop of
+// Path.AClosedLoopBelowTheCapLeavesNoTangentialForce with a relative turn). The material that
+// joined while sheared joins unstrained, so the loop leaves a force; the kernel's F_n, F_s and M
+// follow the point-wise law to 1e-3 of the force scale all along, unbonded and bonded.
+TEST(PointwiseHistory, MaterialJoiningWhileShearedFollowsThePointwiseLaw)
+{
+  const double d0 = 2e-5, turn = 2e-3;
+  for (double T : {0.0, 1e9}) {
+    ContactParams p = test_support::params(kn, ks, mu, 1e9, T);
+    std::vector<Step> path;
+    const int n = 20;
+    for (int k = 0; k <= n; ++k) path.push_back({d0 * std::max(k, 1) / n, 0.0, 0.0});
+    for (int k = 0; k < n; ++k) path.push_back({d0, turn / n, 0.0});
+    for (int k = 1; k <= n; ++k) path.push_back({d0 * (1 - 0.5 * k / n), 0.0, 0.0});
+    for (int k = 0; k < n; ++k) path.push_back({0.5 * d0, -turn / n, 0.0});
+    for (int k = 1; k <= n; ++k) path.push_back({d0 * (0.5 + 0.5 * k / n), 0.0, 0.0});
+    Trace a, b;
+    using Bonded = Features<false, true, true, true>;
+    run_both<Bonded>(p, path, 4096, a, b);
+    double scale = 0.0, dFn = 0.0, dFs = 0.0, dM = 0.0;
+    for (size_t k = 0; k < path.size(); ++k) scale = std::max(scale, std::fabs(a.Fn[k]));
+    for (size_t k = 0; k < path.size(); ++k) {
+      dFn = std::max(dFn, std::fabs(a.Fn[k] - b.Fn[k]) / scale);
+      dFs = std::max(dFs, std::fabs(a.Fs[k] - b.Fs[k]) / scale);
+      dM = std::max(dM, std::fabs(a.M[k] - b.M[k]) / (scale * r));
+    }
+    std::printf("joining while sheared, T %g: Fn %.3g Fs %.3g M %.3g; end F_s %.4g\n", T, dFn, dFs,
+                dM, b.Fs.back() / scale);
+    EXPECT_LT(dFn, 1e-3) << T;
+    EXPECT_LT(dFs, 1e-3) << T;
+    EXPECT_LT(dM, 1e-3) << T;
+    // the loop leaves a force (what the offset a single function of the state would not)
+    EXPECT_GT(std::fabs(b.Fs.back()), 1e-3 * scale) << T;
+  }
+}
+
+// A bond at a fixed approach rolled within its roll window (its discs turned oppositely,
+// r'_i dti = -r'_j dtj, so that its faces roll over each other by a third of its width) and
+// back, sheared by a common turn on the way: the region tilts and moves, material joins at the
+// front. The kernel follows the point-wise law to 1e-3 of the force scale.
+TEST(PointwiseHistory, ARollingShearedBondFollowsThePointwiseLaw)
+{
+  const double d0 = 2e-5, a = std::sqrt(2.0 * d0 / kappa);
+  ContactParams p = test_support::params(kn, ks, mu, 1e8, 1e8);
+  const double rp = r - 0.5 * d0, roll = (2.0 * a / 3.0) / rp, n = 40;
+  std::vector<Step> path;
+  path.push_back({d0, 0.0, 0.0});
+  for (int k = 0; k < 2 * n; ++k) {
+    const double sense = k < n ? 1.0 : -1.0, common = 2e-5 / n;
+    path.push_back({d0, sense * 0.5 * roll / n + common, -sense * 0.5 * roll / n + common});
+  }
+  Trace x, y;
+  using Bonded = Features<false, true, true, true>;
+  run_both<Bonded>(p, path, 4096, x, y);
+  double scale = 0.0, dFn = 0.0, dFs = 0.0, dM = 0.0;
+  for (size_t k = 0; k < path.size(); ++k) scale = std::max(scale, std::fabs(x.Fn[k]));
+  for (size_t k = 0; k < path.size(); ++k) {
+    dFn = std::max(dFn, std::fabs(x.Fn[k] - y.Fn[k]) / scale);
+    dFs = std::max(dFs, std::fabs(x.Fs[k] - y.Fs[k]) / scale);
+    dM = std::max(dM, std::fabs(x.M[k] - y.M[k]) / (scale * r));
+  }
+  std::printf("rolling sheared bond: Fn %.3g Fs %.3g M %.3g\n", dFn, dFs, dM);
+  EXPECT_LT(dFn, 1e-3);
+  EXPECT_LT(dFs, 1e-3);
+  EXPECT_LT(dM, 1e-3);
+}
