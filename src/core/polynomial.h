@@ -80,9 +80,20 @@ namespace detail {
     return Quadratic::of(c0, c1, 0.0);
   }
 
-  // Adds the roots of the quadratic p lying strictly inside (a, b) to pts.
+  // Adds the roots of the quadratic p lying strictly inside (a, b) to pts. Where p has the same
+  // sign at both ends and is monotone between them, or its extremum inside has that sign too,
+  // there is none, and no square root is taken (most segments of a contact have no crossing).
   inline void add_roots(const Quadratic &p, double a, double b, double *pts, int &n)
   {
+    const double pa = p(a), pb = p(b);
+    if ((pa > 0.0 && pb > 0.0) || (pa < 0.0 && pb < 0.0)) {
+      const double da = 2.0 * p.c[2] * a + p.c[1], db = 2.0 * p.c[2] * b + p.c[1];
+      if (!((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0))) return;    // monotone
+      // 4 c2 p(vertex) = 4 c2 c0 - c1^2: the extremum has the ends' sign where it has c2's
+      // sign for positive ends (a minimum above zero) or the opposite one for negative ends
+      const double v4 = 4.0 * p.c[2] * p.c[0] - p.c[1] * p.c[1];
+      if ((pa > 0.0) == (v4 * p.c[2] > 0.0)) return;
+    }
     double r[2];
     const int k = real_roots(p.c[2], p.c[1], p.c[0], r);
     for (int m = 0; m < k; ++m)

@@ -83,25 +83,35 @@ namespace detail {
   // The offset a step leaves, built segment by segment in increasing t over the region: each
   // segment with the quadratic the offset takes there. Neighbours with the same quadratic (a
   // zone that sticks across several segments, or slides under one cap) are one piece; beyond
-  // the capacity, the neighbours a single quadratic fits best are merged.
+  // the capacity, the neighbours a single quadratic fits best are merged (the moments of their
+  // offsets, in xi = (t - centre) / half of the region, are taken only then).
   class SlipBuilder {
    public:
     static constexpr int max_pieces = 24;
+
+    // centre and half the extent of the region the segments cover
+    SlipBuilder(double centre_, double half) : centre(centre_), inv(half > 0.0 ? 1.0 / half : 0.0)
+    {
+    }
 
     void add(double t0, double t1, const Quadratic &q)
     {
       if (n > 0) {
         Piece &last = p[n - 1];
-        if (last.q.c[0] == q.c[0] && last.q.c[1] == q.c[1] && last.q.c[2] == q.c[2]) {
+        if (last.q[0] == q.c[0] && last.q[1] == q.c[1] && last.q[2] == q.c[2]) {
           extend(last, t0, t1);
+          last.moments = last.fitted = false;
+          if (n > 1) p[n - 2].fitted = false;
           return;
         }
         if (n == max_pieces) merge_best();
       }
       Piece &np = p[n++];
-      np.q = q;
-      np.nspans = 0;
-      add_span(np, t0, t1);
+      for (int e = 0; e < 3; ++e) np.q[e] = q.c[e];
+      np.nspans = 1;
+      np.spans[0] = {t0, t1};
+      np.moments = np.fitted = false;
+      if (n > 1) p[n - 2].fitted = false;
     }
 
     // the profile: at most `capacity` pieces, cut between neighbours (in the gap of the region
@@ -114,7 +124,7 @@ namespace detail {
       s.cuts = n - 1;
       s.lo = p[0].spans[0].lo;
       s.hi = p[n - 1].spans[p[n - 1].nspans - 1].hi;
-      for (int k = 0; k < n; ++k) s.piece[k] = p[k].q;
+      for (int k = 0; k < n; ++k) s.piece[k] = Quadratic::of(p[k].q[0], p[k].q[1], p[k].q[2]);
       for (int k = 0; k + 1 < n; ++k)
         s.cut[k] = 0.5 * (p[k].spans[p[k].nspans - 1].hi + p[k + 1].spans[0].lo);
       return s;
@@ -125,70 +135,72 @@ namespace detail {
       double lo, hi;
     };
     static constexpr int max_spans = 4;    // a piece spans at most the region's pieces
+    // plain data without initialisers: the array is not cleared for every evaluation, each
+    // piece is set when it starts
     struct Piece {
-      Quadratic q;
+      double q[3];    // the offset's coefficients of 1, t, t^2
       int nspans;
       Span spans[max_spans];
+      // once `moments`: int xi^k (k <= 4), int xi^k s (k <= 2) and int s^2 over the spans, s
+      // the offset there (for a merged piece, the offsets it was built from)
+      bool moments, fitted;    // fitted: fit_c and fit_residual hold its fit with the next one
+      double G[5], S[3], F2;
+      double fit_c[3], fit_residual;
+      double at(double t) const { return (q[2] * t + q[1]) * t + q[0]; }
     };
+    double centre, inv;
     Piece p[max_pieces];
     int n = 0;
 
     // (t0, t1) joins the piece: it continues its last span, or starts one across a gap
     static void extend(Piece &pc, double t0, double t1)
     {
-      if (pc.spans[pc.nspans - 1].hi == t0)
+      if (pc.spans[pc.nspans - 1].hi == t0 || pc.nspans == max_spans)
         pc.spans[pc.nspans - 1].hi = t1;
       else
-        add_span(pc, t0, t1);
+        pc.spans[pc.nspans++] = {t0, t1};
     }
 
-    static void add_span(Piece &pc, double t0, double t1)
+    // the moments of the piece's offset over its spans: degree <= 4, exact by 3-point Gauss
+    void take_moments(Piece &pc) const
     {
-      if (pc.nspans == max_spans) {    // cannot happen with the region's 4 pieces; keep it safe
-        pc.spans[max_spans - 1].hi = t1;
-        return;
+      if (pc.moments) return;
+      for (double &g : pc.G) g = 0.0;
+      for (double &v : pc.S) v = 0.0;
+      pc.F2 = 0.0;
+      for (int k = 0; k < pc.nspans; ++k) {
+        const GaussNodes g = gauss_nodes(pc.spans[k].lo, pc.spans[k].hi);
+        for (int r = 0; r < 3; ++r) {
+          const double xi = (g.t[r] - centre) * inv, v = pc.at(g.t[r]), w = g.w[r] * inv;
+          double pw = w;
+          for (int e = 0; e < 5; ++e, pw *= xi) {
+            pc.G[e] += pw;
+            if (e < 3) pc.S[e] += pw * v;
+          }
+          pc.F2 += w * v * v;
+        }
       }
-      pc.spans[pc.nspans++] = {t0, t1};
+      pc.moments = true;
     }
 
-    // The least-squares quadratic of pieces a and a + 1 over their spans, and its residual
-    // int (q - s)^2 (every integrand of degree 4: 3-point Gauss is exact).
-    Quadratic fit(int a, double &residual) const
+    // The least-squares quadratic in xi of the offsets of pieces a and a + 1, c, and its
+    // residual int (q - s)^2 = int s^2 - S . c (in xi; only compared between pairs).
+    double fit(int a, double c[3])
     {
-      const double lo = p[a].spans[0].lo, hi = p[a + 1].spans[p[a + 1].nspans - 1].hi;
-      const double centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
-      const double inv = half > 0.0 ? 1.0 / half : 0.0;
-      double G[5] = {0, 0, 0, 0, 0}, S[3] = {0, 0, 0};    // int xi^k, int xi^k s
-      for (int m = a; m <= a + 1; ++m)
-        for (int k = 0; k < p[m].nspans; ++k) {
-          const GaussNodes g = gauss_nodes(p[m].spans[k].lo, p[m].spans[k].hi);
-          for (int r = 0; r < 3; ++r) {
-            const double xi = (g.t[r] - centre) * inv, v = p[m].q(g.t[r]);
-            double pw = g.w[r];
-            for (int e = 0; e < 5; ++e, pw *= xi) {
-              G[e] += pw;
-              if (e < 3) S[e] += pw * v;
-            }
-          }
-        }
-      const Quadratic q = least_squares(G, S, centre, inv);
-      residual = 0.0;
-      for (int m = a; m <= a + 1; ++m)
-        for (int k = 0; k < p[m].nspans; ++k) {
-          const GaussNodes g = gauss_nodes(p[m].spans[k].lo, p[m].spans[k].hi);
-          for (int r = 0; r < 3; ++r) {
-            const double d = q(g.t[r]) - p[m].q(g.t[r]);
-            residual += g.w[r] * d * d;
-          }
-        }
-      return q;
+      take_moments(p[a]);
+      take_moments(p[a + 1]);
+      double G[5], S[3];
+      for (int e = 0; e < 5; ++e) G[e] = p[a].G[e] + p[a + 1].G[e];
+      for (int e = 0; e < 3; ++e) S[e] = p[a].S[e] + p[a + 1].S[e];
+      solve(G, S, c);
+      return p[a].F2 + p[a + 1].F2 - (S[0] * c[0] + S[1] * c[1] + S[2] * c[2]);
     }
 
-    // Solves the normal equations [G0 G1 G2; G1 G2 G3; G2 G3 G4] c = S in xi = (t - centre) inv,
-    // falling back to lower degrees where they are singular, and returns the quadratic in t.
-    static Quadratic least_squares(const double G[5], const double S[3], double centre, double inv)
+    // Solves the normal equations [G0 G1 G2; G1 G2 G3; G2 G3 G4] c = S, falling back to lower
+    // degrees where they are singular.
+    static void solve(const double G[5], const double S[3], double c[3])
     {
-      double c[3] = {0, 0, 0};
+      c[0] = c[1] = c[2] = 0.0;
       const double a00 = G[0], a01 = G[1], a02 = G[2], a11 = G[2], a12 = G[3], a22 = G[4];
       const double det3 = a00 * (a11 * a22 - a12 * a12) - a01 * (a01 * a22 - a12 * a02) +
                           a02 * (a01 * a12 - a11 * a02);
@@ -209,32 +221,36 @@ namespace detail {
       } else if (G[0] > 0.0) {
         c[0] = S[0] / G[0];
       }
-      const double v = -centre * inv;    // back to powers of t
-      return Quadratic::of(c[0] + c[1] * v + c[2] * v * v, c[1] * inv + 2.0 * c[2] * inv * v,
-                           c[2] * inv * inv);
     }
 
-    // merges the two neighbours that one quadratic fits best
+    // merges the two neighbours that one quadratic fits best (the fits of the pairs a merge
+    // did not touch are kept from the merge before)
     void merge_best()
     {
       int best = 0;
-      double best_residual = 0.0;
-      Quadratic best_q;
       for (int a = 0; a + 1 < n; ++a) {
-        double residual;
-        const Quadratic q = fit(a, residual);
-        if (a == 0 || residual < best_residual) {
-          best = a;
-          best_residual = residual;
-          best_q = q;
+        if (!p[a].fitted) {
+          p[a].fit_residual = fit(a, p[a].fit_c);
+          p[a].fitted = true;
         }
+        if (a == 0 || p[a].fit_residual < p[best].fit_residual) best = a;
       }
+      double best_c[3];
+      for (int e = 0; e < 3; ++e) best_c[e] = p[best].fit_c[e];
       Piece &m = p[best];
       const Piece &next = p[best + 1];
-      m.q = best_q;
+      const double v = -centre * inv;    // back to powers of t: xi = (t - centre) inv
+      m.q[0] = best_c[0] + best_c[1] * v + best_c[2] * v * v;
+      m.q[1] = best_c[1] * inv + 2.0 * best_c[2] * inv * v;
+      m.q[2] = best_c[2] * inv * inv;
+      for (int e = 0; e < 5; ++e) m.G[e] += next.G[e];
+      for (int e = 0; e < 3; ++e) m.S[e] += next.S[e];
+      m.F2 += next.F2;
       for (int k = 0; k < next.nspans; ++k) extend(m, next.spans[k].lo, next.spans[k].hi);
       for (int k = best + 1; k + 1 < n; ++k) p[k] = p[k + 1];
       --n;
+      m.fitted = false;    // its fits with both neighbours change
+      if (best > 0) p[best - 1].fitted = false;
     }
   };
 

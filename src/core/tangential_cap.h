@@ -75,7 +75,8 @@ namespace detail {
     ShearIntegrals(const ContactParams &p_, const IntervalSet &R, const Quadratic &us_,
                    const Quadratic &dashpot_s_, const Quadratic &dus_, const SlipProfile &base_,
                    bool energy_)
-        : p(p_), us(us_), dashpot_s(dashpot_s_), dus(dus_), base(base_), energy(energy_)
+        : p(p_), us(us_), dashpot_s(dashpot_s_), dus(dus_), base(base_), energy(energy_),
+          slip(0.5 * (R.lo() + R.hi()), 0.5 * (R.hi() - R.lo()))
     {
       out.gross_sliding = R.n > 0;
     }

@@ -203,6 +203,88 @@ TEST(DampingWidth, TheRootTakenIsTheFirstAboveTheLaggedWidth)
   EXPECT_GT(multiple, 0);    // cases with several roots were met
 }
 
+// Adversarial slivers (issue 19): a contact turning back while it separates, built so that at
+// one damping width b* the dashpot cancels the compression at the vertex of f_n and the region
+// shrinks to 0.3 b*: a narrow dip of width(b) - b below zero, placed between two points of the
+// scan's geometric grid. The first root above the lagged width is where the dip starts; a scan
+// that steps over the dip takes a root beyond it, tens of times wider. Roots found here by a
+// fine scan of the closed-form width; consistent_width without the critical widths is checked
+// to miss most of them (the states do what they are built for).
+TEST(DampingWidth, ANarrowDipOfTheExcessIsNotSteppedOver)
+{
+  std::mt19937_64 rng(19);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  int missed_by_the_plain_scan = 0, states = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const double r = 0.004 + 0.004 * U(rng), kn = std::pow(10.0, 9.5 + U(rng)), m = 0.05;
+    const double dt = 1e-6 * (0.5 + U(rng)), zn = 0.2 + 0.3 * U(rng), kappa = 2 / r;
+    const double e1 = zn * 2 * std::sqrt(m * kn) / dt;    // the dashpot over dt is e1 / sqrt(b)
+    const double lagged = r * 1e-7;
+    // b* halfway (in log) between two widths of the scan's grid, lagged 10^(k/2)
+    const int k = 7 + static_cast<int>(3 * U(rng));
+    const double bstar = lagged * std::pow(10.0, (k + 0.5) / 2), es = e1 / std::sqrt(bstar);
+    // f_n = A + B x + C x^2 with A = kn a + e (a - a0), B = kn b1 + e db1, C = -kn kappa / 2.
+    // B(es) = 0 (the vertex at x = 0) and A(es) = eps, so that the width there is 0.3 b*
+    const double th = 0.08 + 0.1 * U(rng), sth = std::sin(th), sth0 = sth * (1 + kn / es);
+    const double th0 = std::asin(sth0);
+    const double eps = 0.09 * kn * kappa * bstar * bstar / 8;
+    const double a = r * 1e-4 * (0.5 + U(rng));    // u_n at x = 0 now
+    const double a0 = a - (eps - kn * a) / es;     // and one step before (more compressed)
+    // delta from a = delta - 2 r' (1 - cos th), r' = r - delta / 2 (fixed point)
+    auto approach = [&](double u, double t) {
+      double d = u;
+      for (int it = 0; it < 50; ++it) d = u + 2 * (r - d / 2) * (1 - std::cos(t));
+      return d;
+    };
+    const double delta = approach(a, th), delta0 = approach(a0, th0);
+    PairGeometry g;
+    g.ri = g.rj = r;
+    g.mean_mass = m;
+    g.dt = dt;
+    g.delta = delta;
+    ContactState st = first_touch(1.0, 0.0, delta0);
+    st.width_prev = lagged;
+    st.region.unite_with({-0.5 * lagged, 0.5 * lagged});
+    st.theta_i = th;
+    st.theta_j = -th;
+    st.theta_i_prev = th0;
+    st.theta_j_prev = -th0;
+    const ContactParams p = params(kn, 0.0, 0.0, 1e30, 1e30, zn, 0.0);
+    const ContactResult res = evaluate<Features<true, true, false, true>>(p, g, st);
+    // the width {f_n >= 0} for a damping width b, independently
+    const double rp = r - delta / 2, rp0 = r - delta0 / 2;
+    const double un0 = delta - 2 * rp * (1 - std::cos(th)), un1 = -2 * std::sin(th);
+    const double dn0 = un0 - (delta0 - 2 * rp0 * (1 - std::cos(th0))),
+                 dn1 = un1 + 2 * std::sin(th0);
+    auto width = [&](double b) {
+      const double e = e1 / std::sqrt(b);
+      const double A = kn * un0 + e * dn0, B = kn * un1 + e * dn1, C = -0.5 * kn * kappa;
+      const double disc = B * B - 4 * A * C;
+      if (disc <= 0) return 0.0;
+      const double x1 = (-B + std::sqrt(disc)) / (2 * C), x2 = (-B - std::sqrt(disc)) / (2 * C);
+      return std::max(0.0, std::min(std::max(x1, x2), r) - std::max(std::min(x1, x2), -r));
+    };
+    if (!(width(lagged) > 10 * lagged)) continue;    // the lagged width stands: no search
+    ASSERT_LT(width(bstar), 0.5 * bstar);            // the dip is there
+    ++states;
+    double first = 0.0, prev_b = lagged, prev_e = width(lagged) - lagged;
+    for (int q = 1; q <= 200000 && first == 0.0; ++q) {
+      const double b = lagged * std::pow(2 * r / lagged, q / 200000.0);
+      const double e = width(b) - b;
+      if ((prev_e > 0) != (e > 0)) first = std::sqrt(b * prev_b);
+      prev_b = b;
+      prev_e = e;
+    }
+    ASSERT_GT(first, 0.0);
+    EXPECT_LT(std::fabs(std::log(res.damping_width / first)), 2e-4)
+        << "trial " << trial << " core " << res.damping_width << " first root " << first;
+    const double plain = detail::consistent_width(width, lagged, r);
+    if (std::fabs(std::log(plain / first)) > 0.1) ++missed_by_the_plain_scan;
+  }
+  EXPECT_GT(states, 100);
+  EXPECT_GT(missed_by_the_plain_scan, states / 2) << states;
+}
+
 // eta = 2 zeta sqrt(m k / b): over the width b it is the dashpot 2 zeta sqrt(m K) of the
 // spring K = k b, the damping ratio zeta of a mass m on that spring.
 TEST(DampingWidth, TheDashpotPerLengthGivesTheDampingRatioOverTheWidth)

@@ -80,7 +80,7 @@ TEST(SlipProfile, AHistoryOfZerosIsOneZeroPieceWithoutExtent)
 TEST(SlipBuilder, KeepsUpToTheCapacityExactly)
 {
   const Quadratic a = Quadratic::of(1, 2, 3), b = Quadratic::of(-1, 0, 5);
-  detail::SlipBuilder sb;
+  detail::SlipBuilder sb(0.35, 0.35);    // the centre and half the extent of the segments
   sb.add(0.0, 0.1, a);
   sb.add(0.1, 0.3, a);
   sb.add(0.3, 0.4, b);
@@ -95,14 +95,14 @@ TEST(SlipBuilder, KeepsUpToTheCapacityExactly)
   for (double t : {0.05, 0.2, 0.35, 0.45, 0.55, 0.65})
     EXPECT_EQ(s(t), (t > 0.3 && t < 0.6 ? b : a)(t)) << t;
 
-  detail::SlipBuilder full;
+  detail::SlipBuilder full(0.25, 0.25);
   for (int m = 0; m < SlipProfile::capacity; ++m)
     full.add(0.1 * m, 0.1 * (m + 1), Quadratic::of(m, 0, 0));
   const SlipProfile f = full.profile();
   ASSERT_EQ(f.cuts, SlipProfile::capacity - 1);
   for (int m = 0; m < SlipProfile::capacity; ++m) EXPECT_EQ(f(0.1 * m + 0.05), m);
   // no segment: no offset and no extent
-  EXPECT_TRUE(detail::SlipBuilder().profile().zero());
+  EXPECT_TRUE(detail::SlipBuilder(0.0, 1.0).profile().zero());
 }
 
 // One piece too many: the two neighbours that differ least are merged, the others kept. Merging
@@ -110,8 +110,8 @@ TEST(SlipBuilder, KeepsUpToTheCapacityExactly)
 // t = 1: c (t - 1) with c = int s (t - 1) / int (t - 1)^2 = -1 / (2/3) = -1.5.
 TEST(SlipBuilder, BeyondTheCapacityMergesTheBestFitNeighbours)
 {
-  detail::SlipBuilder sb;
   const int n = SlipProfile::capacity + 1;
+  detail::SlipBuilder sb(0.5 * n, 0.5 * n);
   // neighbours 1 and 2 are +1 and -1 on unit segments; every other pair differs by 100 or more
   for (int m = 0; m < n; ++m) {
     const double value = m == 1 ? 1.0 : (m == 2 ? -1.0 : 100.0 * (m + 1) * (m % 2 ? 1 : -1));
@@ -131,8 +131,8 @@ TEST(SlipBuilder, BeyondTheCapacityMergesTheBestFitNeighbours)
 TEST(SlipBuilder, MergingOneQuadraticGivesItBack)
 {
   const Quadratic q = Quadratic::of(2e-7, -3e-4, 0.8);
-  detail::SlipBuilder sb;
   const int n = SlipProfile::capacity + 1;
+  detail::SlipBuilder sb(0.5e-4 * n, 0.5e-4 * n);
   for (int m = 0; m < n; ++m) {
     Quadratic p = m == 3 ? Quadratic::of(q.c[0] * (1 + 1e-15), q.c[1], q.c[2])
                          : Quadratic::of(1e-6 * (m + 1), 0, 0);

@@ -221,3 +221,88 @@ TEST(PointwiseHistory, ARollingShearedBondFollowsThePointwiseLaw)
   EXPECT_LT(dFs, 1e-3);
   EXPECT_LT(dM, 1e-3);
 }
+
+// A disc bonded to a fixed disc (T = c = 1e8 Pa), pressed toward it with 100 N/m and spun at
+// 100 rad/s, undamped (bench/spin_energy.md): velocity Verlet on the kernel's forces for 0.01 s,
+// the disc rocking with relative turns up to about 0.15 rad and its region growing to three
+// times its width. The same kinematics (the turns of both discs less the turn of the n axis)
+// replayed on 16384 elements: the kernel's forces follow the point-wise law to 1e-3 of the force
+// scale all along (the elements' own error at the region's kept edges is first order: with 4096
+// of them F_n was 1e-3 off, with 16384 3e-4).
+TEST(PointwiseHistory, ASpinningBondFollowsThePointwiseLaw)
+{
+  using Bonded = Features<false, true, true, true>;
+  const double rj = 0.01, P = 100.0, dt = 5e-7, w0 = 100.0, rho = 2600.0;
+  ContactParams p = test_support::params(1e10, 4e9, 0.5, 1e8, 1e8);
+  const double mj = rho * M_PI * rj * rj, Ij = 0.5 * mj * rj * rj, kap = 2.0 / rj;
+  const double d0 = std::pow(P / (4.0 / 3.0 * p.kn * std::sqrt(2.0 / kap)), 2.0 / 3.0);
+  double x = 2 * rj - d0, y = 0.0, vx = 0.0, vy = 0.0, w = w0;
+  PairGeometry g;
+  g.ri = g.rj = rj;
+  g.mean_mass = mj;
+  g.dt = dt;
+  g.energy = false;
+  ContactState s;
+  std::vector<Step> path;    // delta, and the turns of i and j relative to the n axis
+  Trace kernel;
+  double fx = 0.0, fy = 0.0, tq = 0.0, nx = 1.0, ny = 0.0, widest = 0.0, first_width = 0.0;
+  double L = 0.0;    // the widest extent the kernel's region reaches: the elements' interface
+  auto forces = [&](double rot_j, bool first) {
+    const double d = std::hypot(x, y), mx = x / d, my = y / d;
+    if (first) {
+      s = first_touch(mx, my, 2 * rj - d);
+      path.push_back({2 * rj - d, 0.0, 0.0});
+    } else {
+      const double dphi = n_axis_increment(nx, ny, mx, my);
+      advance<Bonded>(p, rj, rj, s, 0.0, rot_j, mx, my);
+      path.push_back({2 * rj - d, -dphi, rot_j - dphi});
+    }
+    nx = mx;
+    ny = my;
+    g.delta = 2 * rj - d;
+    const ContactResult r = evaluate<Bonded>(p, g, s);
+    kernel.Fn.push_back(r.Fn);
+    kernel.Fs.push_back(r.Fs);
+    kernel.M.push_back(r.M);
+    if (first) first_width = r.width;
+    widest = std::max(widest, r.width);
+    const IntervalSet R = region_in_plane(s);
+    L = std::max({L, std::fabs(R.lo()), std::fabs(R.hi())});
+    const double tx = -my, ty = mx;
+    fx = r.Fn * mx - r.Fs * tx - P * mx;
+    fy = r.Fn * my - r.Fs * ty - P * my;
+    tq = r.Tj;
+  };
+  forces(0.0, true);
+  const int steps = 20000;
+  for (int k = 1; k <= steps; ++k) {
+    vx += 0.5 * dt * fx / mj;
+    vy += 0.5 * dt * fy / mj;
+    w += 0.5 * dt * tq / Ij;
+    x += dt * vx;
+    y += dt * vy;
+    forces(w * dt, false);
+    vx += 0.5 * dt * fx / mj;
+    vy += 0.5 * dt * fy / mj;
+    w += 0.5 * dt * tq / Ij;
+  }
+  ASSERT_GT(widest, 2.0 * first_width);    // the region grew: material joined
+  quadrature::Law law(quadrature::params_of(p), rj, rj, L * (1.0 + 1e-9), 16384);
+  double scale = 0.0, dFn = 0.0, dFs = 0.0, dM = 0.0;
+  for (double f : kernel.Fn) scale = std::max(scale, std::fabs(f));
+  for (size_t k = 0; k < path.size(); ++k) {
+    if (k > 0) {
+      ASSERT_TRUE(law.advance(path[k].rot_i, path[k].rot_j)) << "rolled off at " << k;
+    }
+    const quadrature::Result q = law.evaluate(path[k].delta);
+    dFn = std::max(dFn, std::fabs(q.Fn - kernel.Fn[k]) / scale);
+    dFs = std::max(dFs, std::fabs(q.Fs - kernel.Fs[k]) / scale);
+    dM = std::max(dM, std::fabs(q.M - kernel.M[k]) / (scale * rj));
+  }
+  std::printf("spinning bond: Fn %.3g Fs %.3g M %.3g of the force scale %.4g; widest %.3g of the "
+              "first width\n",
+              dFn, dFs, dM, scale, widest / first_width);
+  EXPECT_LT(dFn, 1e-3);
+  EXPECT_LT(dFs, 1e-3);
+  EXPECT_LT(dM, 1e-3);
+}
