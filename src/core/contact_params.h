@@ -18,6 +18,10 @@ struct ContactParams {
   // contacts that cannot hold tension keep their relative turn within the roll window (the
   // paper's rolling moment); false: they restart their plane every step (no rolling moment)
   bool rolling = true;
+  // slip plastic with its offset stored as one least-squares quadratic over the region, material
+  // joining with it extended (pair_style ... slip quadratic): cheaper, but it ratchets under
+  // cyclic loads (docs/model.md); false: the exact piecewise offset, material joining unstrained
+  bool slip_quadratic = false;
   // The modulus form (size-independent material): where modulus > 0, each contact takes
   // kn = modulus / (r_i + r_j) from its own radii and ks = kn / kratio (at_radii()); kn and ks
   // above are then unused.

@@ -44,7 +44,7 @@ inline bool is_decimal(const std::string &w)
 constexpr double largest_coefficient = 1e100;
 
 // The coefficients in a fixed order: kn ks zeta_n zeta_s mu c T E kratio (restart files, the
-// parser); `rolling` is a setting, not a coefficient.
+// parser); `rolling` and `slip_quadratic` are settings, not coefficients.
 constexpr int coefficient_count = 9;
 
 inline void to_array(const ContactParams &p, double v[coefficient_count])
@@ -124,6 +124,7 @@ inline ContactParams mix(const ContactParams &a, const ContactParams &b)
   m.cohesion = std::min(a.cohesion, b.cohesion);
   m.tension = std::min(a.tension, b.tension);
   m.rolling = a.rolling && b.rolling;
+  m.slip_quadratic = a.slip_quadratic || b.slip_quadratic;
   if (a.modulus > 0.0 && b.modulus > 0.0) {
     m.modulus = harmonic(a.modulus, b.modulus);
     const double shear = harmonic(a.modulus / a.kratio, b.modulus / b.kratio);

@@ -114,11 +114,12 @@ namespace detail {
       if (n > 1) p[n - 2].fitted = false;
     }
 
-    // the profile: at most `capacity` pieces, cut between neighbours (in the gap of the region
-    // where they do not touch)
-    SlipProfile profile()
+    // the profile: at most `limit` pieces (the capacity, or 1 for slip quadratic), cut between
+    // neighbours (in the gap of the region where they do not touch)
+    SlipProfile profile(int limit = SlipProfile::capacity)
     {
-      while (n > SlipProfile::capacity) merge_best();
+      if (limit == 1 && n > 1) merge_all();
+      while (n > limit) merge_best();
       SlipProfile s;
       if (n == 0) return s;
       s.cuts = n - 1;
@@ -221,6 +222,26 @@ namespace detail {
       } else if (G[0] > 0.0) {
         c[0] = S[0] / G[0];
       }
+    }
+
+    // all pieces become one, their least-squares quadratic (one solve)
+    void merge_all()
+    {
+      double G[5] = {0, 0, 0, 0, 0}, S[3] = {0, 0, 0}, c[3];
+      for (int k = 0; k < n; ++k) {
+        take_moments(p[k]);
+        for (int e = 0; e < 5; ++e) G[e] += p[k].G[e];
+        for (int e = 0; e < 3; ++e) S[e] += p[k].S[e];
+      }
+      solve(G, S, c);
+      Piece &m = p[0];
+      const double v = -centre * inv;    // back to powers of t: xi = (t - centre) inv
+      m.q[0] = c[0] + c[1] * v + c[2] * v * v;
+      m.q[1] = c[1] * inv + 2.0 * c[2] * inv * v;
+      m.q[2] = c[2] * inv * inv;
+      for (int k = 1; k < n; ++k)
+        for (int q = 0; q < p[k].nspans; ++q) extend(m, p[k].spans[q].lo, p[k].spans[q].hi);
+      n = 1;
     }
 
     // merges the two neighbours that one quadratic fits best (the fits of the pairs a merge

@@ -85,7 +85,8 @@ namespace detail {
     // u_s itself where the material joins the region now (no spring)
     void use_offset_at(double tm)
     {
-      offset = !F::plastic || base.covers(tm) ? base.piece[base.piece_at(tm)] : us;
+      offset =
+          !F::plastic || p.slip_quadratic || base.covers(tm) ? base.piece[base.piece_at(tm)] : us;
       spring_trial = p.ks * (us - offset);
       total = spring_trial + dashpot_s;
     }
@@ -200,7 +201,7 @@ namespace detail {
     const SlipProfile &s = in.base;
     for (int k = 0; k < s.cuts; ++k)
       if (s.cut[k] > a && s.cut[k] < b) pts[np++] = s.cut[k];
-    if constexpr (F::plastic) {
+    if (F::plastic && !in.p.slip_quadratic) {
       if (s.lo > a && s.lo < b) pts[np++] = s.lo;
       if (s.hi > a && s.hi < b) pts[np++] = s.hi;
     }
@@ -281,7 +282,7 @@ namespace detail {
     bool stuck = false;
     if constexpr (F::cohesion) stuck = stuck_bond(in, R);
     if (!stuck) general_path(in, R, fn, compressed);
-    after = F::plastic ? in.slip.profile() : base;
+    after = F::plastic ? in.slip.profile(p.slip_quadratic ? 1 : SlipProfile::capacity) : base;
     return in.out;
   }
 
@@ -295,7 +296,7 @@ namespace detail {
   {
     ShearIntegrals<F> in(p, R, us, dashpot_s, dus, base, energy);
     general_path(in, R, fn, compressed);
-    after = F::plastic ? in.slip.profile() : base;
+    after = F::plastic ? in.slip.profile(p.slip_quadratic ? 1 : SlipProfile::capacity) : base;
     return in.out;
   }
 

@@ -83,6 +83,7 @@ void PairGranPlaneHistory::settings(int narg, char **arg)
 {
   keywords = pd::FeatureSet();
   rolling = true;
+  slip_quadratic = false;
   damage = false;
   for (int iarg = 0; iarg < narg; iarg += 2) {
     const std::string key = arg[iarg];
@@ -96,7 +97,7 @@ void PairGranPlaneHistory::settings(int narg, char **arg)
                  STYLE, key, known);
     if (iarg + 1 >= narg)
       error->all(FLERR, "Pair style {}: keyword {} needs a value ({})", STYLE, key,
-                 key == "slip" ? "plastic or elastic" : "yes or no");
+                 key == "slip" ? "plastic, quadratic or elastic" : "yes or no");
     if (key == "damping")
       keywords.damping = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     else if (key == "cohesion")
@@ -109,12 +110,11 @@ void PairGranPlaneHistory::settings(int narg, char **arg)
       rolling = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     else if (key == "slip") {
       const std::string v = arg[iarg + 1];
-      if (v == "plastic")
-        keywords.plastic = true;
-      else if (v == "elastic")
-        keywords.plastic = false;
-      else
-        error->all(FLERR, "Pair style {}: slip must be plastic or elastic, not {}", STYLE, v);
+      keywords.plastic = v == "plastic" || v == "quadratic";
+      slip_quadratic = v == "quadratic";
+      if (v != "plastic" && v != "quadratic" && v != "elastic")
+        error->all(FLERR, "Pair style {}: slip must be plastic, quadratic or elastic, not {}",
+                   STYLE, v);
     }
   }
   // fix property/atom may precede the box: damage yes before read_data lets read_data read the
@@ -307,13 +307,13 @@ void PairGranPlaneHistory::setup()
       if (!pd::can_bond(kernel_params[i * (n + 1) + j])) type_bonds_all[i] = 0;
   if (changed && comm->me == 0) {
     auto state = [](bool on, bool keyword) { return on ? "yes" : (keyword ? "unused" : "no"); };
-    utils::logmesg(lmp,
-                   "Pair {} kernel: damping {}, cohesion {}, tangential {}, slip {} (\"unused\": "
-                   "switched on, but no coefficient uses it); {} history values per contact\n",
-                   STYLE, state(running.damping, keywords.damping),
-                   state(running.cohesion, keywords.cohesion),
-                   state(running.tangential, keywords.tangential),
-                   keywords.plastic ? "plastic" : "elastic", size_history);
+    utils::logmesg(
+        lmp,
+        "Pair {} kernel: damping {}, cohesion {}, tangential {}, slip {} (\"unused\": "
+        "switched on, but no coefficient uses it); {} history values per contact\n",
+        STYLE, state(running.damping, keywords.damping), state(running.cohesion, keywords.cohesion),
+        state(running.tangential, keywords.tangential),
+        keywords.plastic ? (slip_quadratic ? "quadratic" : "plastic") : "elastic", size_history);
   }
   kernel_logged = true;
 }

@@ -103,6 +103,7 @@ class PairGranPlaneHistory : public Pair {
   int size_history = planedem::full_state_size;    // doubles per contact in FixNeighHistory
   bool damage = false;    // keep per-atom d_damage and d_bonds_max (fix property/atom)
   bool rolling = true;    // unbonded contacts keep their rolling moment (ContactParams::rolling)
+  bool slip_quadratic = false;    // slip quadratic (ContactParams::slip_quadratic)
   bool kernel_logged = false;
   // the coefficients the kernel runs with, per type pair (index itype * (ntypes + 1) + jtype):
   // those of pair_coeff, with the features that do not run set to zero where the history layout

@@ -184,6 +184,7 @@ double PairGranPlaneHistory::init_one(int i, int j)
                           STYLE, i, j, i, j));
   }
   params[i][j].rolling = params[j][i].rolling = rolling;
+  params[i][j].slip_quadratic = params[j][i].slip_quadratic = slip_quadratic;
   const double cut = maxrad[i] + maxrad[j] + max_stretch;
   return cut > 0.0 ? cut : 0.0;
 }
@@ -195,7 +196,9 @@ double PairGranPlaneHistory::init_one(int i, int j)
 // being misread (files written before this stamp carry 0 there).
 void PairGranPlaneHistory::write_restart_settings(FILE *fp)
 {
-  int flags[5] = {keywords.damping, keywords.cohesion, keywords.tangential, keywords.plastic,
+  // slip: 0 elastic, 1 plastic, 2 quadratic
+  int flags[5] = {keywords.damping, keywords.cohesion, keywords.tangential,
+                  keywords.plastic ? (slip_quadratic ? 2 : 1) : 0,
                   damage | (rolling ? 0 : 2) | (size_history << 2)};
   fwrite(flags, sizeof(int), 5, fp);
   double totals[NTOTALS];
@@ -216,7 +219,8 @@ void PairGranPlaneHistory::read_restart_settings(FILE *fp)
   keywords.damping = flags[0];
   keywords.cohesion = flags[1];
   keywords.tangential = flags[2];
-  keywords.plastic = flags[3];
+  keywords.plastic = flags[3] != 0;
+  slip_quadratic = flags[3] == 2;
   const int layout = flags[4] >> 2;
   bool found = false;
   for (int t = 0; t < 2 && !found; ++t)
@@ -278,6 +282,7 @@ void PairGranPlaneHistory::read_restart(FILE *fp)
         MPI_Bcast(v, NCOEFF, MPI_DOUBLE, 0, world);
         params[i][j] = pd::from_array(v);
         params[i][j].rolling = rolling;
+        params[i][j].slip_quadratic = slip_quadratic;
         params[j][i] = params[i][j];
         explicit_flag[j][i] = explicit_flag[i][j];
       }

@@ -344,14 +344,21 @@ std::string PairGranPlaneHistory::read_contacts_header(const std::string &path, 
   fp = fopen(path.c_str(), "r");
   if (!fp) return fmt::format("cannot open {}: {}", path, utils::getsyserror());
   const bool h1 = fgets(buf, sizeof(buf), fp) && strncmp(buf, HEADER, strlen(HEADER)) == 0;
-  const bool h2 = h1 && fgets(buf, sizeof(buf), fp) &&
-                  sscanf(buf, "layout %d tangential %d cohesion %d contacts %d", &head[0], &head[1],
-                         &head[2], &head[3]) == 4 &&
-                  head[0] == pd::state_size(head[1], head[2]) && head[3] >= 0;
+  const bool parsed = h1 && fgets(buf, sizeof(buf), fp) &&
+                      sscanf(buf, "layout %d tangential %d cohesion %d contacts %d", &head[0],
+                             &head[1], &head[2], &head[3]) == 4;
+  const bool h2 = parsed && head[0] == pd::state_size(head[1], head[2]) && head[3] >= 0;
   const bool h3 = h2 && fgets(buf, sizeof(buf), fp) &&
                   sscanf(buf, "totals broken %lg damping %lg slip %lg released %lg work %lg",
                          &totals[0], &totals[1], &totals[2], &totals[3], &totals[4]) == 5;
   if (!h1) return fmt::format("{} line 1: not a planedem contacts file", path);
+  if (parsed && !h2 && head[3] >= 0 && (head[1] == 0 || head[1] == 1) &&
+      (head[2] == 0 || head[2] == 1))
+    return fmt::format("{} line 2: layout {} with tangential {} cohesion {}, but this version "
+                       "stores {} values for it (with tangential springs, files of versions "
+                       "whose slip offset was one quadratic, 24 or 34 values, cannot be read): "
+                       "write the data file again with this version, or start from the input deck",
+                       path, head[0], head[1], head[2], pd::state_size(head[1], head[2]));
   if (!h2)
     return fmt::format("{} line 2: expected \"layout N tangential 0|1 cohesion 0|1 contacts "
                        "M\" of a known layout",

@@ -172,7 +172,9 @@ TEST(BadInput, AStrayWordAfterTheKeywordsIsNamedAsSuch)
   std::string msg = error_of(good_setup() + "pair_style gran/plane/history damping");
   EXPECT_NE(msg.find("keyword damping needs a value (yes or no)"), std::string::npos) << msg;
   msg = error_of(good_setup() + "pair_style gran/plane/history slip");
-  EXPECT_NE(msg.find("keyword slip needs a value (plastic or elastic)"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("keyword slip needs a value (plastic, quadratic or elastic)"),
+            std::string::npos)
+      << msg;
 }
 
 // rerun would evaluate every dump frame as fresh contacts (its frames are setups, the history

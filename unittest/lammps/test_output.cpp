@@ -187,6 +187,32 @@ TEST(Kernel, TheLogNamesTheKernelAndTheHistoryLayout)
   EXPECT_NE(text.find("62 history values per contact"), std::string::npos);
 }
 
+// slip quadratic runs the plastic kernel with the offset as one quadratic (docs/model.md), says
+// so in the log, and a restart file keeps it.
+TEST(Kernel, SlipQuadraticIsNamedAndKeptByARestart)
+{
+  const std::string log = tmpdir() + "/quadratic.log", again = tmpdir() + "/quadratic2.log";
+  const std::string file = tmpdir() + "/quadratic.restart";
+  {
+    LammpsSession s(log);
+    load_cluster(s, 0);
+    s.cmd("pair_style gran/plane/history slip quadratic");
+    s.cmd("pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5 0");
+    s.cmd("run 10");
+    s.cmd("write_restart " + file);
+  }
+  EXPECT_NE(read_text(log).find("tangential yes, slip quadratic"), std::string::npos);
+  {
+    LammpsSession s(again);
+    s.cmd("read_restart " + file);
+    s.cmd("comm_modify vel yes");
+    s.cmd("fix integrate all nve/sphere disc");
+    s.cmd("fix plane all enforce2d");
+    s.cmd("run 10");
+  }
+  EXPECT_NE(read_text(again).find("tangential yes, slip quadratic"), std::string::npos);
+}
+
 // A disc dropped under gravity onto a disc held in place, bouncing: the energy of fix gravity
 // (fix_modify energy yes) closes the run's balance (entry 12) to the integration error; without
 // it, the balance is off by the work of gravity, which the log then says it does not count.

@@ -298,3 +298,32 @@ TEST(DataFile, AMissingContactsFileStopsAndNoinitWarns)
   EXPECT_NE(msg.find("cannot open " + file + ".contacts"), std::string::npos) << msg;
   EXPECT_NE(msg.find("keep the two together"), std::string::npos) << msg;
 }
+
+// A contacts file of a layout that an earlier version wrote (with tangential springs and
+// cohesion: 34 values, when the slip offset was one quadratic) stops the run with the layout it
+// read, the one this version stores for those features, and the cure. Made here by rewriting the
+// header of a file this version wrote.
+TEST(DataFile, AContactsFileOfAnEarlierLayoutStopsWithTheCure)
+{
+  const std::string file = tmpdir() + "/earlier.data";
+  {
+    LammpsSession s;
+    load_cluster(s, 10);
+    s.cmd("write_data " + file);
+  }
+  std::string text = read_text(file + ".contacts");
+  const std::string now = "layout 72 tangential 1 cohesion 1";
+  const size_t at = text.find(now);
+  ASSERT_NE(at, std::string::npos) << text.substr(0, 200);
+  text.replace(at, now.size(), "layout 34 tangential 1 cohesion 1");
+  {
+    std::ofstream out(file + ".contacts");
+    out << text;
+  }
+  LammpsSession s;
+  const std::string msg = error_from([&] { continue_cluster_from_data(s, file, 10); });
+  EXPECT_NE(msg.find("layout 34 with tangential 1 cohesion 1, but this version stores 72"),
+            std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("write the data file again with this version"), std::string::npos) << msg;
+}

@@ -121,6 +121,24 @@ TEST(PointwiseHistory, CyclesBelowTheCapDoNotRatchet)
   }
 }
 
+// slip quadratic keeps the offset as one quadratic over the region, as the kernel did before
+// its offset became piecewise: on the 90-degree loop it ratchets as documented (docs/model.md),
+// to 0.64 of the cap where the point-wise law stays at 0.069.
+TEST(PointwiseHistory, TheQuadraticSlipRatchetsAsDocumented)
+{
+  using Unbonded = Features<false, false, true, true>;
+  ContactParams p = test_support::params(kn, ks, mu);
+  p.slip_quadratic = true;
+  const double d0 = 1e-5, cap = cap_at(d0);
+  const int cycles = 40, per = 100;
+  Trace a, b;
+  run_both<Unbonded>(p, cyclic(0.3, M_PI / 2, cycles, per, d0), 2048, a, b);
+  std::printf("slip quadratic, loop 0.30 at 1.57 rad: kernel end %.4g, elements %.4g of the cap\n",
+              a.Fs[cycles * per] / cap, b.Fs[cycles * per] / cap);
+  EXPECT_GT(a.Fs[cycles * per] / cap, 5.0 * b.Fs[cycles * per] / cap);
+  EXPECT_GT(a.Fs[cycles * per] - a.Fs[10 * per], 0.1 * cap);    // still climbing
+}
+
 // At a fixed approach, a shear reversed 20 times between +-0.6 of the cap at the centre and then
 // taken back to zero: the edges slip each way in turn and the centre sticks (Masing loops). Over
 // the whole path the kernel's F_s stays within 1% of the cap of the point-wise law's.

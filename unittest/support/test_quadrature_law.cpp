@@ -196,3 +196,32 @@ TEST(QuadratureLaw, ASlidingContactConvergesToTheKernel)
 }
 
 }    // namespace
+
+// slip quadratic (pair_style ... slip quadratic) stores the offset as one least-squares
+// quadratic over the region, material joining with it extended: the elements with their slip
+// stored the same way (project_slip) converge to that kernel on the sliding path, the onset of
+// sliding included.
+TEST(QuadratureLaw, ASlidingContactConvergesToTheQuadraticSlipKernelWithTheQuadraticSlip)
+{
+  planedem::ContactParams p;
+  p.kn = kn;
+  p.ks = kn / 2;
+  p.mu = 0.5;
+  p.slip_quadratic = true;
+  std::vector<Step> path;
+  const int n = 100;
+  for (int k = 0; k < n; ++k) {
+    const double rel = k ? 0.005 / (n - 1) : 0.0, com = k ? 1e-3 / (n - 1) : 0.0;
+    path.push_back({1e-5, com + 0.5 * rel, com - 0.5 * rel});
+  }
+  using Unbonded = planedem::Features<false, false, true, true>;
+  const std::vector<double> d256 = largest_differences<Unbonded>(p, path, 256, true);
+  const std::vector<double> d4096 = largest_differences<Unbonded>(p, path, 4096, true);
+  for (int m = 0; m < 3; ++m) {
+    EXPECT_LT(d4096[m], 2e-5) << m;
+    EXPECT_LT(d4096[m], d256[m] / 8.0) << m;
+  }
+  // and it is not the point-wise law: the elements that keep their own slip stay 2.5% away
+  const std::vector<double> pointwise = largest_differences<Unbonded>(p, path, 4096, false);
+  EXPECT_GT(pointwise[1], 1e-2);
+}
