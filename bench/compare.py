@@ -62,6 +62,8 @@ def variants(bonded):
         (BASELINE, None) + HOOKE,
         ("gran/plane/history, all features", None, plane,
          f"pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5 {ct}"),
+        ("gran/plane/history, slip quadratic", None, plane + " slip quadratic",
+         f"pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5 {ct}"),
         ("gran/plane/history, damping no", None, plane + " damping no",
          f"pair_coeff 1 1 1e10 5e9 0 0 0.5 {ct}"),
         ("gran/plane/history, tangential no", None, plane + " tangential no",
