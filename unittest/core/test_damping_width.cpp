@@ -139,6 +139,49 @@ TEST(DampingWidth, AFastFirstTouchOnAWeakContactDoesNotSpike)
   EXPECT_LE(first.damping_width, 2 * r * (1 + 1e-12));
 }
 
+namespace {
+
+// Equal discs turned oppositely by th (th0 one step before) at the approach delta (delta0),
+// with a region of the lagged width: the core's damping width for it, and the width {f_n >= 0}
+// for a damping width b computed independently (f_n = A + B x + C x^2, the plane |x| <= r).
+struct TurningSliver {
+  double r, kn, m, dt, zn, lagged, th, th0, delta, delta0;
+
+  ContactResult core() const
+  {
+    PairGeometry g;
+    g.ri = g.rj = r;
+    g.mean_mass = m;
+    g.dt = dt;
+    g.delta = delta;
+    ContactState s = first_touch(1.0, 0.0, delta0);
+    s.width_prev = lagged;
+    s.region.unite_with({-0.5 * lagged, 0.5 * lagged});
+    s.theta_i = th;
+    s.theta_j = -th;
+    s.theta_i_prev = th0;
+    s.theta_j_prev = -th0;
+    const ContactParams p = params(kn, 0.0, 0.0, 1e30, 1e30, zn, 0.0);
+    return evaluate<Features<true, true, false, true>>(p, g, s);
+  }
+
+  double width(double b) const
+  {
+    const double kappa = 2 / r, rp = r - delta / 2, rp0 = r - delta0 / 2;
+    const double un0 = delta - 2 * rp * (1 - std::cos(th)), un1 = -2 * std::sin(th);
+    const double dn0 = un0 - (delta0 - 2 * rp0 * (1 - std::cos(th0))),
+                 dn1 = un1 + 2 * std::sin(th0);
+    const double e = zn * 2 * std::sqrt(m * kn / b) / dt;
+    const double A = kn * un0 + e * dn0, B = kn * un1 + e * dn1, C = -0.5 * kn * kappa;
+    const double disc = B * B - 4 * A * C;
+    if (disc <= 0) return 0.0;
+    const double x1 = (-B + std::sqrt(disc)) / (2 * C), x2 = (-B - std::sqrt(disc)) / (2 * C);
+    return std::max(0.0, std::min(std::max(x1, x2), r) - std::max(std::min(x1, x2), -r));
+  }
+};
+
+}    // namespace
+
 TEST(DampingWidth, TheRootTakenIsTheFirstAboveTheLaggedWidth)
 {
   // turning slivers: the width a dashpot produces is not always monotone in b, and the
@@ -155,34 +198,9 @@ TEST(DampingWidth, TheRootTakenIsTheFirstAboveTheLaggedWidth)
     const double lagged = r * std::pow(10.0, -8 + 3 * U(rng));
     const double th = 0.14 * (U(rng) - 0.5), th0 = th - 0.008 * (U(rng) - 0.5);
     const double delta = r * 3e-4 * U(rng), delta0 = delta + r * 1.5e-4 * U(rng);
-    PairGeometry g;
-    g.ri = g.rj = r;
-    g.mean_mass = m;
-    g.dt = dt;
-    g.delta = delta;
-    ContactState s = first_touch(1.0, 0.0, delta0);
-    s.width_prev = lagged;
-    s.region.unite_with({-0.5 * lagged, 0.5 * lagged});
-    s.theta_i = th;
-    s.theta_j = -th;
-    s.theta_i_prev = th0;
-    s.theta_j_prev = -th0;
-    const ContactParams p = params(kn, 0.0, 0.0, 1e30, 1e30, zn, 0.0);
-    ContactState t = s;
-    const ContactResult res = evaluate<Features<true, true, false, true>>(p, g, t);
-    // the width {f_n >= 0} for a damping width b, independently: f_n = A + B x + C x^2
-    const double kappa = 2 / r, rp = r - delta / 2, rp0 = r - delta0 / 2;
-    const double overlap_before = delta - 2 * rp * (1 - std::cos(th)), un1 = -2 * std::sin(th);
-    const double dn0 = overlap_before - (delta0 - 2 * rp0 * (1 - std::cos(th0))),
-                 dn1 = un1 + 2 * std::sin(th0);
-    auto width = [&](double b) {
-      const double e = zn * 2 * std::sqrt(m * kn / b) / dt;
-      const double A = kn * overlap_before + e * dn0, B = kn * un1 + e * dn1, C = -0.5 * kn * kappa;
-      const double disc = B * B - 4 * A * C;
-      if (disc <= 0) return 0.0;
-      const double x1 = (-B + std::sqrt(disc)) / (2 * C), x2 = (-B - std::sqrt(disc)) / (2 * C);
-      return std::max(0.0, std::min(std::max(x1, x2), r) - std::max(std::min(x1, x2), -r));
-    };
+    const TurningSliver sl{r, kn, m, dt, zn, lagged, th, th0, delta, delta0};
+    const ContactResult res = sl.core();
+    auto width = [&](double b) { return sl.width(b); };
     if (!(width(lagged) > 10 * lagged)) continue;    // the lagged width stands: no search
     std::vector<double> roots;
     double prev_b = lagged, prev_e = width(lagged) - lagged;
@@ -237,33 +255,9 @@ TEST(DampingWidth, ANarrowDipOfTheExcessIsNotSteppedOver)
       return d;
     };
     const double delta = approach(a, th), delta0 = approach(a0, th0);
-    PairGeometry g;
-    g.ri = g.rj = r;
-    g.mean_mass = m;
-    g.dt = dt;
-    g.delta = delta;
-    ContactState st = first_touch(1.0, 0.0, delta0);
-    st.width_prev = lagged;
-    st.region.unite_with({-0.5 * lagged, 0.5 * lagged});
-    st.theta_i = th;
-    st.theta_j = -th;
-    st.theta_i_prev = th0;
-    st.theta_j_prev = -th0;
-    const ContactParams p = params(kn, 0.0, 0.0, 1e30, 1e30, zn, 0.0);
-    const ContactResult res = evaluate<Features<true, true, false, true>>(p, g, st);
-    // the width {f_n >= 0} for a damping width b, independently
-    const double rp = r - delta / 2, rp0 = r - delta0 / 2;
-    const double un0 = delta - 2 * rp * (1 - std::cos(th)), un1 = -2 * std::sin(th);
-    const double dn0 = un0 - (delta0 - 2 * rp0 * (1 - std::cos(th0))),
-                 dn1 = un1 + 2 * std::sin(th0);
-    auto width = [&](double b) {
-      const double e = e1 / std::sqrt(b);
-      const double A = kn * un0 + e * dn0, B = kn * un1 + e * dn1, C = -0.5 * kn * kappa;
-      const double disc = B * B - 4 * A * C;
-      if (disc <= 0) return 0.0;
-      const double x1 = (-B + std::sqrt(disc)) / (2 * C), x2 = (-B - std::sqrt(disc)) / (2 * C);
-      return std::max(0.0, std::min(std::max(x1, x2), r) - std::max(std::min(x1, x2), -r));
-    };
+    const TurningSliver sl{r, kn, m, dt, zn, lagged, th, th0, delta, delta0};
+    const ContactResult res = sl.core();
+    auto width = [&](double b) { return sl.width(b); };
     if (!(width(lagged) > 10 * lagged)) continue;    // the lagged width stands: no search
     ASSERT_LT(width(bstar), 0.5 * bstar);            // the dip is there
     ++states;

@@ -85,6 +85,24 @@ std::vector<Step> cyclic(double amp, double phase, int cycles, int per, double d
   return path;
 }
 
+// The largest differences of F_n, F_s (over the largest F_n of the kernel) and M (over that
+// times r) between two traces.
+struct Distances {
+  double Fn = 0.0, Fs = 0.0, M = 0.0;
+};
+Distances distances(const Trace &a, const Trace &b)
+{
+  double scale = 0.0;
+  for (double f : a.Fn) scale = std::max(scale, std::fabs(f));
+  Distances d;
+  for (size_t k = 0; k < a.Fn.size(); ++k) {
+    d.Fn = std::max(d.Fn, std::fabs(a.Fn[k] - b.Fn[k]) / scale);
+    d.Fs = std::max(d.Fs, std::fabs(a.Fs[k] - b.Fs[k]) / scale);
+    d.M = std::max(d.M, std::fabs(a.M[k] - b.M[k]) / (scale * r));
+  }
+  return d;
+}
+
 // The cap of the whole contact at the mean approach: mu F_n with F_n the 3/2-power force.
 double cap_at(double d0)
 {
@@ -192,13 +210,10 @@ TEST(PointwiseHistory, MaterialJoiningWhileShearedFollowsThePointwiseLaw)
     Trace a, b;
     using Bonded = Features<false, true, true, true>;
     run_both<Bonded>(p, path, 4096, a, b);
-    double scale = 0.0, dFn = 0.0, dFs = 0.0, dM = 0.0;
-    for (size_t k = 0; k < path.size(); ++k) scale = std::max(scale, std::fabs(a.Fn[k]));
-    for (size_t k = 0; k < path.size(); ++k) {
-      dFn = std::max(dFn, std::fabs(a.Fn[k] - b.Fn[k]) / scale);
-      dFs = std::max(dFs, std::fabs(a.Fs[k] - b.Fs[k]) / scale);
-      dM = std::max(dM, std::fabs(a.M[k] - b.M[k]) / (scale * r));
-    }
+    double scale = 0.0;
+    for (double f : a.Fn) scale = std::max(scale, std::fabs(f));
+    const Distances d = distances(a, b);
+    const double dFn = d.Fn, dFs = d.Fs, dM = d.M;
     std::printf("joining while sheared, T %g: Fn %.3g Fs %.3g M %.3g; end F_s %.4g\n", T, dFn, dFs,
                 dM, b.Fs.back() / scale);
     EXPECT_LT(dFn, 1e-3) << T;
@@ -227,13 +242,8 @@ TEST(PointwiseHistory, ARollingShearedBondFollowsThePointwiseLaw)
   Trace x, y;
   using Bonded = Features<false, true, true, true>;
   run_both<Bonded>(p, path, 4096, x, y);
-  double scale = 0.0, dFn = 0.0, dFs = 0.0, dM = 0.0;
-  for (size_t k = 0; k < path.size(); ++k) scale = std::max(scale, std::fabs(x.Fn[k]));
-  for (size_t k = 0; k < path.size(); ++k) {
-    dFn = std::max(dFn, std::fabs(x.Fn[k] - y.Fn[k]) / scale);
-    dFs = std::max(dFs, std::fabs(x.Fs[k] - y.Fs[k]) / scale);
-    dM = std::max(dM, std::fabs(x.M[k] - y.M[k]) / (scale * r));
-  }
+  const Distances d = distances(x, y);
+  const double dFn = d.Fn, dFs = d.Fs, dM = d.M;
   std::printf("rolling sheared bond: Fn %.3g Fs %.3g M %.3g\n", dFn, dFs, dM);
   EXPECT_LT(dFn, 1e-3);
   EXPECT_LT(dFs, 1e-3);

@@ -169,6 +169,19 @@ TEST(QuadratureLaw, APartlyBrokenBondConvergesToTheKernelAtFirstOrder)
   }
 }
 
+// The sliding path: an unbonded contact held at 1e-5 m, its discs turned together by 1e-3 rad and
+// relatively by 0.005 rad in 100 steps (stuck, partial slip, gross sliding)
+std::vector<Step> sliding_path()
+{
+  std::vector<Step> path;
+  const int n = 100;
+  for (int k = 0; k < n; ++k) {
+    const double rel = k ? 0.005 / (n - 1) : 0.0, com = k ? 1e-3 / (n - 1) : 0.0;
+    path.push_back({1e-5, com + 0.5 * rel, com - 0.5 * rel});
+  }
+  return path;
+}
+
 // An unbonded contact held at 1e-5 m and turned into gross sliding (mu = 0.5): elements that
 // each keep their own slip converge to the kernel, whose piecewise offset is the point-wise slip,
 // through partial slip and the onset of sliding. (With the slip stored as one quadratic over the
@@ -180,12 +193,7 @@ TEST(QuadratureLaw, ASlidingContactConvergesToTheKernel)
   p.kn = kn;
   p.ks = kn / 2;
   p.mu = 0.5;
-  std::vector<Step> path;
-  const int n = 100;
-  for (int k = 0; k < n; ++k) {
-    const double rel = k ? 0.005 / (n - 1) : 0.0, com = k ? 1e-3 / (n - 1) : 0.0;
-    path.push_back({1e-5, com + 0.5 * rel, com - 0.5 * rel});
-  }
+  const std::vector<Step> path = sliding_path();
   using Unbonded = planedem::Features<false, false, true, true>;
   const std::vector<double> d256 = largest_differences<Unbonded>(p, path, 256, false);
   const std::vector<double> d4096 = largest_differences<Unbonded>(p, path, 4096, false);
@@ -208,12 +216,7 @@ TEST(QuadratureLaw, ASlidingContactConvergesToTheQuadraticSlipKernelWithTheQuadr
   p.ks = kn / 2;
   p.mu = 0.5;
   p.slip_quadratic = true;
-  std::vector<Step> path;
-  const int n = 100;
-  for (int k = 0; k < n; ++k) {
-    const double rel = k ? 0.005 / (n - 1) : 0.0, com = k ? 1e-3 / (n - 1) : 0.0;
-    path.push_back({1e-5, com + 0.5 * rel, com - 0.5 * rel});
-  }
+  const std::vector<Step> path = sliding_path();
   using Unbonded = planedem::Features<false, false, true, true>;
   const std::vector<double> d256 = largest_differences<Unbonded>(p, path, 256, true);
   const std::vector<double> d4096 = largest_differences<Unbonded>(p, path, 4096, true);
