@@ -20,7 +20,7 @@ namespace planedem {
 
 struct SlipProfile {
   // five pieces keep one reversal of a symmetric contact exactly (slip, reversed slip, stick
-  // and the two mirrored); four left 2% of the cap after in-phase cycles (docs/quadrature.md)
+  // and the two mirrored); four left 2.3% of the cap after in-phase cycles (docs/model.md)
   static constexpr int capacity = 5;
   // piece k holds on [cut[k - 1], cut[k]) (the first from -infinity, the last to +infinity); a
   // history of zeros is one zero piece
