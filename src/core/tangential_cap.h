@@ -69,6 +69,11 @@ namespace detail {
     Quadratic offset;          // the offset on the current segment
     Quadratic spring_trial;    // k_s (u_s - offset) there
     Quadratic total;           // spring trial + dashpot: the force before the cap
+    // the current segment's material joins the region now; whether any segment held material
+    // that was there before (only that can make the region slide as a whole: joining material
+    // has no spring yet, and counting it as stuck kept a sliding contact's common turn as an
+    // angle, whose r'(delta) terms made a disc spinning against another gain energy)
+    bool joined = false, saw_kept = false;
     TangentialResult out;
     SlipBuilder slip;
 
@@ -85,8 +90,9 @@ namespace detail {
     // u_s itself where the material joins the region now (no spring)
     void use_offset_at(double tm)
     {
-      offset =
-          !F::plastic || p.slip_quadratic || base.covers(tm) ? base.piece[base.piece_at(tm)] : us;
+      joined = F::plastic && !p.slip_quadratic && !base.covers(tm);
+      saw_kept = saw_kept || !joined;
+      offset = joined ? us : base.piece[base.piece_at(tm)];
       spring_trial = p.ks * (us - offset);
       total = spring_trial + dashpot_s;
     }
@@ -151,7 +157,7 @@ namespace detail {
       if (clamp == 0) {
         // without dashpots the force is the stuck spring
         if constexpr (F::damping) add_cap_crossings(in.total, cap, z0, z1, pts, np);
-        in.out.gross_sliding = false;
+        if (!in.joined) in.out.gross_sliding = false;
       } else if constexpr (F::damping) {
         // clamp at +cap, the force leaves the cap only where the (linear) dashpot pulls back,
         // d < 0: where d >= 0 at both ends of the zone, f = cap throughout
@@ -282,6 +288,7 @@ namespace detail {
     bool stuck = false;
     if constexpr (F::cohesion) stuck = stuck_bond(in, R);
     if (!stuck) general_path(in, R, fn, compressed);
+    if (!in.saw_kept) in.out.gross_sliding = false;
     after = F::plastic ? in.slip.profile(p.slip_quadratic ? 1 : SlipProfile::capacity) : base;
     return in.out;
   }
@@ -296,6 +303,7 @@ namespace detail {
   {
     ShearIntegrals<F> in(p, R, us, dashpot_s, dus, base, energy);
     general_path(in, R, fn, compressed);
+    if (!in.saw_kept) in.out.gross_sliding = false;
     after = F::plastic ? in.slip.profile(p.slip_quadratic ? 1 : SlipProfile::capacity) : base;
     return in.out;
   }
