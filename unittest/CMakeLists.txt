@@ -23,7 +23,7 @@ add_unit_test(test_quadrature_law support/test_quadrature_law.cpp)
 # trajectories: cycles, reversed loops, material joining, rolling
 add_unit_test(test_pointwise_history support/test_pointwise_history.cpp)
 # spinning pairs (bench/spin_energy.md): an unbonded spinning contact never gains energy. The
-# bonded case, which still fails (issue 19, item 3), is left out.
+# bonded case, which still fails (issue 19, item 3), is disabled in the file.
 add_executable(test_energy_under_spin ../bench/spin_energy/test_energy_under_spin.cpp)
 target_link_libraries(test_energy_under_spin PRIVATE planedem_support GTest::gtest_main)
 add_test(NAME EnergyUnderSpin.AnUnbondedSpinningContactNeverGains
