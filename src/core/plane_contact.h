@@ -14,6 +14,7 @@
 //   4 region_rule.h        the region (I u III) n II, and the energy its change releases
 //   5 normal_resultants.h  F_n, M, int x^2, energy, dashpot work
 //   6 tangential_cap.h     the point-wise cap on f_s, its integrals, and (7) the slip offset
+//                          (slip_profile.h: its pieces, and how a step's are built)
 //   8 work.h               the work of the elements on the contact over the step
 //   9 reanchor.h           the reference the next step starts from (applied by advance())
 // contact_step.h runs one contact's whole step around evaluate() (history in, history out).
