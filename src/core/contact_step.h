@@ -53,16 +53,27 @@ struct StepOutcome {
   bool formed = false;      // a bond that formed in this step
 };
 
-// Between runs the approach can change only by hand (displace_atoms, set ... x, change_box ...
+// Between runs the pair can move only by hand (displace_atoms, set ... x, change_box ...
 // remap): a move in no time, which the dashpots must not read as a rate. The stored approaches
-// follow it; the springs see it. Returns whether the state changed.
-inline bool follow_move_between_runs(ContactState &s, double delta, double radsum)
+// follow it; the springs see it. A turn of the line of centres is taken as the discs turning
+// with it (displace_atoms ... rotate turns the positions, not the discs, whose turn the adaptor
+// sees only through omega): a rigid rotation is no deformation of the contact. Returns whether
+// the state changed.
+inline bool follow_move_between_runs(ContactState &s, double delta, double radsum, double nx,
+                                     double ny)
 {
   const double jump = delta - s.delta;
-  if (!(std::fabs(jump) > 1e-10 * radsum)) return false;
-  s.delta += jump;
-  s.delta_prev += jump;
-  return true;
+  const bool moved = std::fabs(jump) > 1e-10 * radsum;
+  const bool turned = std::fabs(s.nx * ny - s.ny * nx) > 1e-12 || s.nx * nx + s.ny * ny < 0.0;
+  if (moved) {
+    s.delta += jump;
+    s.delta_prev += jump;
+  }
+  if (turned) {
+    s.nx = nx;
+    s.ny = ny;
+  }
+  return moved || turned;
 }
 
 namespace detail {
@@ -145,7 +156,8 @@ template <class F>
     }
     if (in.mode == StepMode::advance)
       advance<F>(ptype, g.ri, g.rj, s, in.rot_i, in.rot_j, in.nx, in.ny);
-    else if (follow_move_between_runs(s, g.delta, g.ri + g.rj) && in.mode == StepMode::setup)
+    else if (follow_move_between_runs(s, g.delta, g.ri + g.rj, in.nx, in.ny) &&
+             in.mode == StepMode::setup)
       pack<F::tangential, F::cohesion>(s, history);
   }
   const bool was_bond = in.touching && !s.region.empty();

@@ -92,12 +92,35 @@ TEST(ContactStep, FollowMoveBetweenRunsShiftsBothApproaches)
   ContactState s;
   s.delta = 1e-5;
   s.delta_prev = 0.75e-5;
-  EXPECT_FALSE(follow_move_between_runs(s, 1e-5 + 1e-13, 0.02));
+  s.nx = 1.0;
+  EXPECT_FALSE(follow_move_between_runs(s, 1e-5 + 1e-13, 0.02, 1.0, 0.0));
   EXPECT_EQ(s.delta, 1e-5);
   EXPECT_EQ(s.delta_prev, 0.75e-5);
-  EXPECT_TRUE(follow_move_between_runs(s, 1.25e-5, 0.02));
+  EXPECT_TRUE(follow_move_between_runs(s, 1.25e-5, 0.02, 1.0, 0.0));
   EXPECT_DOUBLE_EQ(s.delta, 1.25e-5);
   EXPECT_DOUBLE_EQ(s.delta_prev, 1e-5);
+}
+
+// A turn of the line of centres between runs is the discs turning with it: the stored n axis
+// becomes the current one, so that the next step sees no turn of the n axis. A turn of round-off
+// size is not a move.
+TEST(ContactStep, FollowMoveBetweenRunsTakesATurnOfTheLineOfCentresAsRigid)
+{
+  ContactState s;
+  s.delta = 1e-5;
+  s.delta_prev = 1e-5;
+  s.nx = 1.0;
+  s.ny = 0.0;
+  EXPECT_FALSE(follow_move_between_runs(s, 1e-5, 0.02, std::cos(1e-14), std::sin(1e-14)));
+  EXPECT_EQ(s.ny, 0.0);
+  for (const double turn : {1e-6, 0.0175, 1.5, -3.0}) {
+    s.nx = 1.0;
+    s.ny = 0.0;
+    EXPECT_TRUE(follow_move_between_runs(s, 1e-5, 0.02, std::cos(turn), std::sin(turn))) << turn;
+    EXPECT_EQ(s.nx, std::cos(turn)) << turn;
+    EXPECT_EQ(s.ny, std::sin(turn)) << turn;
+    EXPECT_EQ(s.delta, 1e-5) << turn;
+  }
 }
 
 // Along a random path of a bond (pressed, pulled into tension, bent and sheared), a report and

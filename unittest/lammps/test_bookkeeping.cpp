@@ -112,6 +112,58 @@ run 10
   EXPECT_DOUBLE_EQ(s.equal("c_pls[2]"), width);
 }
 
+// A bonded block at rest turned rigidly by hand between runs (displace_atoms ... rotate) runs on
+// as it would have unturned: the same bonds, the same energies. A rigid rotation of both discs is
+// no deformation of their contact (before, 1 degree broke 10 of 85 bonds at once, 10 degrees all
+// of them: the discs were taken as not turning while their line of centres turned).
+TEST(Bookkeeping, ABlockTurnedRigidlyByHandKeepsItsBonds)
+{
+  const auto block_after = [](const std::string &between) {
+    LammpsSession s;
+    s.cmds(R"(
+units si
+dimension 2
+atom_style sphere
+boundary f f p
+comm_modify vel yes
+region box block -0.1 0.3 -0.1 0.3 -0.001 0.001 units box
+create_box 1 box
+lattice custom 0.019998 a1 1 0 0 a2 0 1.7320508075688772 0 a3 0 0 1 basis 0 0 0 basis 0.5 0.5 0
+region patch block 0.03 0.15 0.04 0.14 -0.001 0.001 units box
+create_atoms 1 region patch
+set type 1 diameter 0.02
+set type 1 density/disc 2600
+pair_style gran/plane/history
+pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5 1e5
+neighbor 0.002 bin
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+timestep 4e-5
+compute cp all pair gran/plane/history
+thermo_style custom step ke pe c_cp[2]
+run 10
+velocity all set 0 0 0 units box
+set group all omega 0 0 0
+)");
+    s.cmds(between + "\nrun 20");
+    return std::vector<double>{s.compute_vector("cp", 1), s.compute_vector("cp", 2),
+                               s.compute_vector("cp", 9), s.equal("pe"), s.equal("ke")};
+  };
+  const std::vector<double> unturned = block_after("");
+  ASSERT_EQ(unturned[0], 85.0);    // every neighbour pair of the block is bonded
+  ASSERT_EQ(unturned[1], 0.0);
+  ASSERT_GT(unturned[3], 0.0);
+  for (const char *angle : {"1", "10", "90", "-135"}) {
+    const std::vector<double> turned =
+        block_after(fmt::format("displace_atoms all rotate 0.09 0.09 0 0 0 1 {} units box", angle));
+    EXPECT_EQ(turned[0], unturned[0]) << angle;                            // bonds
+    EXPECT_EQ(turned[1], 0.0) << angle;                                    // none broken
+    EXPECT_EQ(turned[2], 0.0) << angle;                                    // none lost
+    EXPECT_LT(std::fabs(turned[3] / unturned[3] - 1.0), 1e-6) << angle;    // pe
+    EXPECT_LT(std::fabs(turned[4] / unturned[4] - 1.0), 1e-6) << angle;    // ke
+  }
+}
+
 TEST(Bookkeeping, ABondedClusterLosesNoBondWithNewtonOnOrOff)
 {
   for (const char *newton : {"on", "off"}) {
