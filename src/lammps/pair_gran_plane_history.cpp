@@ -147,6 +147,26 @@ void PairGranPlaneHistory::init_style()
                "continue the run from a restart file",
                STYLE);
 
+  // a line search moves atoms to trial positions and back: each force evaluation would advance
+  // the histories as if the atoms had moved there in a step
+  const std::string min_style = update->minimize_style ? update->minimize_style : "";
+  if (update->whichflag == 2 && (min_style == "cg" || min_style == "sd" || min_style == "hftn"))
+    error->all(FLERR,
+               "Pair style {} cannot be used with min_style {}: its line searches move atoms to "
+               "trial positions and back, and the contact histories (bonds, slip, turns) would "
+               "follow each trial as motion; use min_style fire or quickmin, or damped dynamics "
+               "(fix viscous)",
+               STYLE, update->minimize_style);
+  // FixNeighHistory sends the histories of ghost pairs back to their owners with newton on,
+  // which CommTiled cannot do (LAMMPS's "Reverse comm fix variable not yet supported")
+  if (comm->style == Comm::TILED && force->newton_pair)
+    error->all(FLERR,
+               "Pair style {} with comm_style tiled needs newton pair off (newton off, or newton "
+               "off on to keep newton bond): LAMMPS's tiled communication cannot send contact "
+               "histories back to their "
+               "owners",
+               STYLE);
+
   // special_bonds: a pair excluded by a weight of 0 (a deck that bonds atoms with a bond style)
   // has no plane contact; a contact cannot be weakened by a fraction
   for (int k = 1; k <= 3; ++k)

@@ -190,6 +190,26 @@ TEST(BadInput, RerunStopsWithAnError)
   EXPECT_NE(error.find("cannot be used with rerun"), std::string::npos) << error;
 }
 
+// minimize with a line search (cg, sd, hftn) reported bonds vanished and then an overlap that
+// blamed the timestep: its trial positions advanced the contact histories. comm_style tiled with
+// newton on ended in LAMMPS's "Reverse comm fix variable not yet supported by CommTiled", with no
+// cure. Both stop at init, naming the cure; the cures run.
+TEST(BadInput, LineSearchMinimizersAndTiledCommWithNewtonOnStop)
+{
+  const std::string pair = good_setup() + ps + good_coeff +
+                           "create_atoms 1 single 0.0699 0.05 0\nset type 1 diameter 0.02\n";
+  for (const char *style : {"cg", "sd", "hftn"}) {
+    const std::string msg = error_of(pair + "min_style " + style + "\nminimize 0 1e-8 10 100");
+    EXPECT_NE(msg.find(std::string("cannot be used with min_style ") + style), std::string::npos)
+        << style << ": " << msg;
+    EXPECT_NE(msg.find("use min_style fire or quickmin"), std::string::npos) << style;
+  }
+  EXPECT_EQ(error_of(pair + "min_style fire\nminimize 0 1e-8 10 100"), "");
+  const std::string msg = error_of(pair + "comm_style tiled\nrun 0");
+  EXPECT_NE(msg.find("with comm_style tiled needs newton pair off"), std::string::npos) << msg;
+  EXPECT_EQ(error_of("newton off\n" + pair + "comm_style tiled\nrun 1"), "");
+}
+
 TEST(BadInput, PotentialFileErrorsCarryTheLineNumber)
 {
   EXPECT_NE(error_of(good_setup() + ps + "pair_coeff * * /nonexistent/none.plane rock")
