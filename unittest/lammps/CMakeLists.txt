@@ -45,18 +45,21 @@ endfunction()
 
 # The same bonded cluster on 1, 2 and 4 MPI ranks, newton off on 2; the same run written to a
 # data file half-way on 4 ranks (np4data), and continued from that data file (its contacts
-# file) on 1 rank and on 2 ranks with newton off; then the comparison.
+# file) on 1 rank and on 2 ranks with newton off; on 3 ranks with comm_style tiled (newton
+# off, which it needs); then the comparison.
 find_program(PYTHON3 python3 REQUIRED)
 set(cluster_out ${CMAKE_CURRENT_BINARY_DIR}/mpi_cluster)
 add_mpi_runs(cluster cluster.lmp ${cluster_out} mpi_cluster RUNS np1 np2 np4 np2off)
 add_mpi_runs(cluster cluster.lmp ${cluster_out} mpi_cluster_data RUNS np4data ARGS -var half 500)
 add_mpi_runs(cluster cluster_from_data.lmp ${cluster_out} mpi_cluster_continued
   RUNS np1data np2offdata ARGS -var data ${cluster_out}/np4data.data REQUIRES mpi_cluster_data)
+add_mpi_runs(cluster cluster.lmp ${cluster_out} mpi_cluster_tiled RUNS np3offtiled
+  ARGS -var comm tiled)
 add_test(NAME mpi_cluster_compare
   COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_cluster.py ${cluster_out} np1 np2 np4 np2off
-    np4data np1data np2offdata)
+    np4data np1data np2offdata np3offtiled)
 set_tests_properties(mpi_cluster_compare PROPERTIES LABELS "mpi"
-  FIXTURES_REQUIRED "mpi_cluster;mpi_cluster_data;mpi_cluster_continued")
+  FIXTURES_REQUIRED "mpi_cluster;mpi_cluster_data;mpi_cluster_continued;mpi_cluster_tiled")
 
 # The bonded patch torn in two at 200 m/s (tear.lmp) on 1, 2 and 4 ranks, newton on and off:
 # every bond across the cut counts as broken, none as lost.
