@@ -325,6 +325,7 @@ void PairGranPlaneHistory::setup()
   for (int i = 1; i <= n; ++i)
     for (int j = 1; j <= n; ++j)
       if (!pd::can_bond(kernel_params[i * (n + 1) + j])) type_bonds_all[i] = 0;
+  count_loaded_bonds();
   if (changed && comm->me == 0) {
     auto state = [](bool on, bool keyword) { return on ? "yes" : (keyword ? "unused" : "no"); };
     utils::logmesg(

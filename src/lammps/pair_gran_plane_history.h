@@ -178,8 +178,11 @@ class PairGranPlaneHistory : public Pair {
   std::string read_contact_rows(FILE *fp, const std::string &path, int first, int rows,
                                 int ncontacts, int row, int &line, std::vector<double> &chunk);
   void stop_if_unreadable(std::string &message, FILE *fp);
-  void keep_local_contacts(const std::vector<double> &chunk, int rows, const int *head,
-                           ContactsByAtom &add, bigint *with);
+  bigint keep_local_contacts(const std::vector<double> &chunk, int rows, const int *head,
+                             ContactsByAtom &add);
+  void count_loaded_bonds();
+  // contacts loaded from a contacts file that have a region, by type pair: count_loaded_bonds()
+  std::vector<double> loaded_regions;
   void merge_contacts(ContactsByAtom &add);
   void warn_if_contacts_not_written();
   bool command_option(const char *word) const;

@@ -305,8 +305,8 @@ void PairGranPlaneHistory::load_contacts()
   totals_from_array(totals);
   const int dnum_file = head[0], row = dnum_file + 2, ncontacts = head[3];
 
-  ContactsByAtom add;         // per local atom: partner tag and history in the run's layout
-  bigint with[2] = {0, 0};    // contacts whose atom i (j) is here
+  ContactsByAtom add;     // per local atom: partner tag and history in the run's layout
+  bigint left_out = 0;    // contacts that name an atom that does not exist
   std::vector<double> chunk;
   int line = 3;
   const int chunk_rows = 65536;
@@ -316,18 +316,15 @@ void PairGranPlaneHistory::load_contacts()
     if (comm->me == 0) why = read_contact_rows(fp, path, first, rows, ncontacts, row, line, chunk);
     stop_if_unreadable(why, fp);
     MPI_Bcast(chunk.data(), rows * row, MPI_DOUBLE, 0, world);
-    keep_local_contacts(chunk, rows, head, add, with);
+    left_out += keep_local_contacts(chunk, rows, head, add);
   }
   if (fp) fclose(fp);
 
   // contacts of atoms that do not exist (deleted since, or the file of another system)
-  bigint found[2];
-  MPI_Allreduce(with, found, 2, MPI_LMP_BIGINT, MPI_SUM, world);
-  const bigint left_out = ncontacts - std::min(found[0], found[1]);
   if (left_out > 0 && comm->me == 0)
     error->warning(FLERR,
-                   "Pair {}: at least {} of the {} contacts in {} name atoms that do not exist: "
-                   "they are left out",
+                   "Pair {}: {} of the {} contacts in {} name atoms that do not exist (deleted "
+                   "since the file was written, or IDs of another system): they are left out",
                    STYLE, left_out, ncontacts, path);
   merge_contacts(add);
   history_started = true;    // the layout now holds contacts
@@ -367,6 +364,9 @@ std::string PairGranPlaneHistory::read_contacts_header(const std::string &path, 
     return fmt::format("{} line 3: expected \"totals broken B damping D slip S released R "
                        "work W\"",
                        path);
+  for (int k = 0; k < NTOTALS; ++k)
+    if (!std::isfinite(totals[k]))
+      return fmt::format("{} line 3: the totals hold {}: they are finite sums", path, totals[k]);
   return {};
 }
 
@@ -384,11 +384,23 @@ std::string PairGranPlaneHistory::read_contact_rows(FILE *fp, const std::string 
     const char *q = buf;
     char *end;
     for (int k = 0; k < row; ++k) {
-      chunk[static_cast<size_t>(r) * row + k] = k < 2 ? strtoll(q, &end, 10) : strtod(q, &end);
+      double &value = chunk[static_cast<size_t>(r) * row + k];
+      value = k < 2 ? strtoll(q, &end, 10) : strtod(q, &end);
       if (end == q)
-        return fmt::format("{} line {}: expected 2 atom IDs and {} values", path, line, row - 2);
+        return fmt::format("{} line {}: expected 2 atom IDs and {} values (layout {})", path, line,
+                           row - 2, row - 2);
+      if (k < 2 && !(value >= 1.0))
+        return fmt::format("{} line {}: atom ID {} is not positive", path, line, value);
+      if (!std::isfinite(value))
+        return fmt::format("{} line {}: value {} is {}: a history holds finite numbers", path, line,
+                           k - 1, value);
       q = end;
     }
+    while (*q == ' ' || *q == '\t' || *q == '\r' || *q == '\n') ++q;
+    if (*q != '\0')
+      return fmt::format("{} line {}: more than the 2 atom IDs and {} values of layout {} (the "
+                         "header's layout does not fit the file's lines)",
+                         path, line, row - 2, row - 2);
   }
   return {};
 }
@@ -408,34 +420,76 @@ void PairGranPlaneHistory::stop_if_unreadable(std::string &message, FILE *fp)
              STYLE, message);
 }
 
-// The contacts of a chunk whose atoms are here, in the run's layout and each atom's view.
-void PairGranPlaneHistory::keep_local_contacts(const std::vector<double> &chunk, int rows,
-                                               const int *head, ContactsByAtom &add, bigint *with)
+// The contacts of a chunk whose atoms are here, in the run's layout and each atom's view, for
+// the rows whose two atoms both exist (somewhere: the ranks agree on that row by row, and on the
+// two atoms' types); returns how many rows name an atom that does not exist. Counts the kept
+// contacts that have a region by their type pair (on the rank of atom i), for setup() to tell
+// the bonds among them.
+bigint PairGranPlaneHistory::keep_local_contacts(const std::vector<double> &chunk, int rows,
+                                                 const int *head, ContactsByAtom &add)
 {
-  const int row = head[0] + 2;
+  const int row = head[0] + 2, ntypes1 = atom->ntypes + 1;
   const bool tang_file = head[1], coh_file = head[2];
   const tagint offset = contacts_offset;
+  // an ID beyond the largest would index past atom->map's array (map array)
+  const auto local_index = [&](tagint t) {
+    if (t < 1 || t > atom->map_tag_max) return -1;
+    const int i = atom->map(t);
+    return i < atom->nlocal ? i : -1;
+  };
+  // the types of atoms i and j of each row, 0 where the atom does not exist
+  std::vector<int> here(2 * static_cast<size_t>(rows), 0), types(here.size(), 0);
+  for (int r = 0; r < rows; ++r)
+    for (int k = 0; k < 2; ++k) {
+      const int i =
+          local_index(static_cast<tagint>(chunk[static_cast<size_t>(r) * row + k]) + offset);
+      if (i >= 0) here[2 * r + k] = atom->type[i];
+    }
+  MPI_Allreduce(here.data(), types.data(), 2 * rows, MPI_INT, MPI_MAX, world);
+  if (loaded_regions.empty()) loaded_regions.assign(ntypes1 * ntypes1, 0.0);
+  bigint missing = 0;
   std::vector<double> out(size_history);
   for (int r = 0; r < rows; ++r) {
+    if (types[2 * r] == 0 || types[2 * r + 1] == 0) {
+      ++missing;
+      continue;
+    }
     const double *e = &chunk[static_cast<size_t>(r) * row];
     const tagint ti = static_cast<tagint>(e[0]) + offset, tj = static_cast<tagint>(e[1]) + offset;
-    const int i = atom->map(ti), j = atom->map(tj);
-    const bool i_here = i >= 0 && i < atom->nlocal, j_here = j >= 0 && j < atom->nlocal;
-    with[0] += i_here;
-    with[1] += j_here;
-    if (!i_here && !j_here) continue;
+    const int i = here[2 * r] ? local_index(ti) : -1, j = here[2 * r + 1] ? local_index(tj) : -1;
+    if (i < 0 && j < 0) continue;
     pd::ContactState st = pd::unpack(tang_file, coh_file, e + 2);
     if (offset != 0) st.pair_key = pair_key(ti, tj);    // the key of the IDs they have now
-    if (i_here) {
+    if (i >= 0) {
+      if (!st.region.empty()) loaded_regions[types[2 * r] * ntypes1 + types[2 * r + 1]] += 1.0;
       pd::pack(stored.tangential, stored.cohesion, st, out.data());
       add[i].emplace_back(tj, out);
     }
-    if (j_here) {
+    if (j >= 0) {
       pd::swap_view(st);
       pd::pack(stored.tangential, stored.cohesion, st, out.data());
       add[j].emplace_back(ti, out);
     }
   }
+  return missing;
+}
+
+// After a contacts file was loaded, with this run's coefficients: the bonds among the loaded
+// contacts join the bookkeeping's count of live bonds, so that one the first force computation
+// does not find (its pair left the neighbor list: too far apart) is counted as lost, with the
+// bookkeeping's warning.
+void PairGranPlaneHistory::count_loaded_bonds()
+{
+  if (loaded_regions.empty()) return;
+  const int ntypes1 = atom->ntypes + 1;
+  double mine = 0.0, all = 0.0;
+  if (stored.cohesion && running.cohesion)
+    for (int a = 1; a < ntypes1; ++a)
+      for (int b = 1; b < ntypes1; ++b)
+        if (pd::can_bond(kernel_params[a * ntypes1 + b])) mine += loaded_regions[a * ntypes1 + b];
+  MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  bonds_last += all;
+  loaded_regions.clear();
 }
 
 // Merges the loaded contacts into the partner lists (a contact already stored for the pair is

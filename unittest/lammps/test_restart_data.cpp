@@ -327,3 +327,170 @@ TEST(DataFile, AContactsFileOfAnEarlierLayoutStopsWithTheCure)
       << msg;
   EXPECT_NE(msg.find("write the data file again with this version"), std::string::npos) << msg;
 }
+
+namespace {
+
+// The contacts file of the test cluster written to a data file at step 10: its text.
+std::string cluster_contacts_at_step_10(const std::string &file)
+{
+  {
+    LammpsSession s;
+    load_cluster(s, 10);
+    s.cmd("write_data " + file);
+  }
+  return read_text(file + ".contacts");
+}
+
+void write_file(const std::string &path, const std::string &text)
+{
+  std::ofstream out(path);
+  out << text;
+}
+
+// The lines of a text, and the text of lines.
+std::vector<std::string> lines_of(const std::string &text)
+{
+  std::vector<std::string> lines;
+  size_t at = 0;
+  while (at < text.size()) {
+    const size_t end = text.find('\n', at);
+    lines.push_back(text.substr(at, end - at));
+    at = end == std::string::npos ? text.size() : end + 1;
+  }
+  return lines;
+}
+
+std::string text_of(const std::vector<std::string> &lines)
+{
+  std::string text;
+  for (const std::string &l : lines) text += l + "\n";
+  return text;
+}
+
+// The header's line 2 with another number of contacts.
+std::string with_count(const std::string &line2, size_t count)
+{
+  return line2.substr(0, line2.rfind(' ') + 1) + std::to_string(count);
+}
+
+// The test cluster read back from `data` with atom_modify map `map`, `between` done before the
+// run of 10 steps; its atoms and compute pair entries 1 and 10 (contacts, lost bonds).
+struct Continued {
+  std::vector<std::vector<double>> atoms;
+  double contacts = 0.0, lost = 0.0;
+};
+
+Continued continue_with(const std::string &data, const std::string &map,
+                        const std::string &between, const std::string &log)
+{
+  LammpsSession s(log);
+  s.cmds("units si\ndimension 2\natom_style sphere\natom_modify map " + map +
+         "\nboundary p p p\ncomm_modify vel yes\npair_style gran/plane/history\nread_data " +
+         data + cluster_run_settings + "timestep 4e-5\ncompute cp all pair gran/plane/history\n" +
+         "thermo_style custom step c_cp[1] c_cp[10]\n" + between + "\nrun 10");
+  return {s.atoms(), s.compute_vector("cp", 0), s.compute_vector("cp", 9)};
+}
+
+}    // namespace
+
+// Contacts that name atoms that do not exist: an ID above the largest crashed the reader (map
+// hash) or was misread (map array); after delete_atoms of the highest IDs, 1 rank reported "at
+// least" a count below the true one. Such rows are left out and counted exactly, and the run
+// goes on as from the file without them.
+TEST(DataFile, ContactsOfAtomsThatDoNotExistAreLeftOutAndCountedExactly)
+{
+  const std::string file = tmpdir() + "/missing.data";
+  std::vector<std::string> lines = lines_of(cluster_contacts_at_step_10(file));
+  const size_t rows = lines.size() - 3;
+  ASSERT_GT(rows, 50u);
+  const std::string original = text_of(lines);
+  const std::string values = lines[3].substr(lines[3].find(' ', lines[3].find(' ') + 1));
+  lines.push_back("1000000000 3" + values);
+  lines.push_back("7 2000000000" + values);
+  lines[1] = with_count(lines[1], rows + 2);
+  const std::string log = tmpdir() + "/missing.log";
+  for (const char *map : {"array", "hash"}) {
+    write_file(file + ".contacts", original);
+    const Continued plain = continue_with(file, map, "", log);
+    write_file(file + ".contacts", text_of(lines));
+    const Continued extra = continue_with(file, map, "", log);
+    EXPECT_NE(read_text(log).find(fmt::format("2 of the {} contacts in", rows + 2)),
+              std::string::npos)
+        << map;
+    EXPECT_EQ(extra.lost, 0.0) << map;
+    EXPECT_EQ(extra.contacts, plain.contacts) << map;
+    EXPECT_EQ(max_diff(plain.atoms, extra.atoms, 0, 2, 0.2), 0.0) << map;
+  }
+  // the highest IDs deleted before the first run: the rows that name them, counted here
+  write_file(file + ".contacts", original);
+  const int natoms = static_cast<int>(continue_with(file, "array", "", log).atoms.size()) - 1;
+  const int keep = natoms - 5;
+  size_t naming = 0;
+  for (size_t r = 3; r < 3 + rows; ++r) {
+    long a = 0, b = 0;
+    ASSERT_EQ(std::sscanf(lines[r].c_str(), "%ld %ld", &a, &b), 2);
+    if (a > keep || b > keep) ++naming;
+  }
+  ASSERT_GT(naming, 5u);
+  continue_with(file, "array",
+                fmt::format("group gone id > {}\ndelete_atoms group gone compress no", keep), log);
+  EXPECT_NE(read_text(log).find(fmt::format("{} of the {} contacts in", naming, rows)),
+            std::string::npos)
+      << naming;
+}
+
+// A bond that the contacts file names between atoms far apart leaves the neighbor list at the
+// first setup: it was dropped without a word; it is counted as lost (compute pair entry 10),
+// with the warning.
+TEST(DataFile, ABondNamedBetweenAtomsFarApartIsCountedAsLost)
+{
+  const std::string file = tmpdir() + "/far.data", log = tmpdir() + "/far.log";
+  std::vector<std::string> lines = lines_of(cluster_contacts_at_step_10(file));
+  const Continued plain = continue_with(file, "array", "", log);
+  ASSERT_EQ(plain.lost, 0.0);
+  // a row added for atoms 1 and the last (IDs by position: the far corners of the patch)
+  const std::string values = lines[3].substr(lines[3].find(' ', lines[3].find(' ') + 1));
+  lines.push_back(fmt::format("1 {}{}", plain.atoms.size() - 1, values));
+  lines[1] = with_count(lines[1], lines.size() - 3);
+  write_file(file + ".contacts", text_of(lines));
+  const Continued far = continue_with(file, "array", "", log);
+  EXPECT_EQ(far.lost, 1.0);
+  EXPECT_EQ(far.contacts, plain.contacts);
+  EXPECT_NE(read_text(log).find("1 bonds vanished without breaking"), std::string::npos);
+}
+
+// Lines that do not fit the header, and values that are not finite: a header of layout 15 over
+// lines of 72 values dropped the bonds, NaN in the totals turned up in compute pair. Each stops,
+// naming the line.
+TEST(DataFile, AContactsFileWithLinesThatDoNotFitOrNotFiniteValuesStops)
+{
+  const std::string file = tmpdir() + "/unfit.data";
+  const std::vector<std::string> lines = lines_of(cluster_contacts_at_step_10(file));
+  const auto stop_of = [&](std::vector<std::string> edited) {
+    write_file(file + ".contacts", text_of(edited));
+    LammpsSession s;
+    return error_from([&] { continue_cluster_from_data(s, file, 10); });
+  };
+  std::vector<std::string> edited = lines;
+  const size_t at = edited[1].find("layout 72 tangential 1 cohesion 1");
+  ASSERT_NE(at, std::string::npos) << edited[1];
+  edited[1].replace(at, 33, "layout 15 tangential 0 cohesion 0");
+  std::string msg = stop_of(edited);
+  EXPECT_NE(msg.find("line 4: more than the 2 atom IDs and 15 values of layout 15"),
+            std::string::npos)
+      << msg;
+  edited = lines;
+  edited[2] = "totals broken nan damping 0 slip 0 released 0 work 0";
+  msg = stop_of(edited);
+  EXPECT_NE(msg.find("line 3: the totals hold nan"), std::string::npos) << msg;
+  edited = lines;
+  std::string &row = edited[5];
+  const size_t third = row.find(' ', row.find(' ', row.find(' ') + 1) + 1);
+  row = row.substr(0, third) + " nan" + row.substr(row.find(' ', third + 1));
+  msg = stop_of(edited);
+  EXPECT_NE(msg.find("line 6: value 2 is nan"), std::string::npos) << msg;
+  edited = lines;
+  edited[4] = "0" + edited[4].substr(edited[4].find(' '));
+  msg = stop_of(edited);
+  EXPECT_NE(msg.find("line 5: atom ID 0 is not positive"), std::string::npos) << msg;
+}
