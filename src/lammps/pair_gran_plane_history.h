@@ -163,7 +163,16 @@ class PairGranPlaneHistory : public Pair {
   bigint natoms_last = 0;             // atoms at the last force computation
   std::string contacts_to_load;       // pair_coeff ... contacts FILE, read at the next init
   tagint contacts_offset = 0;         // added to its atom IDs (read_data ... add append / N)
-  std::string contacts_written;       // FILE.contacts of the write_data now running
+  // the atoms and the box when the file was named: replicate between then and the load makes new
+  // atoms, and the contacts are replicated with them
+  const void *contacts_atoms = nullptr;
+  double contacts_prd[2] = {0.0, 0.0};
+  struct Replication {
+    int nx = 1, ny = 1;    // copies along x and y (1, 1: none)
+    tagint maxtag = 0;     // the largest atom ID before: copy (ix, iy) adds (iy nx + ix) maxtag
+  };
+  Replication replication_of_contacts(const std::string &path);
+  std::string contacts_written;    // FILE.contacts of the write_data now running
   void settle_dropped_bonds(double *stat);
   template <class F> void settle_dropped_bonds_with(double *stat);
   bool history_of_pair(int i, int j, double *history);
@@ -179,7 +188,9 @@ class PairGranPlaneHistory : public Pair {
                                 int ncontacts, int row, int &line, std::vector<double> &chunk);
   void stop_if_unreadable(std::string &message, FILE *fp);
   bigint keep_local_contacts(const std::vector<double> &chunk, int rows, const int *head,
-                             ContactsByAtom &add);
+                             const Replication &rep, ContactsByAtom &add);
+  tagint partner_copy(const double *x, double radsum, double delta, double nx, double ny,
+                      tagint partner, const double *at0, const Replication &rep) const;
   void count_loaded_bonds();
   // contacts loaded from a contacts file that have a region, by type pair: count_loaded_bonds()
   std::vector<double> loaded_regions;

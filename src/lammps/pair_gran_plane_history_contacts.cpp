@@ -23,6 +23,7 @@
 #include "update.h"
 #include "utils.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -284,6 +285,52 @@ void PairGranPlaneHistory::request_contacts(const std::string &file)
     }
   }
   contacts_to_load = path;
+  contacts_atoms = atom;
+  contacts_prd[0] = domain->prd[0];
+  contacts_prd[1] = domain->prd[1];
+}
+
+// Whether replicate made new atoms since the contacts file was named, and how: its copies along
+// x and y (the box grew by whole numbers of its lengths) and the largest atom ID before (the
+// largest now over the number of copies, as replicate numbers the copies).
+PairGranPlaneHistory::Replication
+PairGranPlaneHistory::replication_of_contacts(const std::string &path)
+{
+  Replication rep;
+  if (contacts_atoms == nullptr || contacts_atoms == static_cast<const void *>(atom)) return rep;
+  rep.nx = static_cast<int>(std::lround(domain->prd[0] / contacts_prd[0]));
+  rep.ny = static_cast<int>(std::lround(domain->prd[1] / contacts_prd[1]));
+  const tagint copies = static_cast<tagint>(rep.nx) * rep.ny;
+  const bool whole =
+      rep.nx >= 1 && rep.ny >= 1 &&
+      std::fabs(rep.nx * contacts_prd[0] - domain->prd[0]) <= 1e-9 * domain->prd[0] &&
+      std::fabs(rep.ny * contacts_prd[1] - domain->prd[1]) <= 1e-9 * domain->prd[1];
+  if (!whole || atom->map_tag_max % copies != 0)
+    error->all(FLERR,
+               "Pair {}: the atoms were replaced since the contacts file {} was named (box {} x {} "
+               "then, {} x {} now), but not by a replicate this style can follow: read the data "
+               "file again after the change, or start from the input deck",
+               STYLE, path, contacts_prd[0], contacts_prd[1], domain->prd[0], domain->prd[1]);
+  rep.maxtag = atom->map_tag_max / copies;
+  return rep;
+}
+
+// The ID of the partner of a contact after a replicate: the copy of the partner's original ID
+// whose centre is where the partner's is, x + (radsum - delta) n from the atom at x. replicate
+// puts copy (ix, iy) of an atom at its first copy's place, at0, shifted by ix and iy box lengths
+// of before (in the periodic box now).
+tagint PairGranPlaneHistory::partner_copy(const double *x, double radsum, double delta, double nx,
+                                          double ny, tagint partner, const double *at0,
+                                          const Replication &rep) const
+{
+  const double d = radsum - delta, at[2] = {x[0] + d * nx, x[1] + d * ny};
+  const int copies[2] = {rep.nx, rep.ny};
+  int cell[2];
+  for (int k = 0; k < 2; ++k) {
+    const long c = std::lround((at[k] - at0[k]) / contacts_prd[k]) % copies[k];
+    cell[k] = static_cast<int>(c < 0 ? c + copies[k] : c);
+  }
+  return partner + (static_cast<tagint>(cell[1]) * rep.nx + cell[0]) * rep.maxtag;
 }
 
 // Loads contacts_to_load into FixNeighHistory's per-atom partner lists (each contact on both its
@@ -305,6 +352,8 @@ void PairGranPlaneHistory::load_contacts()
   totals_from_array(totals);
   const int dnum_file = head[0], row = dnum_file + 2, ncontacts = head[3];
 
+  const Replication rep = replication_of_contacts(path);
+  contacts_atoms = nullptr;
   ContactsByAtom add;     // per local atom: partner tag and history in the run's layout
   bigint left_out = 0;    // contacts that name an atom that does not exist
   std::vector<double> chunk;
@@ -316,7 +365,7 @@ void PairGranPlaneHistory::load_contacts()
     if (comm->me == 0) why = read_contact_rows(fp, path, first, rows, ncontacts, row, line, chunk);
     stop_if_unreadable(why, fp);
     MPI_Bcast(chunk.data(), rows * row, MPI_DOUBLE, 0, world);
-    left_out += keep_local_contacts(chunk, rows, head, add);
+    left_out += keep_local_contacts(chunk, rows, head, rep, add);
   }
   if (fp) fclose(fp);
 
@@ -329,7 +378,11 @@ void PairGranPlaneHistory::load_contacts()
   merge_contacts(add);
   history_started = true;    // the layout now holds contacts
   if (comm->me == 0)
-    utils::logmesg(lmp, "Pair {}: {} contacts read from {}\n", STYLE, ncontacts - left_out, path);
+    utils::logmesg(
+        lmp, "Pair {}: {} contacts read from {}{}\n", STYLE, ncontacts - left_out, path,
+        rep.nx * rep.ny > 1
+            ? fmt::format(", each given to the {} x {} copies of replicate", rep.nx, rep.ny)
+            : std::string());
 }
 
 // Rank 0: opens path and reads its three header lines into head (layout, tangential, cohesion,
@@ -422,13 +475,15 @@ void PairGranPlaneHistory::stop_if_unreadable(std::string &message, FILE *fp)
 
 // The contacts of a chunk whose atoms are here, in the run's layout and each atom's view, for
 // the rows whose two atoms both exist (somewhere: the ranks agree on that row by row, and on the
-// two atoms' types); returns how many rows name an atom that does not exist. Counts the kept
-// contacts that have a region by their type pair (on the rank of atom i), for setup() to tell
-// the bonds among them.
+// two atoms' types and radii); returns how many rows name an atom that does not exist. After a
+// replicate (rep), each row is a contact of each copy of its atom i with the copy of its atom j
+// that touches it. Counts the kept contacts that have a region by their type pair (on the rank
+// of atom i), for setup() to tell the bonds among them.
 bigint PairGranPlaneHistory::keep_local_contacts(const std::vector<double> &chunk, int rows,
-                                                 const int *head, ContactsByAtom &add)
+                                                 const int *head, const Replication &rep,
+                                                 ContactsByAtom &add)
 {
-  const int row = head[0] + 2, ntypes1 = atom->ntypes + 1;
+  const int row = head[0] + 2, ntypes1 = atom->ntypes + 1, ncopies = rep.nx * rep.ny;
   const bool tang_file = head[1], coh_file = head[2];
   const tagint offset = contacts_offset;
   // an ID beyond the largest would index past atom->map's array (map array)
@@ -437,15 +492,28 @@ bigint PairGranPlaneHistory::keep_local_contacts(const std::vector<double> &chun
     const int i = atom->map(t);
     return i < atom->nlocal ? i : -1;
   };
-  // the types of atoms i and j of each row, 0 where the atom does not exist
-  std::vector<int> here(2 * static_cast<size_t>(rows), 0), types(here.size(), 0);
+  const auto id_of = [&](int r, int k) {
+    return static_cast<tagint>(chunk[static_cast<size_t>(r) * row + k]) + offset;
+  };
+  // the types (0 where the atom does not exist) of atoms i and j of each row; after a
+  // replicate, the radius and the place of each one's first copy (radius, x, y)
+  const size_t nvalues = 2 * static_cast<size_t>(std::max(rows, 1));
+  std::vector<int> mine(nvalues, 0), types(nvalues, 0);
+  std::vector<double> my_places(3 * nvalues, 0.0), places(3 * nvalues, 0.0);
   for (int r = 0; r < rows; ++r)
     for (int k = 0; k < 2; ++k) {
-      const int i =
-          local_index(static_cast<tagint>(chunk[static_cast<size_t>(r) * row + k]) + offset);
-      if (i >= 0) here[2 * r + k] = atom->type[i];
+      const int i = local_index(id_of(r, k));
+      if (i < 0) continue;
+      mine[2 * r + k] = atom->type[i];
+      double *place = &my_places[3 * (2 * r + k)];
+      place[0] = atom->radius[i];
+      place[1] = atom->x[i][0];
+      place[2] = atom->x[i][1];
     }
-  MPI_Allreduce(here.data(), types.data(), 2 * rows, MPI_INT, MPI_MAX, world);
+  MPI_Allreduce(mine.data(), types.data(), 2 * rows, MPI_INT, MPI_MAX, world);
+  // each atom is on one rank: the sum is its value
+  if (ncopies > 1)
+    MPI_Allreduce(my_places.data(), places.data(), 6 * rows, MPI_DOUBLE, MPI_SUM, world);
   if (loaded_regions.empty()) loaded_regions.assign(ntypes1 * ntypes1, 0.0);
   bigint missing = 0;
   std::vector<double> out(size_history);
@@ -455,20 +523,27 @@ bigint PairGranPlaneHistory::keep_local_contacts(const std::vector<double> &chun
       continue;
     }
     const double *e = &chunk[static_cast<size_t>(r) * row];
-    const tagint ti = static_cast<tagint>(e[0]) + offset, tj = static_cast<tagint>(e[1]) + offset;
-    const int i = here[2 * r] ? local_index(ti) : -1, j = here[2 * r + 1] ? local_index(tj) : -1;
-    if (i < 0 && j < 0) continue;
-    pd::ContactState st = pd::unpack(tang_file, coh_file, e + 2);
-    if (offset != 0) st.pair_key = pair_key(ti, tj);    // the key of the IDs they have now
-    if (i >= 0) {
-      if (!st.region.empty()) loaded_regions[types[2 * r] * ntypes1 + types[2 * r + 1]] += 1.0;
-      pd::pack(stored.tangential, stored.cohesion, st, out.data());
-      add[i].emplace_back(tj, out);
-    }
-    if (j >= 0) {
-      pd::swap_view(st);
-      pd::pack(stored.tangential, stored.cohesion, st, out.data());
-      add[j].emplace_back(ti, out);
+    const pd::ContactState st = pd::unpack(tang_file, coh_file, e + 2);
+    pd::ContactState swapped = st;
+    pd::swap_view(swapped);
+    const double radsum = places[6 * r] + places[6 * r + 3];
+    for (int copy = 0; copy < ncopies; ++copy) {
+      for (int side = 0; side < 2; ++side) {
+        const tagint self = id_of(r, side) + copy * rep.maxtag, other = id_of(r, 1 - side);
+        const int a = local_index(self);
+        if (a < 0) continue;
+        pd::ContactState view = side == 0 ? st : swapped;
+        const tagint partner = ncopies > 1
+                                   ? partner_copy(atom->x[a], radsum, view.delta, view.nx, view.ny,
+                                                  other, &places[3 * (2 * r + 1 - side) + 1], rep)
+                                   : other;
+        if (side == 0 && !view.region.empty())
+          loaded_regions[types[2 * r] * ntypes1 + types[2 * r + 1]] += 1.0;
+        // the key of the IDs they have now
+        if (offset != 0 || ncopies > 1) view.pair_key = pair_key(self, partner);
+        pd::pack(stored.tangential, stored.cohesion, view, out.data());
+        add[a].emplace_back(partner, out);
+      }
     }
   }
   return missing;

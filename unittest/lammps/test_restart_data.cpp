@@ -494,3 +494,44 @@ TEST(DataFile, AContactsFileWithLinesThatDoNotFitOrNotFiniteValuesStops)
   msg = stop_of(edited);
   EXPECT_NE(msg.find("line 5: atom ID 0 is not positive"), std::string::npos) << msg;
 }
+
+// replicate after read_data: each copy of the cluster keeps its bonds, slip and turns, and the
+// bonds across the old periodic seam join the neighbouring copies. The cluster never touches its
+// periodic images, so the copies run as the periodic original does: 4 or 3 times its contacts,
+// bonds and energies. Before, the copies started fresh contacts and the bonds across the seam
+// were gone without a word.
+TEST(DataFile, ReplicateCopiesTheContactsIntoEveryCopy)
+{
+  const std::string file = tmpdir() + "/replicate.data", log = tmpdir() + "/replicate.log";
+  {
+    LammpsSession s;
+    load_cluster(s, 500);    // drifted across the periodic boundaries: bonds cross the seams
+    s.cmd("write_data " + file);
+  }
+  const auto continued = [&](const std::string &between) {
+    LammpsSession s(log);
+    s.cmds("units si\ndimension 2\natom_style sphere\natom_modify map array\nboundary p p p\n"
+           "comm_modify vel yes\npair_style gran/plane/history\nread_data " +
+           file + "\n" + between + cluster_run_settings +
+           "timestep 4e-5\ncompute cp all pair gran/plane/history\n"
+           "thermo_style custom step pe ke c_cp[1] c_cp[2] c_cp[10]\nrun 100");
+    return std::vector<double>{s.compute_vector("cp", 0), s.compute_vector("cp", 1),
+                               s.compute_vector("cp", 9), s.equal("pe"), s.equal("ke")};
+  };
+  const std::vector<double> one = continued("");
+  ASSERT_GT(one[1], 20.0);    // bonds
+  ASSERT_EQ(one[2], 0.0);
+  for (const auto &grid : {std::make_pair(2, 2), std::make_pair(3, 1)}) {
+    const double copies = grid.first * grid.second;
+    const std::vector<double> many =
+        continued(fmt::format("replicate {} {} 1", grid.first, grid.second));
+    EXPECT_NE(read_text(log).find(fmt::format("each given to the {} x {} copies of replicate",
+                                              grid.first, grid.second)),
+              std::string::npos);
+    EXPECT_EQ(many[0], copies * one[0]) << copies;    // contacts
+    EXPECT_EQ(many[1], copies * one[1]) << copies;    // bonds
+    EXPECT_EQ(many[2], 0.0) << copies;                // none lost
+    EXPECT_LT(std::fabs(many[3] / (copies * one[3]) - 1.0), 1e-9) << copies;    // pe
+    EXPECT_LT(std::fabs(many[4] / (copies * one[4]) - 1.0), 1e-9) << copies;    // ke
+  }
+}
