@@ -151,8 +151,12 @@ template <class F>
     if (in.check_history) {
       // the history is found by the atom IDs: renumbering hands it to whichever pair has them
       if (s.pair_key != in.pair_key) return detail::refused(StepProblem::other_pair);
-      // it is the last step's: its approach differs from the pair's by one step's motion
-      if (std::fabs(s.delta - g.delta) > in.max_jump) return detail::refused(StepProblem::misfit);
+      // it is the last step's: its approach differs from the pair's by one step's motion. In a
+      // step, discs that moved apart by more than that are torn apart (the list keeps them up
+      // to its cutoff): only a move between runs, or an approach, is not the motion of a step
+      const double jump = g.delta - s.delta;    // > 0: closer
+      const bool torn = in.mode == StepMode::advance && jump < 0.0;
+      if (std::fabs(jump) > in.max_jump && !torn) return detail::refused(StepProblem::misfit);
     }
     if (in.mode == StepMode::advance)
       advance<F>(ptype, g.ri, g.rj, s, in.rot_i, in.rot_j, in.nx, in.ny);

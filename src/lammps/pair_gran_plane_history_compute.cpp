@@ -189,8 +189,8 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
                "Pair {}: the contact history of atoms {} and {} does not fit them (approach "
                "{:.6g} stored, {:.6g} now): atoms were moved by hand while in contact "
                "(displace_atoms, set ... x: move them with fix move or velocities), or "
-               "moved more than the skin in one step (a diverging run, or speeds too high "
-               "for the timestep)",
+               "approached by more than the skin in one step (a diverging run, or speeds too "
+               "high for the timestep)",
                STYLE, tag[i], tag[j], state.delta, delta);
   if (problem == P::not_finite)
     error->one(FLERR,

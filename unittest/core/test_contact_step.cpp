@@ -234,6 +234,14 @@ TEST(ContactStep, TheChecksOfTheHistoryAndItsEnd)
   in.max_jump = 5e-6;
   EXPECT_EQ(step<Full>(p, in, s, h).problem, StepProblem::misfit);
   EXPECT_TRUE(same_history(h, before));
+  // apart by more than one step can move: a hand move between runs, a tear within a step
+  double torn[full_state_size];
+  std::copy(before, before + full_state_size, torn);
+  in = input_at(-1e-5, StepMode::setup, true);
+  in.max_jump = 5e-6;
+  EXPECT_EQ(step<Full>(p, in, s, torn).problem, StepProblem::misfit);
+  in.mode = StepMode::advance;
+  EXPECT_EQ(step<Full>(p, in, s, torn).problem, StepProblem::none);
   in.check_history = false;
   in.pair_key = 43.0;
   EXPECT_EQ(step<Full>(p, in, s, h).problem, StepProblem::none);

@@ -45,6 +45,30 @@ TEST(Bookkeeping, ABondTornApartWithinOneStepCountsAsBroken)
   EXPECT_EQ(s.compute_vector("cp", 9), 0.0);    // not lost
 }
 
+// A bond torn apart by 1.0 to 1.35 skins in one step stays in the neighbour list for that step;
+// its history's approach differs from the pair's by more than the skin, which is a hand move
+// only between runs. In a run it is the tear: the bond counts as broken, as below and above that
+// range (it stopped with "moved by hand" at 101 to 130 m/s with skin 2e-5 and dt 1e-7).
+TEST(Bookkeeping, ABondTornByAboutOneSkinInOneStepCountsAsBroken)
+{
+  for (const double speed : {95.0, 105.0, 120.0, 130.0, 140.0, 300.0}) {
+    LammpsSession s;
+    s.cmds(two_discs_at_rest(3e-6, "pair_coeff 1 1 1e10 0 0 0 0 1e5"));
+    s.cmds("neighbor 2e-5 bin\nneigh_modify delay 0 every 1 check yes\n"
+           "fix 1 all nve/sphere disc\ntimestep 1e-7\nrun 10");
+    ASSERT_EQ(s.compute_vector("cp", 1), 1.0) << speed;    // a bond
+    const std::string msg = error_from([&] {
+      s.cmds(fmt::format("group left id 1\ngroup right id 2\nvelocity left set {} 0 0 units box\n"
+                         "velocity right set {} 0 0 units box\nrun 5",
+                         -speed, speed));
+    });
+    ASSERT_EQ(msg, "") << speed;
+    EXPECT_EQ(s.compute_vector("cp", 0), 0.0) << speed;    // no contact
+    EXPECT_EQ(s.compute_vector("cp", 2), 1.0) << speed;    // broken
+    EXPECT_EQ(s.compute_vector("cp", 9), 0.0) << speed;    // not lost
+  }
+}
+
 // A bond that still holds while its discs are further apart than the skin (spun open like a
 // hinge: one disc spinning at 1000 rad/s while it moves off) leaves the list at a rebuild.
 // With a rebuild every step, no step sees it in the list beyond the skin; the run stops instead
