@@ -152,6 +152,7 @@ class PairGranPlaneHistory : public Pair {
   void gather_pair(int i, int j, double rsq, double dx, double dy, bool touching,
                    planedem::StepInput &in);
   void stop_on_bad_geometry(int i, int j);
+  void stop_on_flying(int i, int j, const planedem::ContactResult &res);
   void tally(const planedem::StepOutcome &out, bool advancing, int i, int j, bool owns_j,
              double *stat);
   void stop_on(planedem::StepProblem problem, int i, int j, const planedem::ContactState &state,

@@ -76,6 +76,11 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
   in.max_jump = in.max_gap = neighbor->skin;
   in.geometry.energy = eflag != 0;
   pd::ContactState state;    // one state serves every contact: nothing is constructed per pair
+  // a force F moves a disc of mass m by F dt^2 / (2 m) in one step from rest: beyond the skin,
+  // the neighbor lists can no longer follow (the timestep is far beyond the stable one)
+  const double *rmass = atom->rmass;
+  const double half_dt2 = 0.5 * update->dt * update->dt, skin = neighbor->skin;
+  const double flying = half_dt2 * half_dt2 / (skin * skin);
 
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
@@ -104,6 +109,8 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
       const bool owns_j = force->newton_pair || j < nlocal;
       tally(out, advancing, i, j, owns_j, stat);
       if (!res.alive) continue;
+      const double m = std::min(rmass[i], rmass[j]);
+      if ((res.Fn * res.Fn + res.Fs * res.Fs) * flying > m * m) stop_on_flying(i, j, res);
       // scatter: the force on i is -Fn n + Fs t, t = (-ny, nx)
       const double fx = -res.Fn * in.nx - res.Fs * in.ny;
       const double fy = -res.Fn * in.ny + res.Fs * in.nx;
@@ -210,6 +217,21 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
                "Pair {}: bonded atoms {} and {} are {:.10g} apart beyond touching, more than "
                "the neighbor skin {:.10g}; the bond would be lost: increase the skin",
                STYLE, tag[i], tag[j], -delta, neighbor->skin);
+}
+
+// Stops the run where a contact force would throw a disc beyond the neighbor skin in one step:
+// the run diverges at the next steps (LAMMPS would stop with "Lost atoms").
+[[gnu::noinline]] void PairGranPlaneHistory::stop_on_flying(int i, int j,
+                                                            const pd::ContactResult &res)
+{
+  const double m = std::min(atom->rmass[i], atom->rmass[j]), dt = update->dt;
+  error->one(FLERR,
+             "Pair {}: the contact force between atoms {} and {} ({:.6g} normal, {:.6g} "
+             "tangential) moves the lighter disc by {:.6g} in one step, more than the neighbor "
+             "skin {:.6g}: the timestep {:.6g} is far above the stable timestep of these "
+             "coefficients (compute pair entry 6 estimates it); reduce the timestep or kn",
+             STYLE, atom->tag[i], atom->tag[j], res.Fn, res.Fs,
+             0.5 * std::hypot(res.Fn, res.Fs) * dt * dt / m, neighbor->skin, dt);
 }
 
 [[gnu::noinline]] void PairGranPlaneHistory::warn_clipped(int i, int j)

@@ -82,6 +82,27 @@ TEST(Stability, AFastImpactStopsInsteadOfPassingThrough)
   EXPECT_NE(e.find("more than the smaller radius"), std::string::npos) << e;
 }
 
+// A timestep far above the stable one for the coefficients (kn = 1e100, the largest kn taken;
+// or dt = 1e-3): a contact that forms between two reports (thermo 100) threw the discs out of the
+// box, and the run ended in LAMMPS's "Lost atoms" with nothing from the style. It stops at the
+// step the force would move a disc beyond the skin, naming the timestep and kn; the same
+// collision at a stable timestep runs through.
+TEST(Stability, AContactForceThatThrowsADiscBeyondTheSkinStops)
+{
+  for (const auto &[kn, dt] : {std::make_pair("1e100", "1e-6"), std::make_pair("1e10", "1e-3")}) {
+    const std::string e = error_of(
+        head_on(0.0101, 0.1,
+                fmt::format("pair_style gran/plane/history\npair_coeff 1 1 {} 0 0 0 0.5 0", kn)) +
+        fmt::format("timestep {}\nthermo 100\nrun 20000\n", dt));
+    EXPECT_NE(e.find("moves the lighter disc by"), std::string::npos) << kn << " " << e;
+    EXPECT_NE(e.find("reduce the timestep or kn"), std::string::npos) << kn << " " << e;
+  }
+  EXPECT_EQ(error_of(head_on(0.0101, 0.1,
+                             "pair_style gran/plane/history\npair_coeff 1 1 1e10 0 0 0 0.5 0") +
+                     "timestep 1e-6\nthermo 100\nrun 20000\n"),
+            "");
+}
+
 TEST(Stability, ARegionClippedAtTheSmallerRadiusIsCounted)
 {
   // small disc r = 0.005 on a large one r = 0.02: the region reaches |x| = 0.005 at an overlap
