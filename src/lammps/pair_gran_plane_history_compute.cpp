@@ -163,6 +163,15 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
 {
   const tagint *tag = atom->tag;
   const double ri = atom->radius[i], rj = atom->radius[j];
+  double **x = atom->x;
+  for (const int a : {i, j})
+    if (!std::isfinite(x[a][0]) || !std::isfinite(x[a][1]))
+      error->one(FLERR,
+                 "Pair {}: atom {} is at ({}, {}): a force or fix made its position non-finite "
+                 "before this pair style saw it (e.g. fix wall/gran with gamman 0 gives NaN "
+                 "forces: give it a damping coefficient, or use fix wall/region or walls of "
+                 "frozen discs)",
+                 STYLE, tag[a], x[a][0], x[a][1]);
   if (!(ri > 0.0) || !(rj > 0.0))
     error->one(FLERR,
                "Pair {}: atom {} has radius {}: plane contacts need discs of positive "

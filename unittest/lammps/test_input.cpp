@@ -210,6 +210,36 @@ TEST(BadInput, LineSearchMinimizersAndTiledCommWithNewtonOnStop)
   EXPECT_EQ(error_of("newton off\n" + pair + "comm_style tiled\nrun 1"), "");
 }
 
+// fix wall/gran with gamman 0 gives NaN forces (LAMMPS's), and the discs' positions become
+// NaN: the style reported "coincident centres". It names the non-finite position and the cause.
+TEST(BadInput, ANonFinitePositionIsNamedAsSuch)
+{
+  const std::string msg = error_of(R"(units si
+dimension 2
+atom_style sphere
+boundary p f p
+comm_modify vel yes
+region box block 0 0.1 0 0.1 -0.001 0.001 units box
+create_box 1 box
+create_atoms 1 single 0.05 0.015 0 units box
+create_atoms 1 single 0.05 0.0349 0 units box
+set type 1 diameter 0.02
+set type 1 density/disc 2600
+neighbor 0.001 bin
+neigh_modify every 100000 delay 0 check no
+pair_style gran/plane/history
+pair_coeff 1 1 1e10 0 0 0 0.5 0
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+fix w all wall/gran hooke/history 1e7 NULL 0 NULL 0.5 0 yplane 0 NULL
+velocity all set 0 -1 0 units box
+timestep 1e-6
+run 20000
+)");
+  EXPECT_NE(msg.find("a force or fix made its position non-finite"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("fix wall/gran with gamman 0"), std::string::npos) << msg;
+}
+
 TEST(BadInput, PotentialFileErrorsCarryTheLineNumber)
 {
   EXPECT_NE(error_of(good_setup() + ps + "pair_coeff * * /nonexistent/none.plane rock")
