@@ -82,6 +82,17 @@ void PairGranPlaneHistory::coeff(int narg, char **arg)
                "zeta_s mu c [tension T] or modulus E kratio zeta_n zeta_s mu c [tension T]",
                STYLE, arg[2]);
   // a data file's coefficients name the per-contact history written beside it
+  for (int k = 3; k < narg; ++k) {
+    if (strcmp(arg[k], "contacts") != 0) continue;
+    if (k == narg - 1)
+      error->all(FLERR, "Pair coeff {}: contacts needs a file name (... [tension T] contacts FILE)",
+                 STYLE);
+    if (k != narg - 2)
+      error->all(FLERR,
+                 "Pair coeff {}: contacts FILE comes last on the line (... [tension T] contacts "
+                 "FILE), not before {}",
+                 STYLE, arg[k + 2]);
+  }
   if (narg >= 5 && strcmp(arg[narg - 2], "contacts") == 0) {
     request_contacts(arg[narg - 1]);
     narg -= 2;
@@ -137,9 +148,11 @@ void PairGranPlaneHistory::read_potential_file(const std::string &file,
   const std::string bad = pd::read_material_lines(content, table);
   if (!bad.empty()) error->all(FLERR, "Pair coeff {}: {} {}", STYLE, file, bad);
 
+  // NULL: a type this style does not serve (pair_style hybrid), as LAMMPS's potential files
   const int n = atom->ntypes;
   for (int i = 1; i <= n; ++i)
     for (int j = i; j <= n; ++j) {
+      if (names[i - 1] == "NULL" || names[j - 1] == "NULL") continue;
       auto hit = table.find({names[i - 1], names[j - 1]});
       if (hit != table.end()) {
         params[i][j] = params[j][i] = hit->second;

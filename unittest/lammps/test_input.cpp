@@ -210,6 +210,17 @@ TEST(BadInput, LineSearchMinimizersAndTiledCommWithNewtonOnStop)
   EXPECT_EQ(error_of("newton off\n" + pair + "comm_style tiled\nrun 1"), "");
 }
 
+// contacts without its file, or before other words, gave the syntax without contacts FILE.
+TEST(BadInput, ContactsWithoutItsFileOrNotLastIsNamed)
+{
+  std::string msg =
+      error_of(good_setup() + ps + "pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5 1e5 contacts");
+  EXPECT_NE(msg.find("contacts needs a file name"), std::string::npos) << msg;
+  msg = error_of(good_setup() + ps +
+                 "pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5 1e5 contacts f.contacts tension 1e5");
+  EXPECT_NE(msg.find("contacts FILE comes last on the line"), std::string::npos) << msg;
+}
+
 // fix wall/gran with gamman 0 gives NaN forces (LAMMPS's), and the discs' positions become
 // NaN: the style reported "coincident centres". It names the non-finite position and the cause.
 TEST(BadInput, ANonFinitePositionIsNamedAsSuch)
@@ -292,6 +303,42 @@ TEST(PotentialFile, SameResultAsPairCoeff)
     (pass == 0 ? a : b) = s.atoms();
   }
   EXPECT_EQ(max_diff(a, b, 0, 8, 1.0), 0.0);
+}
+
+// NULL for a type in a potential file leaves the type to another style of pair_style hybrid,
+// as LAMMPS's potential files do (it was "no entry for materials rock NULL"); without hybrid,
+// the type pairs left without coefficients stop at the run with LAMMPS's error.
+TEST(PotentialFile, NullLeavesATypeToAnotherStyle)
+{
+  const std::string pot = tmpdir() + "/null.plane";
+  write_text(pot, "# name name kn ks zeta_n zeta_s mu c\nrock rock 1e10 5e9 0.1 0.1 0.5 1e5\n");
+  const std::string two_types = R"(units si
+dimension 2
+atom_style sphere
+boundary p p p
+comm_modify vel yes
+region box block 0 0.1 0 0.1 -0.001 0.001 units box
+create_box 2 box
+create_atoms 1 single 0.05 0.05 0 units box
+create_atoms 2 single 0.0699 0.05 0 units box
+set group all diameter 0.02
+set group all density/disc 2600
+neighbor 0.001 bin
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+timestep 1e-7
+)";
+  EXPECT_EQ(
+      error_of(two_types +
+               "pair_style hybrid gran/plane/history gran/hooke/history 2e7 NULL 0 NULL 0.5 0\n"
+               "pair_coeff * * gran/plane/history " +
+               pot +
+               " rock NULL\npair_coeff 1 2 gran/hooke/history\n"
+               "pair_coeff 2 2 gran/hooke/history\nrun 10\n"),
+      "");
+  const std::string msg = error_of(two_types + "pair_style gran/plane/history\npair_coeff * * " +
+                                   pot + " NULL rock\nrun 10\n");
+  EXPECT_NE(msg.find("All pair coeffs are not set"), std::string::npos) << msg;
 }
 
 // The first line of a material file names its units (LAMMPS's potential file header) and
