@@ -44,6 +44,7 @@ class PairGranPlaneHistory : public Pair {
   void setup() override;
   void finish() override;
   double init_one(int, int) override;
+  std::string cross_pairs_unlike_their_mixing() const;
   double single(int, int, int, int, double, double, double, double &) override;
   void transfer_history(double *, double *, int, int) override;
   double atom2cut(int) override;

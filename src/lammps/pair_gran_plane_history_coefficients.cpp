@@ -13,6 +13,7 @@
 #include "update.h"
 #include "utils.h"
 
+#include <algorithm>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -196,6 +197,10 @@ double PairGranPlaneHistory::init_one(int i, int j)
                           "pair_coeff {} {} its own coefficients",
                           STYLE, i, j, i, j));
   }
+  // LAMMPS's mixed_flag (write_data ... pair ii warns when it is 0) counts every cross pair
+  // set explicitly, those a potential file mixes too; Pair::init() calls this pair last, after
+  // its count: only the pairs that mixing would not give back count
+  if (i == atom->ntypes && j == i) mixed_flag = cross_pairs_unlike_their_mixing().empty();
   params[i][j].rolling = params[j][i].rolling = rolling;
   params[i][j].slip_quadratic = params[j][i].slip_quadratic = slip_quadratic;
   const double cut = maxrad[i] + maxrad[j] + max_stretch;
@@ -323,9 +328,34 @@ static void write_contacts_keyword(FILE *fp, const std::string &written)
   if (!written.empty()) fmt::print(fp, " contacts {}", platform::path_basename(written));
 }
 
+// The type pairs I != J whose coefficients are not those that mixing their I I and J J lines
+// gives ("1 2, 1 3"), or nothing: what a data file of the I I lines alone (pair ii) would lose.
+std::string PairGranPlaneHistory::cross_pairs_unlike_their_mixing() const
+{
+  std::string pairs;
+  for (int i = 1; i <= atom->ntypes; ++i)
+    for (int j = i + 1; j <= atom->ntypes; ++j) {
+      if (!explicit_flag[i][j]) continue;
+      double given[pd::coefficient_count], mixed_back[pd::coefficient_count];
+      pd::to_array(params[i][j], given);
+      const bool mixable = pd::is_mixable(params[i][i], params[j][j]);
+      if (mixable) pd::to_array(pd::mix(params[i][i], params[j][j]), mixed_back);
+      if (!mixable || !std::equal(given, given + pd::coefficient_count, mixed_back))
+        pairs += fmt::format("{}{} {}", pairs.empty() ? "" : ", ", i, j);
+    }
+  return pairs;
+}
+
 void PairGranPlaneHistory::write_data(FILE *fp)
 {
   warn_if_contacts_not_written();
+  const std::string lost = cross_pairs_unlike_their_mixing();
+  if (!lost.empty())
+    error->warning(FLERR,
+                   "Pair {}: write_data writes the coefficients of each type with itself (pair "
+                   "ii): those given for type pairs {} differ from their mixing and are not in the "
+                   "file; use write_data ... pair ij",
+                   STYLE, lost);
   for (int i = 1; i <= atom->ntypes; ++i) {
     fmt::print(fp, "{}", i);
     write_coeff_line(fp, params[i][i], i == 1 ? contacts_written : std::string());

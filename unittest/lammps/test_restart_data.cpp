@@ -380,13 +380,13 @@ struct Continued {
   double contacts = 0.0, lost = 0.0;
 };
 
-Continued continue_with(const std::string &data, const std::string &map,
-                        const std::string &between, const std::string &log)
+Continued continue_with(const std::string &data, const std::string &map, const std::string &between,
+                        const std::string &log)
 {
   LammpsSession s(log);
   s.cmds("units si\ndimension 2\natom_style sphere\natom_modify map " + map +
-         "\nboundary p p p\ncomm_modify vel yes\npair_style gran/plane/history\nread_data " +
-         data + cluster_run_settings + "timestep 4e-5\ncompute cp all pair gran/plane/history\n" +
+         "\nboundary p p p\ncomm_modify vel yes\npair_style gran/plane/history\nread_data " + data +
+         cluster_run_settings + "timestep 4e-5\ncompute cp all pair gran/plane/history\n" +
          "thermo_style custom step c_cp[1] c_cp[10]\n" + between + "\nrun 10");
   return {s.atoms(), s.compute_vector("cp", 0), s.compute_vector("cp", 9)};
 }
@@ -528,10 +528,55 @@ TEST(DataFile, ReplicateCopiesTheContactsIntoEveryCopy)
     EXPECT_NE(read_text(log).find(fmt::format("each given to the {} x {} copies of replicate",
                                               grid.first, grid.second)),
               std::string::npos);
-    EXPECT_EQ(many[0], copies * one[0]) << copies;    // contacts
-    EXPECT_EQ(many[1], copies * one[1]) << copies;    // bonds
-    EXPECT_EQ(many[2], 0.0) << copies;                // none lost
+    EXPECT_EQ(many[0], copies * one[0]) << copies;                              // contacts
+    EXPECT_EQ(many[1], copies * one[1]) << copies;                              // bonds
+    EXPECT_EQ(many[2], 0.0) << copies;                                          // none lost
     EXPECT_LT(std::fabs(many[3] / (copies * one[3]) - 1.0), 1e-9) << copies;    // pe
     EXPECT_LT(std::fabs(many[4] / (copies * one[4]) - 1.0), 1e-9) << copies;    // ke
   }
+}
+
+// write_data without pair ij writes each type's coefficients with itself, and a cross pair given
+// its own coefficients (rock steel) is mixed when the file is read back: the warning names
+// the type pairs lost. A cross pair that a potential file mixes is not lost: neither this warning
+// nor LAMMPS's "Not all mixed pair coeffs" (which counted every cross pair of a potential file).
+TEST(DataFile, WriteDataNamesTheCrossPairsItCannotKeep)
+{
+  const std::string two_types = R"(units si
+dimension 2
+atom_style sphere
+boundary p p p
+comm_modify vel yes
+region box block 0 0.1 0 0.1 -0.001 0.001 units box
+create_box 2 box
+create_atoms 1 single 0.05 0.05 0 units box
+create_atoms 2 single 0.0699 0.05 0 units box
+set group all diameter 0.02
+set group all density/disc 2600
+neighbor 0.001 bin
+pair_style gran/plane/history
+)";
+  const std::string log = tmpdir() + "/cross.log", data = tmpdir() + "/cross.data";
+  const std::string mixed_file = tmpdir() + "/mixed.plane", cross_file = tmpdir() + "/cross.plane";
+  write_file(cross_file,
+             "# UNITS: si\nrock rock 1e10 5e9 0.1 0.1 0.5 1e5\n"
+             "steel steel 1e13 4e12 0.1 0.1 0.3 0\nrock steel 1e12 4e11 0.1 0.1 0.3 0\n");
+  write_file(mixed_file, "# UNITS: si\nrock rock 1e10 5e9 0.1 0.1 0.5 1e5\n"
+                         "soft soft 2e9 1e9 0.1 0.1 0.5 1e5\n");
+  {
+    LammpsSession s(log);
+    s.cmds(two_types + "pair_coeff * * " + cross_file + " rock steel\nrun 0\nwrite_data " + data +
+           "\nwrite_data " + data + ".ij pair ij");
+  }
+  std::string text = read_text(log);
+  EXPECT_NE(text.find("those given for type pairs 1 2 differ from their mixing"), std::string::npos)
+      << text;
+  EXPECT_EQ(text.find("those given", text.find("write_data " + data + ".ij")), std::string::npos);
+  {
+    LammpsSession s(log);
+    s.cmds(two_types + "pair_coeff * * " + mixed_file + " rock soft\nrun 0\nwrite_data " + data);
+  }
+  text = read_text(log);
+  EXPECT_EQ(text.find("those given for type pairs"), std::string::npos) << text;
+  EXPECT_EQ(text.find("Not all mixed pair coeffs"), std::string::npos) << text;
 }
