@@ -444,9 +444,11 @@ std::string PairGranPlaneHistory::read_contact_rows(FILE *fp, const std::string 
                            row - 2, row - 2);
       if (k < 2 && !(value >= 1.0))
         return fmt::format("{} line {}: atom ID {} is not positive", path, line, value);
-      if (!std::isfinite(value))
-        return fmt::format("{} line {}: value {} is {}: a history holds finite numbers", path, line,
-                           k - 1, value);
+      // no stored value of a contact comes near 1e100 in any units (the coefficients' limit)
+      if (k >= 2 && !(std::fabs(value) <= 1e100))
+        return fmt::format("{} line {}: value {} is {}: a history holds finite numbers of at "
+                           "most 1e100 (a corrupt or edited file)",
+                           path, line, k - 1, value);
       q = end;
     }
     while (*q == ' ' || *q == '\t' || *q == '\r' || *q == '\n') ++q;

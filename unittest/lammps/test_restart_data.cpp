@@ -483,12 +483,21 @@ TEST(DataFile, AContactsFileWithLinesThatDoNotFitOrNotFiniteValuesStops)
   edited[2] = "totals broken nan damping 0 slip 0 released 0 work 0";
   msg = stop_of(edited);
   EXPECT_NE(msg.find("line 3: the totals hold nan"), std::string::npos) << msg;
+  // a row with its k-th history value (from 1) replaced by `value`
+  const auto with_value = [](const std::string &row, int k, const std::string &value) {
+    size_t at = 0;
+    for (int w = 0; w < k + 1; ++w) at = row.find(' ', at) + 1;
+    return row.substr(0, at) + value + row.substr(row.find(' ', at));
+  };
   edited = lines;
-  std::string &row = edited[5];
-  const size_t third = row.find(' ', row.find(' ', row.find(' ') + 1) + 1);
-  row = row.substr(0, third) + " nan" + row.substr(row.find(' ', third + 1));
+  edited[5] = with_value(edited[5], 2, "nan");
   msg = stop_of(edited);
   EXPECT_NE(msg.find("line 6: value 2 is nan"), std::string::npos) << msg;
+  // 1e300 as the approach (the fifth value) was taken as a move by hand
+  edited = lines;
+  edited[5] = with_value(edited[5], 5, "1e300");
+  msg = stop_of(edited);
+  EXPECT_NE(msg.find("line 6: value 5 is 1e+300"), std::string::npos) << msg;
   edited = lines;
   edited[4] = "0" + edited[4].substr(edited[4].find(' '));
   msg = stop_of(edited);
