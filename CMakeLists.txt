@@ -71,6 +71,7 @@ if(LAMMPS_SOURCE_DIR AND LAMMPS_BINARY_DIR)
 
   add_library(planedemplugin MODULE
     src/lammps/planedem_plugin.cpp
+    src/lammps/fix_plane_history.cpp
     src/lammps/pair_gran_plane_history.cpp
     src/lammps/pair_gran_plane_history_coefficients.cpp
     src/lammps/pair_gran_plane_history_compute.cpp

@@ -13,6 +13,7 @@
 #include "error.h"
 #include "fix_dummy.h"
 #include "fix_neigh_history.h"
+#include "fix_plane_history.h"
 #include "force.h"
 #include "input.h"
 #include "memory.h"
@@ -180,7 +181,9 @@ void PairGranPlaneHistory::init_style()
 
   if (!history_started) choose_history_layout();
   if (fix_history == nullptr) {
-    auto cmd = fmt::format("{} all NEIGH_HISTORY {}", history_id, size_history);
+    FixPlaneHistory::register_style(modify);
+    auto cmd =
+        fmt::format("{} all {} {}", history_id, FixPlaneHistory::registered_style, size_history);
     fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(dummy_id(), cmd, 1));
     fix_history->pair = this;
     fix_dummy = nullptr;

@@ -61,6 +61,24 @@ add_test(NAME mpi_cluster_compare
 set_tests_properties(mpi_cluster_compare PROPERTIES LABELS "mpi"
   FIXTURES_REQUIRED "mpi_cluster;mpi_cluster_data;mpi_cluster_continued;mpi_cluster_tiled")
 
+# write_restart between two runs (lattice.lmp: atoms on the box's and the subdomains' edges) on
+# 1 to 4 ranks, and the restart files read back on other rank counts: every run follows the
+# uninterrupted one on 1 rank (write_restart used to hand pairs each other's histories).
+set(lattice_out ${CMAKE_CURRENT_BINARY_DIR}/mpi_lattice)
+add_mpi_runs(lattice lattice.lmp ${lattice_out} mpi_lattice RUNS np1)
+add_mpi_runs(lattice lattice.lmp ${lattice_out} mpi_lattice_restart RUNS np1half np2half np3half
+  np4half np2offhalf ARGS -var half 150)
+foreach(read np1read4 np2read4 np3read1 np4read2)
+  string(REGEX MATCH "[0-9]+$" writer ${read})
+  add_mpi_runs(lattice lattice_from_restart.lmp ${lattice_out} mpi_lattice_${read} RUNS ${read}
+    ARGS -var restart ${lattice_out}/np${writer}half.restart REQUIRES mpi_lattice_restart)
+endforeach()
+add_test(NAME mpi_lattice_compare
+  COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_cluster.py ${lattice_out} np1 np1half
+    np2half np3half np4half np2offhalf np1read4 np2read4 np3read1 np4read2)
+set_tests_properties(mpi_lattice_compare PROPERTIES LABELS "mpi"
+  FIXTURES_REQUIRED "mpi_lattice;mpi_lattice_restart;mpi_lattice_np1read4;mpi_lattice_np2read4;mpi_lattice_np3read1;mpi_lattice_np4read2")
+
 # The bonded patch torn in two at 200 m/s (tear.lmp) on 1, 2 and 4 ranks, newton on and off:
 # every bond across the cut counts as broken, none as lost.
 set(tear_out ${CMAKE_CURRENT_BINARY_DIR}/mpi_tear)

@@ -1,0 +1,35 @@
+// The per-contact history store of pair_style gran/plane/history: LAMMPS's FixNeighHistory, with
+// its restart written from what is current.
+//
+// Between runs the per-atom partner lists hold the history (post_run() copied the neighbor list's
+// values into them). write_restart (without noinit) then moves atoms to their processors and
+// rebuilds the ghosts, without a new neighbor list, and FixNeighHistory::write_restart() copies the
+// now stale list into the partner lists again: pairs get each other's histories (on one rank as
+// on several, wherever an atom was outside the box or its subdomain). This class copies the list
+// only while it is current (during a run or a minimization: a periodic restart). Its style stays
+// NEIGH_HISTORY, so that restart files read and write as FixNeighHistory's.
+#pragma once
+
+#include "fix_neigh_history.h"
+
+namespace LAMMPS_NS {
+
+class FixPlaneHistory : public FixNeighHistory {
+ public:
+  static constexpr const char *registered_style = "PLANEDEM_NEIGH_HISTORY";
+
+  FixPlaneHistory(class LAMMPS *, int, char **);
+  void post_neighbor() override;
+  void post_run() override;
+  void write_restart(FILE *) override;
+
+  // Makes the style known to this LAMMPS instance (fix ID all PLANEDEM_NEIGH_HISTORY dnum).
+  static void register_style(class Modify *modify);
+
+ private:
+  // the partner lists hold every history (no neighbor list holds a newer one): after post_run(),
+  // or before the first list (read_restart, a contacts file)
+  bool partners_current = true;
+};
+
+}    // namespace LAMMPS_NS
