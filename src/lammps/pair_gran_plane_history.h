@@ -217,6 +217,10 @@ class PairGranPlaneHistory : public Pair {
   bigint stab_step = -1;    // step the per-atom timestep bounds were last computed on
   // the run's ledger (entries 12, 13, and the line finish() prints)
   double ke_run_start = 0.0, work_run_start = 0.0, fewest_steps = HUGE_VAL, dt_ratio_max = 0.0;
+  // the largest squared angular frequency kn b / m_reduced of a pair's normal oscillation on
+  // this rank since the last reduction: every step's contacts count toward entry 13
+  double pair_omega2_max = 0.0;
+  double stored_run_start = 0.0;        // the contacts' stored energy at the run's start
   double fix_energy_run_start = 0.0;    // fix_energy() at the run's first step
   bool fix_energy_recorded = false;
   static constexpr int NTOTALS = 5;    // broken, damping, slip, released, work
@@ -228,6 +232,7 @@ class PairGranPlaneHistory : public Pair {
   void reduce_statistics();
   void reduce_timestep();
   void count_lost_bonds(double formed, double broken, double bonds);
+  double stored_energy();
   void warn_of_statistics();
   double kinetic_energy() const;    // translational + rotational (discs), all ranks
   double fix_energy() const;

@@ -111,6 +111,10 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
       if (!res.alive) continue;
       const double m = std::min(rmass[i], rmass[j]);
       if ((res.Fn * res.Fn + res.Fs * res.Fs) * flying > m * m) stop_on_flying(i, j, res);
+      const double kn =
+          ptype.modulus > 0.0 ? ptype.modulus / (in.geometry.ri + in.geometry.rj) : ptype.kn;
+      pair_omega2_max =
+          std::max(pair_omega2_max, kn * res.width * (rmass[i] + rmass[j]) / (rmass[i] * rmass[j]));
       // scatter: the force on i is -Fn n + Fs t, t = (-ny, nx)
       const double fx = -res.Fn * in.nx - res.Fs * in.ny;
       const double fy = -res.Fn * in.ny + res.Fs * in.nx;

@@ -15,6 +15,7 @@
 #include "update.h"
 #include "utils.h"
 
+#include <algorithm>
 #include <cmath>
 
 using namespace LAMMPS_NS;
@@ -31,6 +32,7 @@ void PairGranPlaneHistory::record_statistics(const double *stat, bool report, bo
     work_run_start = work_total;
     fewest_steps = HUGE_VAL;
     dt_ratio_max = 0.0;
+    stored_run_start = stored_energy();
     pvector[BALANCE] = 0.0;
     fix_energy_recorded = false;
   } else if (!fix_energy_recorded) {
@@ -84,7 +86,9 @@ void PairGranPlaneHistory::reduce_statistics()
 void PairGranPlaneHistory::reduce_timestep()
 {
   // the estimate, and the shortest undamped contact period
-  double local_min[2] = {HUGE_VAL, HUGE_VAL}, global_min[2];
+  // and the shortest two-disc normal period of the contacts of every step since the last one
+  double local_min[3] = {HUGE_VAL, HUGE_VAL, pd::shortest_period(pair_omega2_max)}, global_min[3];
+  pair_omega2_max = 0.0;
   for (int i = 0; i < atom->nlocal; ++i) {
     const double *rows = &stab_rows[i * pd::disc_rows_size];
     const double lambda = pd::stiffness_bound(rows), gamma = pd::damping_bound(rows);
@@ -93,12 +97,13 @@ void PairGranPlaneHistory::reduce_timestep()
       local_min[1] = std::min(local_min[1], pd::shortest_period(lambda));
     }
   }
-  MPI_Allreduce(local_min, global_min, 2, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(local_min, global_min, 3, MPI_DOUBLE, MPI_MIN, world);
   dt_stable = global_min[0];
-  if (std::isfinite(global_min[1]) && update->dt > 0.0) {
-    fewest_steps = std::min(fewest_steps, global_min[1] / update->dt);
+  if (std::isfinite(global_min[1]) && update->dt > 0.0)
     dt_ratio_max = std::max(dt_ratio_max, update->dt / dt_stable);
-  }
+  const double period = std::min(global_min[1], global_min[2]);
+  if (std::isfinite(period) && update->dt > 0.0)
+    fewest_steps = std::min(fewest_steps, period / update->dt);
 }
 
 // Bond bookkeeping: every bond that existed after the last computation either still exists or
@@ -165,16 +170,20 @@ void PairGranPlaneHistory::finish()
   const double ke = kinetic_energy();
   const double fixes = fix_energy_recorded ? fix_energy() - fix_energy_run_start : 0.0;
   const double change = ke - ke_run_start + (work_total - work_run_start) + fixes;
-  const double scale = std::max(std::max(ke, ke_run_start),
-                                std::max(std::fabs(work_total - work_run_start), std::fabs(fixes)));
+  // the energy in play: kinetic, stored in the contacts (a static packing's), work and fixes
+  const double stored = stored_energy();
+  const double scale = std::max({ke, ke_run_start, std::fabs(stored), std::fabs(stored_run_start),
+                                 std::fabs(work_total - work_run_start), std::fabs(fixes)});
   if (comm->me == 0) {
     pvector[BALANCE] = change;
     const double loop = timer->get_wall(Timer::TOTAL), pair = timer->get_wall(Timer::PAIR);
     std::string resolution = "no contacts";
     if (std::isfinite(fewest_steps))
-      resolution = fmt::format("{:.3g} steps per contact period at the fewest (dt {:.3g} times "
-                               "the stable estimate at most)",
-                               fewest_steps, dt_ratio_max);
+      resolution = fmt::format(
+          "{:.3g} steps per contact period at the fewest ({})", fewest_steps,
+          dt_ratio_max > 0.0
+              ? fmt::format("dt {:.3g} times the stable estimate at most", dt_ratio_max)
+              : std::string("no contact on the steps that estimate the stable timestep"));
     utils::logmesg(lmp,
                    "Pair {}: energy balance of the run: kinetic energy {:+.6g}, work on the "
                    "contacts {:+.6g} and energy of the fixes {:+.6g} (those with fix_modify "
@@ -186,6 +195,15 @@ void PairGranPlaneHistory::finish()
                    scale > 0.0 ? std::fabs(change) / scale : 0.0, resolution,
                    loop > 0.0 ? 100.0 * pair / loop : 0.0);
   }
+}
+
+// The energy stored in the contacts at the last force computation that tallied it (0 where none
+// did), over all ranks.
+double PairGranPlaneHistory::stored_energy()
+{
+  double mine = eflag_global ? eng_vdwl : 0.0, all = 0.0;
+  MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
 }
 
 // entries summed over steps (the others describe the current step)

@@ -286,3 +286,61 @@ TEST(RunReport, TheEnergyBalanceFallsAsDtSquaredAndTheResolutionFlagsLargeSteps)
   }
   EXPECT_LT(s.compute_vector("cp", 12), M_PI);
 }
+
+// The run report of a collision whose contact begins and ends between two reports (thermo every
+// 10^5 steps) said "no contacts": the resolution counts every step's contacts, by the pair's own
+// normal period 2 pi sqrt(m_reduced / (kn b)), shortest at the largest width b of the 3/2-power
+// law's closed form. A packing at rest reported its balance (round-off) as "1 of the energy": the
+// scale includes the energy stored in its contacts.
+TEST(RunReport, ACollisionBetweenReportsAndAPackingAtRestAreReportedAsSuch)
+{
+  const double kn = 1e10, r = 0.01, v = 1.0, dt = 1e-7;
+  const double m_reduced = 0.5 * 2600.0 * kPi * r * r, kappa = 2.0 / r;
+  const double delta_max =
+      std::pow(15.0 * m_reduced * v * v / (16.0 * kn * std::sqrt(2.0 / kappa)), 0.4);
+  const double width = 2.0 * std::sqrt(2.0 * delta_max / kappa);
+  const double steps = 2.0 * kPi * std::sqrt(m_reduced / (kn * width)) / dt;
+  const std::string log = tmpdir() + "/between_reports.log";
+  {
+    LammpsSession s(log);
+    s.cmds(head_on(0.0102, 0.5 * v,
+                   fmt::format("pair_style gran/plane/history damping no cohesion no tangential "
+                               "no\npair_coeff 1 1 {} 0 0 0 0 0",
+                               kn)));
+    s.cmds(fmt::format("compute cp all pair gran/plane/history\ntimestep {}\nthermo 100000\n"
+                       "run 30000",
+                       dt));
+    EXPECT_EQ(s.compute_vector("cp", 0), 0.0);    // the contact has ended
+    EXPECT_NEAR(s.compute_vector("cp", 12) / steps, 1.0, 1e-6)
+        << s.compute_vector("cp", 12) << " " << steps;
+  }
+  EXPECT_EQ(read_text(log).find("no contacts (entry 13)"), std::string::npos);
+  // a compressed hexagonal packing at rest
+  {
+    LammpsSession s(log);
+    s.cmds(R"(units si
+dimension 2
+atom_style sphere
+boundary p p p
+comm_modify vel yes
+region box block 0 0.199 0 0.17233905535 -0.001 0.001 units box
+create_box 1 box
+lattice custom 0.0199 a1 1 0 0 a2 0 1.7320508075688772 0 a3 0 0 1 basis 0 0 0 basis 0.5 0.5 0
+create_atoms 1 box
+set type 1 diameter 0.02
+set type 1 density/disc 2600
+pair_style gran/plane/history
+pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5 0
+neighbor 0.001 bin
+fix 1 all nve/sphere disc
+fix 2 all enforce2d
+timestep 1e-7
+run 100
+)");
+  }
+  const std::string text = read_text(log);
+  const size_t at = text.find(" of the energy;");
+  ASSERT_NE(at, std::string::npos) << text;
+  const double fraction = std::stod(text.substr(text.rfind('(', at) + 1));
+  EXPECT_LT(fraction, 1e-9) << text.substr(text.rfind('(', at), 40);
+}
