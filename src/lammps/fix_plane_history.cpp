@@ -1,9 +1,13 @@
 // FixPlaneHistory: see fix_plane_history.h.
 #include "fix_plane_history.h"
 
+#include "atom.h"
 #include "comm.h"
+#include "error.h"
 #include "modify.h"
 #include "utils.h"
+
+#include <cmath>
 
 using namespace LAMMPS_NS;
 
@@ -34,6 +38,24 @@ void FixPlaneHistory::write_restart(FILE *fp)
     int size = 0;
     fwrite(&size, sizeof(int), 1, fp);
   }
+}
+
+// A history read from a restart file holds finite values of at most 1e100 in any units (the
+// coefficients' limit): anything else is a corrupt file, which the first step would blame on the
+// coefficients or on atoms moved by hand.
+void FixPlaneHistory::unpack_restart(int nlocal, int nth)
+{
+  FixNeighHistory::unpack_restart(nlocal, nth);
+  for (int n = 0; n < npartner[nlocal]; ++n)
+    for (int k = 0; k < dnum; ++k) {
+      const double value = valuepartner[nlocal][dnum * n + k];
+      if (!(std::fabs(value) <= 1e100))
+        error->one(FLERR,
+                   "Pair gran/plane/history: the restart file's contact history of atoms {} and "
+                   "{} holds {} (value {} of {}): the file is corrupt; write it again, or start "
+                   "from a data file or the input deck",
+                   atom->tag[nlocal], partner[nlocal][n], value, k + 1, dnum);
+    }
 }
 
 static Fix *plane_history_creator(LAMMPS *lmp, int narg, char **arg)

@@ -22,6 +22,7 @@ class FixPlaneHistory : public FixNeighHistory {
   void post_neighbor() override;
   void post_run() override;
   void write_restart(FILE *) override;
+  void unpack_restart(int, int) override;
 
   // Makes the style known to this LAMMPS instance (fix ID all PLANEDEM_NEIGH_HISTORY dnum).
   static void register_style(class Modify *modify);

@@ -63,10 +63,9 @@ PairGranPlaneHistory::~PairGranPlaneHistory()
   delete[] svector;
   delete[] pvector;
   pvector = nullptr;
-  if (!fix_history)
-    modify->delete_fix(dummy_id());
-  else
-    modify->delete_fix(history_id);
+  // either may be gone: an error inside replace_fix (a corrupt restart file) leaves neither
+  for (const std::string &id : {dummy_id(), history_id})
+    if (modify->get_fix_by_id(id)) modify->delete_fix(id);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);

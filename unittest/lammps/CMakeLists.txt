@@ -9,6 +9,9 @@ add_executable(test_pair_lammps main.cpp
   test_conservation.cpp      # momentum and the energy ledgers
   test_stability.cpp)        # timestep stability and its guards
 target_link_libraries(test_pair_lammps PRIVATE lammps_interface GTest::gtest)
+# the pair style's header, for the key its histories carry (a restart file's bytes are located by it)
+target_include_directories(test_pair_lammps PRIVATE ${PROJECT_SOURCE_DIR}/src/lammps
+  ${PROJECT_SOURCE_DIR}/src/core)
 target_compile_definitions(test_pair_lammps PRIVATE
   PLANEDEM_PLUGIN_PATH="${CMAKE_BINARY_DIR}/planedemplugin.so"
   PLANEDEM_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

@@ -3,6 +3,7 @@
 // without their contacts file stop, and read_data adapts the contacts to offset IDs and to a run
 // that stores less.
 #include "decks.h"
+#include "pair_gran_plane_history.h"
 
 #include <gtest/gtest.h>
 
@@ -588,4 +589,38 @@ pair_style gran/plane/history
   text = read_text(log);
   EXPECT_EQ(text.find("those given for type pairs"), std::string::npos) << text;
   EXPECT_EQ(text.find("Not all mixed pair coeffs"), std::string::npos) << text;
+}
+
+// A restart file whose contact history holds NaN or 1e300 (corrupt bytes: here the key of the
+// pair's history, found by its value, overwritten) blamed the coefficients or atoms moved by hand
+// at the first step; it stops where the history is read (the first run's init), naming the atoms
+// and the cure.
+TEST(Restart, ACorruptHistoryStopsWhereItIsRead)
+{
+  const std::string file = tmpdir() + "/corrupt.restart";
+  {
+    LammpsSession s;
+    s.cmds(two_discs_at_rest(3e-6, "pair_coeff 1 1 1e10 5e9 0.1 0.1 0.5 1e5"));
+    s.cmds("run 10\nwrite_restart " + file);
+  }
+  const double key = LAMMPS_NS::PairGranPlaneHistory::pair_key(1, 2);
+  char pattern[sizeof(double)];
+  std::memcpy(pattern, &key, sizeof(double));
+  for (const double bad : {std::nan(""), 1e300}) {
+    std::string bytes = read_text(file);
+    size_t at = 0;
+    int replaced = 0;
+    while ((at = bytes.find(std::string(pattern, sizeof(double)), at)) != std::string::npos) {
+      std::memcpy(&bytes[at], &bad, sizeof(double));
+      ++replaced;
+    }
+    ASSERT_EQ(replaced, 2);    // the pair's history on each of its atoms
+    const std::string corrupt = tmpdir() + "/corrupt2.restart";
+    write_file(corrupt, bytes);
+    LammpsSession s;
+    const std::string msg =
+        error_from([&] { s.cmds("read_restart " + corrupt + "\ncomm_modify vel yes\nrun 0"); });
+    EXPECT_NE(msg.find("the restart file's contact history of atoms"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("the file is corrupt"), std::string::npos) << msg;
+  }
 }
