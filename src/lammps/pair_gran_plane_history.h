@@ -179,7 +179,10 @@ class PairGranPlaneHistory : public Pair {
   template <class F> void settle_dropped_bonds_with(double *stat);
   bool history_of_pair(int i, int j, double *history);
   void write_contacts_for_data_file();
-  void write_contacts_file(const std::string &path, const std::vector<double> &all);
+  void write_contacts_file(const std::string &path, const std::vector<double> &all,
+                           const std::vector<double> &damage_rows);
+  std::vector<double> gather_damage();
+  bigint load_damage(FILE *fp, const std::string &path, int line);
   std::vector<double> gather_contacts();
   void request_contacts(const std::string &file);
   void load_contacts();

@@ -156,17 +156,19 @@ void PairGranPlaneHistory::write_contacts_for_data_file()
   path += ".contacts";
 
   const std::vector<double> all = gather_contacts();
+  const std::vector<double> damage_rows = gather_damage();
   const int row = size_history + 2;
   if (nocoeff) {
-    if (comm->me == 0 && !all.empty())
+    if (comm->me == 0 && (!all.empty() || !damage_rows.empty()))
       error->warning(FLERR,
-                     "Pair {}: write_data nocoeff: the per-contact history of {} contacts is not "
-                     "written (it is named in the coefficients); read_data will start fresh "
+                     "Pair {}: write_data nocoeff: the per-contact history of {} contacts{} is "
+                     "not written (it is named in the coefficients); read_data will start fresh "
                      "contacts",
-                     STYLE, all.size() / row);
+                     STYLE, all.size() / row,
+                     damage_rows.empty() ? "" : " and the per-atom damage");
     return;
   }
-  write_contacts_file(path, all);
+  write_contacts_file(path, all, damage_rows);
   contacts_written = path;
 }
 
@@ -203,9 +205,34 @@ std::vector<double> PairGranPlaneHistory::gather_contacts()
   return all;
 }
 
-// Rank 0 writes the rows of gather_contacts() to path, after the header load_contacts() reads.
+// With damage yes, every atom's damage on rank 0: rows of ID, d_damage, d_bonds_max.
+std::vector<double> PairGranPlaneHistory::gather_damage()
+{
+  if (index_damage < 0) return {};
+  std::vector<double> mine;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    mine.push_back(static_cast<double>(atom->tag[i]));
+    mine.push_back(atom->dvector[index_damage][i]);
+    mine.push_back(atom->dvector[index_bonds_max][i]);
+  }
+  int count = static_cast<int>(mine.size());
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+  std::vector<double> all;
+  if (comm->me == 0) {
+    for (int p = 1; p < comm->nprocs; ++p) offsets[p] = offsets[p - 1] + counts[p - 1];
+    all.resize(offsets.back() + counts.back());
+  }
+  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
+              0, world);
+  return all;
+}
+
+// Rank 0 writes the rows of gather_contacts() to path, after the header load_contacts() reads,
+// and those of gather_damage() after a line "damage N".
 void PairGranPlaneHistory::write_contacts_file(const std::string &path,
-                                               const std::vector<double> &all)
+                                               const std::vector<double> &all,
+                                               const std::vector<double> &damage_rows)
 {
   const int nvalues = size_history, row = nvalues + 2;
   int ok = 1;
@@ -229,6 +256,12 @@ void PairGranPlaneHistory::write_contacts_file(const std::string &path,
         for (int k = 0; k < nvalues; ++k) fmt::print(fp, " {:.17g}", all[r + 2 + k]);
         fputc('\n', fp);
       }
+      if (!damage_rows.empty()) {
+        fmt::print(fp, "damage {}\n", damage_rows.size() / 3);
+        for (size_t r = 0; r < damage_rows.size(); r += 3)
+          fmt::print(fp, "{} {:.17g} {:.17g}\n", static_cast<tagint>(damage_rows[r]),
+                     damage_rows[r + 1], damage_rows[r + 2]);
+      }
       ok = fclose(fp) == 0;
       utils::logmesg(lmp, "Pair {}: {} contacts (their bonds, slip, turns) written to {}\n", STYLE,
                      all.size() / row, path);
@@ -244,12 +277,13 @@ void PairGranPlaneHistory::write_contacts_file(const std::string &path,
 void PairGranPlaneHistory::warn_if_contacts_not_written()
 {
   if (command_option("noinit")) contacts_written.clear();    // that of an earlier write_data
-  if (contacts_written.empty() && (bonds_last > 0.0 || pvector[CONTACTS] > 0.0))
+  if (contacts_written.empty() && (bonds_last > 0.0 || pvector[CONTACTS] > 0.0 || damage))
     error->warning(FLERR,
                    "Pair {}: write_data noinit does not write the per-contact history: the {} "
-                   "bonds and the slip, turns and regions of all {} contacts are lost when this "
+                   "bonds and the slip, turns and regions of all {} contacts{} are lost when this "
                    "file is read (read_data starts fresh contacts)",
-                   STYLE, bonds_last, pvector[CONTACTS]);
+                   STYLE, bonds_last, pvector[CONTACTS],
+                   damage ? ", and the per-atom damage," : "");
 }
 
 // Whether the command now running (write_data, read_data) has this keyword after its file name.
@@ -367,6 +401,7 @@ void PairGranPlaneHistory::load_contacts()
     MPI_Bcast(chunk.data(), rows * row, MPI_DOUBLE, 0, world);
     left_out += keep_local_contacts(chunk, rows, head, rep, add);
   }
+  const bigint damaged = load_damage(fp, path, line);
   if (fp) fclose(fp);
 
   // contacts of atoms that do not exist (deleted since, or the file of another system)
@@ -383,6 +418,8 @@ void PairGranPlaneHistory::load_contacts()
         rep.nx * rep.ny > 1
             ? fmt::format(", each given to the {} x {} copies of replicate", rep.nx, rep.ny)
             : std::string());
+  if (damaged > 0 && comm->me == 0)
+    utils::logmesg(lmp, "Pair {}: the damage of {} atoms read from {}\n", STYLE, damaged, path);
 }
 
 // Rank 0: opens path and reads its three header lines into head (layout, tangential, cohesion,
@@ -458,6 +495,53 @@ std::string PairGranPlaneHistory::read_contact_rows(FILE *fp, const std::string 
                          path, line, row - 2, row - 2);
   }
   return {};
+}
+
+// After the contacts: the per-atom damage ("damage N", then N rows of ID, d_damage,
+// d_bonds_max), where the file has it (written with damage yes) and this run keeps damage;
+// returns how many atoms it set. Rank 0 reads; the rows travel in chunks.
+bigint PairGranPlaneHistory::load_damage(FILE *fp, const std::string &path, int line)
+{
+  char buf[256];
+  int count = 0;
+  std::string why;
+  if (comm->me == 0 && fp && fgets(buf, sizeof(buf), fp)) {
+    ++line;
+    if (sscanf(buf, "damage %d", &count) != 1 || count < 0)
+      why = fmt::format("{} line {}: expected \"damage N\" or the end of the file", path, line);
+  }
+  stop_if_unreadable(why, fp);
+  MPI_Bcast(&count, 1, MPI_INT, 0, world);
+  bigint set = 0;
+  std::vector<double> chunk;
+  const int chunk_rows = 65536;
+  for (int first = 0; first < count; first += chunk_rows) {
+    const int rows = std::min(chunk_rows, count - first);
+    chunk.assign(3 * static_cast<size_t>(rows), 0.0);
+    if (comm->me == 0)
+      for (int r = 0; r < rows && why.empty(); ++r) {
+        ++line;
+        double *v = &chunk[3 * static_cast<size_t>(r)];
+        if (!fgets(buf, sizeof(buf), fp) || sscanf(buf, "%lg %lg %lg", &v[0], &v[1], &v[2]) != 3)
+          why = fmt::format("{} line {}: expected an atom ID, its damage and its most bonds", path,
+                            line);
+      }
+    stop_if_unreadable(why, fp);
+    MPI_Bcast(chunk.data(), 3 * rows, MPI_DOUBLE, 0, world);
+    if (index_damage < 0) continue;    // this run keeps no damage
+    for (int r = 0; r < rows; ++r) {
+      const tagint t = static_cast<tagint>(chunk[3 * r]) + contacts_offset;
+      if (t < 1 || t > atom->map_tag_max) continue;
+      const int i = atom->map(t);
+      if (i < 0 || i >= atom->nlocal) continue;
+      atom->dvector[index_damage][i] = chunk[3 * r + 1];
+      atom->dvector[index_bonds_max][i] = chunk[3 * r + 2];
+      ++set;
+    }
+  }
+  bigint all = 0;
+  MPI_Allreduce(&set, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  return all;
 }
 
 // Every rank stops with rank 0's reason (broadcast) where it has one.

@@ -6,6 +6,7 @@
 
 #include "atom.h"
 #include "error.h"
+#include "fix.h"
 #include "modify.h"
 
 #include <algorithm>
@@ -15,8 +16,12 @@ using namespace LAMMPS_NS;
 void PairGranPlaneHistory::ensure_damage_properties()
 {
   int flag, cols;
-  if (atom->find_custom("damage", flag, cols) < 0)
-    modify->add_fix("PLANEDEM_DAMAGE all property/atom d_damage d_bonds_max ghost no");
+  if (atom->find_custom("damage", flag, cols) < 0) {
+    Fix *fix = modify->add_fix("PLANEDEM_DAMAGE all property/atom d_damage d_bonds_max ghost no");
+    // data files carry the damage in the contacts file (write_contacts_file): a section of
+    // their own would need read_data ... fix PLANEDEM_DAMAGE NULL PLANEDEM_DAMAGE to be read
+    fix->wd_section = 0;
+  }
 }
 
 void PairGranPlaneHistory::find_damage_properties()

@@ -111,6 +111,11 @@ inline std::string read_text(const std::string &path)
   return ss.str();
 }
 
+inline void write_text(const std::string &path, const std::string &text)
+{
+  std::ofstream(path) << text;
+}
+
 // largest |a - b| over the given column range, scaled by `scale`
 inline double max_diff(const std::vector<std::vector<double>> &a,
                        const std::vector<std::vector<double>> &b, int c0, int c1, double scale)

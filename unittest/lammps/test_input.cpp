@@ -16,11 +16,6 @@ namespace {
 
 const std::string ps = "pair_style gran/plane/history\n";
 
-void write_text(const std::string &path, const char *text)
-{
-  std::ofstream(path) << text;
-}
-
 // potentials/ on LAMMPS_POTENTIALS, as tools/lmp sets it: material files found by name
 void find_potentials()
 {

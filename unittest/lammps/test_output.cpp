@@ -126,8 +126,10 @@ run 1000
   EXPECT_EQ(s.equal("c_dsum"), 2.0);    // both discs lost their only bond
 }
 
-// The per-atom damage goes through a data file: write_data writes the PLANEDEM_DAMAGE section;
-// pair_style ... damage yes before read_data defines the property it is read into.
+// The per-atom damage goes through a data file, in its contacts file: pair_style ... damage yes
+// before read_data is all it takes (the data file's own PLANEDEM_DAMAGE section needed read_data
+// ... fix PLANEDEM_DAMAGE NULL PLANEDEM_DAMAGE, and without it read_data stopped with LAMMPS's
+// "Unknown identifier"). A data file of that older form still reads with the fix keyword.
 TEST(Output, DamageRoundTripsThroughADataFile)
 {
   const std::string file = tmpdir() + "/damage.data";
@@ -135,20 +137,34 @@ TEST(Output, DamageRoundTripsThroughADataFile)
     LammpsSession s;
     s.cmds(damaged_pair(1e10, 1e5) + "run 3000\nwrite_data " + file + "\n");
   }
-  LammpsSession s;
-  s.cmds(fixed_deck);
-  s.cmds(fmt::format(R"(
+  EXPECT_EQ(read_text(file).find("PLANEDEM_DAMAGE"), std::string::npos);
+  const auto damage_after_reading = [&](const std::string &read_options) {
+    LammpsSession s;
+    s.cmds(fixed_deck);
+    s.cmds(fmt::format(R"(
 pair_style gran/plane/history damage yes
-read_data {} fix PLANEDEM_DAMAGE NULL PLANEDEM_DAMAGE
+read_data {} {}
 compute dmg all property/atom d_damage d_bonds_max
 compute sum all reduce sum c_dmg[1] c_dmg[2]
 thermo_style custom step c_sum[1] c_sum[2]
 neighbor 0.001 bin
 run 0
 )",
-                     file));
-  EXPECT_EQ(s.equal("c_sum[1]"), 2.0);    // both detached, as written
-  EXPECT_EQ(s.equal("c_sum[2]"), 2.0);    // each had one bond at most
+                       file, read_options));
+    return std::make_pair(s.equal("c_sum[1]"), s.equal("c_sum[2]"));
+  };
+  auto sums = damage_after_reading("");
+  EXPECT_EQ(sums.first, 2.0);     // both detached, as written
+  EXPECT_EQ(sums.second, 2.0);    // each had one bond at most
+  // the older form: the damage in a section of the data file, none in its contacts file
+  std::string contacts = read_text(file + ".contacts");
+  const size_t block = contacts.find("\ndamage ");
+  ASSERT_NE(block, std::string::npos);
+  write_text(file + ".contacts", contacts.substr(0, block + 1));
+  write_text(file, read_text(file) + "\nPLANEDEM_DAMAGE\n\n1 1 1\n2 1 1\n");
+  sums = damage_after_reading("fix PLANEDEM_DAMAGE NULL PLANEDEM_DAMAGE");
+  EXPECT_EQ(sums.first, 2.0);
+  EXPECT_EQ(sums.second, 2.0);
 }
 
 // The cumulative entries of compute pair accumulate on each rank between the steps that report

@@ -342,12 +342,6 @@ std::string cluster_contacts_at_step_10(const std::string &file)
   return read_text(file + ".contacts");
 }
 
-void write_file(const std::string &path, const std::string &text)
-{
-  std::ofstream out(path);
-  out << text;
-}
-
 // The lines of a text, and the text of lines.
 std::vector<std::string> lines_of(const std::string &text)
 {
@@ -411,9 +405,9 @@ TEST(DataFile, ContactsOfAtomsThatDoNotExistAreLeftOutAndCountedExactly)
   lines[1] = with_count(lines[1], rows + 2);
   const std::string log = tmpdir() + "/missing.log";
   for (const char *map : {"array", "hash"}) {
-    write_file(file + ".contacts", original);
+    write_text(file + ".contacts", original);
     const Continued plain = continue_with(file, map, "", log);
-    write_file(file + ".contacts", text_of(lines));
+    write_text(file + ".contacts", text_of(lines));
     const Continued extra = continue_with(file, map, "", log);
     EXPECT_NE(read_text(log).find(fmt::format("2 of the {} contacts in", rows + 2)),
               std::string::npos)
@@ -423,7 +417,7 @@ TEST(DataFile, ContactsOfAtomsThatDoNotExistAreLeftOutAndCountedExactly)
     EXPECT_EQ(max_diff(plain.atoms, extra.atoms, 0, 2, 0.2), 0.0) << map;
   }
   // the highest IDs deleted before the first run: the rows that name them, counted here
-  write_file(file + ".contacts", original);
+  write_text(file + ".contacts", original);
   const int natoms = static_cast<int>(continue_with(file, "array", "", log).atoms.size()) - 1;
   const int keep = natoms - 5;
   size_t naming = 0;
@@ -453,7 +447,7 @@ TEST(DataFile, ABondNamedBetweenAtomsFarApartIsCountedAsLost)
   const std::string values = lines[3].substr(lines[3].find(' ', lines[3].find(' ') + 1));
   lines.push_back(fmt::format("1 {}{}", plain.atoms.size() - 1, values));
   lines[1] = with_count(lines[1], lines.size() - 3);
-  write_file(file + ".contacts", text_of(lines));
+  write_text(file + ".contacts", text_of(lines));
   const Continued far = continue_with(file, "array", "", log);
   EXPECT_EQ(far.lost, 1.0);
   EXPECT_EQ(far.contacts, plain.contacts);
@@ -468,7 +462,7 @@ TEST(DataFile, AContactsFileWithLinesThatDoNotFitOrNotFiniteValuesStops)
   const std::string file = tmpdir() + "/unfit.data";
   const std::vector<std::string> lines = lines_of(cluster_contacts_at_step_10(file));
   const auto stop_of = [&](std::vector<std::string> edited) {
-    write_file(file + ".contacts", text_of(edited));
+    write_text(file + ".contacts", text_of(edited));
     LammpsSession s;
     return error_from([&] { continue_cluster_from_data(s, file, 10); });
   };
@@ -568,10 +562,10 @@ pair_style gran/plane/history
 )";
   const std::string log = tmpdir() + "/cross.log", data = tmpdir() + "/cross.data";
   const std::string mixed_file = tmpdir() + "/mixed.plane", cross_file = tmpdir() + "/cross.plane";
-  write_file(cross_file,
+  write_text(cross_file,
              "# UNITS: si\nrock rock 1e10 5e9 0.1 0.1 0.5 1e5\n"
              "steel steel 1e13 4e12 0.1 0.1 0.3 0\nrock steel 1e12 4e11 0.1 0.1 0.3 0\n");
-  write_file(mixed_file, "# UNITS: si\nrock rock 1e10 5e9 0.1 0.1 0.5 1e5\n"
+  write_text(mixed_file, "# UNITS: si\nrock rock 1e10 5e9 0.1 0.1 0.5 1e5\n"
                          "soft soft 2e9 1e9 0.1 0.1 0.5 1e5\n");
   {
     LammpsSession s(log);
@@ -616,7 +610,7 @@ TEST(Restart, ACorruptHistoryStopsWhereItIsRead)
     }
     ASSERT_EQ(replaced, 2);    // the pair's history on each of its atoms
     const std::string corrupt = tmpdir() + "/corrupt2.restart";
-    write_file(corrupt, bytes);
+    write_text(corrupt, bytes);
     LammpsSession s;
     const std::string msg =
         error_from([&] { s.cmds("read_restart " + corrupt + "\ncomm_modify vel yes\nrun 0"); });
