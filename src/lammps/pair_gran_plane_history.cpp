@@ -117,9 +117,9 @@ void PairGranPlaneHistory::settings(int narg, char **arg)
                    STYLE, v);
     }
   }
-  // fix property/atom may precede the box: damage yes before read_data lets read_data read the
-  // PLANEDEM_DAMAGE section of a data file written with it (read_data ... fix PLANEDEM_DAMAGE
-  // NULL PLANEDEM_DAMAGE)
+  // fix property/atom may precede the box: damage yes before read_data gives the damage of the
+  // contacts file a place, and lets read_data ... fix PLANEDEM_DAMAGE NULL PLANEDEM_DAMAGE read
+  // the PLANEDEM_DAMAGE section of data files of earlier versions
   if (damage) ensure_damage_properties();
 }
 
