@@ -182,6 +182,7 @@ class PairGranPlaneHistory : public Pair {
   void write_contacts_file(const std::string &path, const std::vector<double> &all,
                            const std::vector<double> &damage_rows);
   std::vector<double> gather_damage();
+  std::vector<double> gathered_on_root(const std::vector<double> &mine);
   bigint load_damage(FILE *fp, const std::string &path, int line);
   std::vector<double> gather_contacts();
   void request_contacts(const std::string &file);

@@ -172,6 +172,22 @@ void PairGranPlaneHistory::write_contacts_for_data_file()
   contacts_written = path;
 }
 
+// Every rank's values, one after the other in rank order, on rank 0 (empty elsewhere).
+std::vector<double> PairGranPlaneHistory::gathered_on_root(const std::vector<double> &mine)
+{
+  int count = static_cast<int>(mine.size());
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+  std::vector<double> all;
+  if (comm->me == 0) {
+    for (int p = 1; p < comm->nprocs; ++p) offsets[p] = offsets[p - 1] + counts[p - 1];
+    all.resize(offsets.back() + counts.back());
+  }
+  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
+              0, world);
+  return all;
+}
+
 // Every contact once, from the atom with the smaller ID, on rank 0: rows of i, j and the values
 // (in i's view).
 std::vector<double> PairGranPlaneHistory::gather_contacts()
@@ -192,17 +208,7 @@ std::vector<double> PairGranPlaneHistory::gather_contacts()
       mine.insert(mine.end(), e + 1, e + 1 + nvalues);
     }
   }
-  int count = static_cast<int>(mine.size());
-  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
-  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-  std::vector<double> all;
-  if (comm->me == 0) {
-    for (int p = 1; p < comm->nprocs; ++p) offsets[p] = offsets[p - 1] + counts[p - 1];
-    all.resize(offsets.back() + counts.back());
-  }
-  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
-              0, world);
-  return all;
+  return gathered_on_root(mine);
 }
 
 // With damage yes, every atom's damage on rank 0: rows of ID, d_damage, d_bonds_max.
@@ -215,17 +221,7 @@ std::vector<double> PairGranPlaneHistory::gather_damage()
     mine.push_back(atom->dvector[index_damage][i]);
     mine.push_back(atom->dvector[index_bonds_max][i]);
   }
-  int count = static_cast<int>(mine.size());
-  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
-  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-  std::vector<double> all;
-  if (comm->me == 0) {
-    for (int p = 1; p < comm->nprocs; ++p) offsets[p] = offsets[p - 1] + counts[p - 1];
-    all.resize(offsets.back() + counts.back());
-  }
-  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
-              0, world);
-  return all;
+  return gathered_on_root(mine);
 }
 
 // Rank 0 writes the rows of gather_contacts() to path, after the header load_contacts() reads,

@@ -105,6 +105,22 @@ inline void load_cluster(LammpsSession &s, int steps, const std::string &newton 
   s.file(test_dir + "/cluster.lmp");
 }
 
+// Two discs of atom types 1 and 2, 0.0199 apart (overlapping by 1e-4), in a periodic box; no
+// pair style yet.
+inline const std::string two_types = R"(units si
+dimension 2
+atom_style sphere
+boundary p p p
+comm_modify vel yes
+region box block 0 0.1 0 0.1 -0.001 0.001 units box
+create_box 2 box
+create_atoms 1 single 0.05 0.05 0 units box
+create_atoms 2 single 0.0699 0.05 0 units box
+set group all diameter 0.02
+set group all density/disc 2600
+neighbor 0.001 bin
+)";
+
 // The message of the error the deck ends in, or "" when it runs through.
 inline std::string error_of(const std::string &deck)
 {

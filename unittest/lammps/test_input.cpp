@@ -307,32 +307,18 @@ TEST(PotentialFile, NullLeavesATypeToAnotherStyle)
 {
   const std::string pot = tmpdir() + "/null.plane";
   write_text(pot, "# name name kn ks zeta_n zeta_s mu c\nrock rock 1e10 5e9 0.1 0.1 0.5 1e5\n");
-  const std::string two_types = R"(units si
-dimension 2
-atom_style sphere
-boundary p p p
-comm_modify vel yes
-region box block 0 0.1 0 0.1 -0.001 0.001 units box
-create_box 2 box
-create_atoms 1 single 0.05 0.05 0 units box
-create_atoms 2 single 0.0699 0.05 0 units box
-set group all diameter 0.02
-set group all density/disc 2600
-neighbor 0.001 bin
-fix 1 all nve/sphere disc
-fix 2 all enforce2d
-timestep 1e-7
-)";
+  const std::string run = "fix 1 all nve/sphere disc\nfix 2 all enforce2d\ntimestep 1e-7\n";
   EXPECT_EQ(
-      error_of(two_types +
+      error_of(two_types + run +
                "pair_style hybrid gran/plane/history gran/hooke/history 2e7 NULL 0 NULL 0.5 0\n"
                "pair_coeff * * gran/plane/history " +
                pot +
                " rock NULL\npair_coeff 1 2 gran/hooke/history\n"
                "pair_coeff 2 2 gran/hooke/history\nrun 10\n"),
       "");
-  const std::string msg = error_of(two_types + "pair_style gran/plane/history\npair_coeff * * " +
-                                   pot + " NULL rock\nrun 10\n");
+  const std::string msg =
+      error_of(two_types + run + "pair_style gran/plane/history\npair_coeff * * " + pot +
+               " NULL rock\nrun 10\n");
   EXPECT_NE(msg.find("All pair coeffs are not set"), std::string::npos) << msg;
 }
 

@@ -546,20 +546,7 @@ TEST(DataFile, ReplicateCopiesTheContactsIntoEveryCopy)
 // nor LAMMPS's "Not all mixed pair coeffs" (which counted every cross pair of a potential file).
 TEST(DataFile, WriteDataNamesTheCrossPairsItCannotKeep)
 {
-  const std::string two_types = R"(units si
-dimension 2
-atom_style sphere
-boundary p p p
-comm_modify vel yes
-region box block 0 0.1 0 0.1 -0.001 0.001 units box
-create_box 2 box
-create_atoms 1 single 0.05 0.05 0 units box
-create_atoms 2 single 0.0699 0.05 0 units box
-set group all diameter 0.02
-set group all density/disc 2600
-neighbor 0.001 bin
-pair_style gran/plane/history
-)";
+  const std::string pair = two_types + "pair_style gran/plane/history\n";
   const std::string log = tmpdir() + "/cross.log", data = tmpdir() + "/cross.data";
   const std::string mixed_file = tmpdir() + "/mixed.plane", cross_file = tmpdir() + "/cross.plane";
   write_text(cross_file,
@@ -569,7 +556,7 @@ pair_style gran/plane/history
                          "soft soft 2e9 1e9 0.1 0.1 0.5 1e5\n");
   {
     LammpsSession s(log);
-    s.cmds(two_types + "pair_coeff * * " + cross_file + " rock steel\nrun 0\nwrite_data " + data +
+    s.cmds(pair + "pair_coeff * * " + cross_file + " rock steel\nrun 0\nwrite_data " + data +
            "\nwrite_data " + data + ".ij pair ij");
   }
   std::string text = read_text(log);
@@ -578,7 +565,7 @@ pair_style gran/plane/history
   EXPECT_EQ(text.find("those given", text.find("write_data " + data + ".ij")), std::string::npos);
   {
     LammpsSession s(log);
-    s.cmds(two_types + "pair_coeff * * " + mixed_file + " rock soft\nrun 0\nwrite_data " + data);
+    s.cmds(pair + "pair_coeff * * " + mixed_file + " rock soft\nrun 0\nwrite_data " + data);
   }
   text = read_text(log);
   EXPECT_EQ(text.find("those given for type pairs"), std::string::npos) << text;
