@@ -12,7 +12,8 @@ endfunction()
 # (contact_result.h, plain structs, is covered by test_plane_contact)
 foreach(header contact_params contact_state contact_step damping_width history_layout interval_set
                kinematics material_table normal_profile normal_resultants polynomial
-               quadrature reanchor region_rule slip_profile stable_timestep tangential_cap trig work)
+               quadrature reanchor region_rule slip_profile stable_timestep tangential_cap trig
+               virtual_work work)
   add_unit_test(test_${header} core/test_${header}.cpp)
 endforeach()
 add_unit_test(test_plane_contact core/test_plane_contact.cpp)

@@ -22,6 +22,11 @@ struct ContactParams {
   // joining with it extended (pair_style ... slip quadratic): cheaper, but it ratchets under
   // cyclic loads (docs/model.md); false: the exact piecewise offset, material joining unstrained
   bool slip_quadratic = false;
+  // the resultants of contacts that can bond are the virtual work of their distributed forces
+  // on the paper's displacements (the derivatives of the stored energy: pair_style ... moment
+  // work), and dropping the common turn keeps their normal displacement; false: the paper's
+  // F_n, F_s, M and torques (docs/model.md, "Energy under rotation")
+  bool moment_work = false;
   // The modulus form (size-independent material): where modulus > 0, each contact takes
   // kn = modulus / (r_i + r_j) from its own radii and ks = kn / kratio (at_radii()); kn and ks
   // above are then unused.

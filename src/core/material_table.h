@@ -125,6 +125,7 @@ inline ContactParams mix(const ContactParams &a, const ContactParams &b)
   m.tension = std::min(a.tension, b.tension);
   m.rolling = a.rolling && b.rolling;
   m.slip_quadratic = a.slip_quadratic || b.slip_quadratic;
+  m.moment_work = a.moment_work || b.moment_work;
   if (a.modulus > 0.0 && b.modulus > 0.0) {
     m.modulus = harmonic(a.modulus, b.modulus);
     const double shear = harmonic(a.modulus / a.kratio, b.modulus / b.kratio);

@@ -15,6 +15,7 @@
 //   5 normal_resultants.h  F_n, M, int x^2, energy, dashpot work
 //   6 tangential_cap.h     the point-wise cap on f_s, its integrals, and (7) the slip offset
 //                          (slip_profile.h: its pieces, and how a step's are built)
+//     virtual_work.h       (moment work) a bond's resultants as the derivatives of its energy
 //   8 work.h               the work of the elements on the contact over the step
 //   9 reanchor.h           the reference the next step starts from (applied by advance())
 // contact_step.h runs one contact's whole step around evaluate() (history in, history out).
@@ -33,6 +34,7 @@
 #include "reanchor.h"
 #include "region_rule.h"
 #include "tangential_cap.h"
+#include "virtual_work.h"
 #include "work.h"
 
 #include <algorithm>
@@ -80,6 +82,7 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   out.stiff_r = p.kn * nr.second_moment;
 
   bool gross_sliding = false;
+  double Ms = 0.0;    // int f_s x dx
   if constexpr (F::tangential) {
     if (p.ks > 0.0) {
       const detail::ShearDisplacement us = detail::shear_displacement(k, s);
@@ -87,6 +90,7 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
           detail::tangential<F>(p, R, n.fn, region.compressed, us.us, n.eta_s_dt * us.dus, us.dus,
                                 s.slip_prev, g.energy, s.slip);
       out.Fs = tr.Fs;
+      Ms = tr.Mt + s.origin * tr.Fs;
       out.energy += tr.energy / (2.0 * p.ks);
       out.dissipated_damping += tr.dissipated_damping;
       out.dissipated_slip = tr.dissipated_slip;
@@ -97,6 +101,8 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
 
   out.Ti = out.M + k.arm_i * out.Fs;
   out.Tj = -out.M + k.arm_j * out.Fs;
+  if (F::cohesion && p.moment_work && can_bond(p))
+    detail::virtual_work_resultants(out, k, s, g, Ms);
   out.work = detail::work_of(out, k, s);
   s.Fn_last = out.Fn;
   s.Fs_last = out.Fs;

@@ -127,6 +127,20 @@ namespace detail {
                          B + kappa * shift + s.normal[1], s.normal[2]);
   }
 
+  // moment work: what dropping the common turn changes of u_n (the kept turns' tilt and parting,
+  // before and after), kept in a bond's normal offset so that every material point keeps its
+  // normal displacement (for unequal kept turns the change is first order in the step's turn)
+  inline Quadratic common_turn_normal(const ReanchorChoice &c, double arm_i, double arm_j,
+                                      const ContactState &s)
+  {
+    const TurnTrig a0 = turn_trig(s.theta_i), b0 = turn_trig(s.theta_j);
+    const TurnTrig a1 = turn_trig(c.keep_i), b1 = turn_trig(c.keep_j);
+    const double A = -arm_i * (a0.one_minus_cos - a1.one_minus_cos) -
+                     arm_j * (b0.one_minus_cos - b1.one_minus_cos);
+    const double B = (b0.sin - a0.sin) - (b1.sin - a1.sin);
+    return linear(A + B * s.origin, B);
+  }
+
 }    // namespace detail
 
 // The re-anchoring of the state the contact's last evaluation left.
@@ -153,6 +167,8 @@ inline Reanchor reanchor_of(const ContactParams &p, double ri, double rj, const 
   Quadratic normal = c.bond ? Quadratic::of(s.normal[0], s.normal[1], s.normal[2]) : Quadratic();
   if (c.rolled_off && c.bond)
     normal = detail::rolled_off_normal(c, ri, rj, arm_i, arm_j, s, r.shift);
+  else if (c.bond && c.turns && p.moment_work)
+    normal = normal + detail::common_turn_normal(c, arm_i, arm_j, s);
   for (int m = 0; m < 3; ++m) r.normal[m] = normal.c[m];
   return r;
 }

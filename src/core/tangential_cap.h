@@ -25,6 +25,7 @@ namespace detail {
 
   struct TangentialResult {
     double Fs = 0.0, energy = 0.0, dissipated_damping = 0.0, dissipated_slip = 0.0;
+    double Mt = 0.0;               // int f_s t dt: the virtual-work resultants take its moment
     bool gross_sliding = false;    // every point of the region at the cap
   };
 
@@ -108,7 +109,9 @@ namespace detail {
       const GaussNodes g = gauss_nodes(t0, t1);
       for (int k = 0; k < 3; ++k) {
         const double t = g.t[k], w = g.w[k], sp = spring(t);
-        out.Fs += w * f(t);
+        const double ft = f(t);
+        out.Fs += w * ft;
+        out.Mt += w * ft * t;
         if (energy) out.energy += w * sp * sp;
         if constexpr (F::damping) out.dissipated_damping += w * damper(t) * dus(t);
         if (slips) out.dissipated_slip += w * dslip(t) * sp;

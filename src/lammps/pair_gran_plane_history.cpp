@@ -84,20 +84,23 @@ void PairGranPlaneHistory::settings(int narg, char **arg)
   keywords = pd::FeatureSet();
   rolling = true;
   slip_quadratic = false;
+  moment_work = false;
   damage = false;
   for (int iarg = 0; iarg < narg; iarg += 2) {
     const std::string key = arg[iarg];
     // a stray word (a value without its keyword, a number) is named as such, not as a keyword
     // that lacks its value
-    static const char *const known = "damping, cohesion, tangential, damage, rolling, slip";
+    static const char *const known = "damping, cohesion, tangential, damage, rolling, slip, moment";
     if (key != "damping" && key != "cohesion" && key != "tangential" && key != "damage" &&
-        key != "rolling" && key != "slip")
+        key != "rolling" && key != "slip" && key != "moment")
       error->all(FLERR,
                  "Pair style {}: unknown keyword {} (the keywords are {}, each with a value)",
                  STYLE, key, known);
     if (iarg + 1 >= narg)
       error->all(FLERR, "Pair style {}: keyword {} needs a value ({})", STYLE, key,
-                 key == "slip" ? "plastic, quadratic or elastic" : "yes or no");
+                 key == "slip"     ? "plastic, quadratic or elastic"
+                 : key == "moment" ? "paper or work"
+                                   : "yes or no");
     if (key == "damping")
       keywords.damping = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     else if (key == "cohesion")
@@ -108,7 +111,12 @@ void PairGranPlaneHistory::settings(int narg, char **arg)
       damage = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     else if (key == "rolling")
       rolling = utils::logical(FLERR, arg[iarg + 1], false, lmp);
-    else if (key == "slip") {
+    else if (key == "moment") {
+      const std::string v = arg[iarg + 1];
+      if (v != "paper" && v != "work")
+        error->all(FLERR, "Pair style {}: moment must be paper or work, not {}", STYLE, v);
+      moment_work = v == "work";
+    } else if (key == "slip") {
       const std::string v = arg[iarg + 1];
       keywords.plastic = v == "plastic" || v == "quadratic";
       slip_quadratic = v == "quadratic";
@@ -330,13 +338,15 @@ void PairGranPlaneHistory::setup()
   count_loaded_bonds();
   if (changed && comm->me == 0) {
     auto state = [](bool on, bool keyword) { return on ? "yes" : (keyword ? "unused" : "no"); };
-    utils::logmesg(
-        lmp,
-        "Pair {} kernel: damping {}, cohesion {}, tangential {}, slip {} (\"unused\": "
-        "switched on, but no coefficient uses it); {} history values per contact\n",
-        STYLE, state(running.damping, keywords.damping), state(running.cohesion, keywords.cohesion),
-        state(running.tangential, keywords.tangential),
-        keywords.plastic ? (slip_quadratic ? "quadratic" : "plastic") : "elastic", size_history);
+    utils::logmesg(lmp,
+                   "Pair {} kernel: damping {}, cohesion {}, tangential {}, slip {}, moment {} "
+                   "(\"unused\": switched on, but no coefficient uses it); {} history values per "
+                   "contact\n",
+                   STYLE, state(running.damping, keywords.damping),
+                   state(running.cohesion, keywords.cohesion),
+                   state(running.tangential, keywords.tangential),
+                   keywords.plastic ? (slip_quadratic ? "quadratic" : "plastic") : "elastic",
+                   moment_work ? "work" : "paper", size_history);
   }
   kernel_logged = true;
 }

@@ -105,6 +105,7 @@ class PairGranPlaneHistory : public Pair {
   bool damage = false;    // keep per-atom d_damage and d_bonds_max (fix property/atom)
   bool rolling = true;    // unbonded contacts keep their rolling moment (ContactParams::rolling)
   bool slip_quadratic = false;    // slip quadratic (ContactParams::slip_quadratic)
+  bool moment_work = false;       // moment work (ContactParams::moment_work)
   bool kernel_logged = false;
   // the coefficients the kernel runs with, per type pair (index itype * (ntypes + 1) + jtype):
   // those of pair_coeff, with the features that do not run set to zero where the history layout

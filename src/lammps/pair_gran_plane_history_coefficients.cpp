@@ -203,6 +203,7 @@ double PairGranPlaneHistory::init_one(int i, int j)
   if (i == atom->ntypes && j == i) mixed_flag = cross_pairs_unlike_their_mixing().empty();
   params[i][j].rolling = params[j][i].rolling = rolling;
   params[i][j].slip_quadratic = params[j][i].slip_quadratic = slip_quadratic;
+  params[i][j].moment_work = params[j][i].moment_work = moment_work;
   const double cut = maxrad[i] + maxrad[j] + max_stretch;
   return cut > 0.0 ? cut : 0.0;
 }
@@ -214,9 +215,9 @@ double PairGranPlaneHistory::init_one(int i, int j)
 // being misread (files written before this stamp carry 0 there).
 void PairGranPlaneHistory::write_restart_settings(FILE *fp)
 {
-  // slip: 0 elastic, 1 plastic, 2 quadratic
+  // slip: 0 elastic, 1 plastic, 2 quadratic; + 4: moment work
   int flags[5] = {keywords.damping, keywords.cohesion, keywords.tangential,
-                  keywords.plastic ? (slip_quadratic ? 2 : 1) : 0,
+                  (keywords.plastic ? (slip_quadratic ? 2 : 1) : 0) | (moment_work ? 4 : 0),
                   damage | (rolling ? 0 : 2) | (size_history << 2)};
   fwrite(flags, sizeof(int), 5, fp);
   double totals[NTOTALS];
@@ -237,8 +238,9 @@ void PairGranPlaneHistory::read_restart_settings(FILE *fp)
   keywords.damping = flags[0];
   keywords.cohesion = flags[1];
   keywords.tangential = flags[2];
-  keywords.plastic = flags[3] != 0;
-  slip_quadratic = flags[3] == 2;
+  keywords.plastic = (flags[3] & 3) != 0;
+  slip_quadratic = (flags[3] & 3) == 2;
+  moment_work = (flags[3] & 4) != 0;
   const int layout = flags[4] >> 2;
   bool found = false;
   for (int t = 0; t < 2 && !found; ++t)
@@ -301,6 +303,7 @@ void PairGranPlaneHistory::read_restart(FILE *fp)
         params[i][j] = pd::from_array(v);
         params[i][j].rolling = rolling;
         params[i][j].slip_quadratic = slip_quadratic;
+        params[i][j].moment_work = moment_work;
         params[j][i] = params[i][j];
         explicit_flag[j][i] = explicit_flag[i][j];
       }

@@ -1,6 +1,7 @@
 // Fuzz driver of the contact-law core: seeded random trajectories over all 16 feature sets and
 // both rolling settings, ordinary and extreme (weak contacts with large tensile stretch, radius
-// ratios up to 1:20, turns up to 0.2 rad per step), checking at every evaluation
+// ratios up to 1:20, turns up to 0.2 rad per step), a quarter of them with moment work
+// (virtual_work.h: the cap and the reference apply to the others), checking at every evaluation
 //   - finite outputs and state;
 //   - angular momentum: T_i + T_j = (r'_i + r'_j) F_s, with r'_i + r'_j the centre distance;
 //   - swap symmetry: the same contact seen from j gives the same forces, mirrored;
@@ -96,6 +97,7 @@ Trajectory random_trajectory(std::mt19937_64 &rng)
   t.rot_common = turn * (U(rng) - 0.5);
   t.rot_rel = turn * (U(rng) - 0.5);
   t.rot_noise = turn * U(rng);
+  t.p.moment_work = U(rng) < 0.25;    // drawn last: the other draws are those of before
   return t;
 }
 
@@ -181,12 +183,16 @@ void check_evaluation(const Trajectory &t, const PairGeometry &g, const ContactS
     if (std::fabs(rj.M + r.M) > tol * (ext + r.width)) c.fail("swap M", -rj.M, r.M);
   }
 
+  // moment work changes a bond's F_s at first order in its turns (virtual_work.h): the cap and
+  // the paper's integrals hold for the others
+  const bool papers = !(F::cohesion && t.p.moment_work && can_bond(t.p));
+
   // resultant cap
   if constexpr (F::tangential) {
     const double coh = F::cohesion ? t.p.cohesion : 0.0;
     const double T = F::cohesion ? t.p.tension : 0.0;
     const double bound = coh * r.width + t.p.mu * (r.Fn + T * r.tension_width);
-    if (std::fabs(r.Fs) > std::max(bound, 0.0) + 1e-9 * (scaleF + coh * r.width))
+    if (papers && std::fabs(r.Fs) > std::max(bound, 0.0) + 1e-9 * (scaleF + coh * r.width))
       c.fail("|Fs| above the cap", std::fabs(r.Fs), bound);
   }
   const double energy_tol = 1e-9 * (std::fabs(r.energy) + scaleF * (r.width + 1e-300));
@@ -194,7 +200,7 @@ void check_evaluation(const Trajectory &t, const PairGeometry &g, const ContactS
   if (r.dissipated_damping < -energy_tol) c.fail("negative damping work", r.dissipated_damping, 0);
   if (r.dissipated_slip < -energy_tol) c.fail("negative slip work", r.dissipated_slip, 0);
 
-  if (!with_reference || s.region.empty()) return;
+  if (!with_reference || s.region.empty() || !papers) return;
   ++c.tally.references;
   const pointwise::Output ref =
       pointwise::integrate(test_support::pointwise_input<F>(t.p, g, before, s, r));
@@ -270,8 +276,9 @@ void dispatch(const Trajectory &t, std::mt19937_64 &rng, const Options &o, Tally
     PLANEDEM_CASE(5)
     PLANEDEM_CASE(6)
     PLANEDEM_CASE(7)
-    PLANEDEM_CASE(8) PLANEDEM_CASE(9) PLANEDEM_CASE(10) PLANEDEM_CASE(11) PLANEDEM_CASE(12)
-        PLANEDEM_CASE(13) PLANEDEM_CASE(14) PLANEDEM_CASE(15)
+    PLANEDEM_CASE(8)
+    PLANEDEM_CASE(9) PLANEDEM_CASE(10) PLANEDEM_CASE(11) PLANEDEM_CASE(12) PLANEDEM_CASE(13)
+        PLANEDEM_CASE(14) PLANEDEM_CASE(15)
 #undef PLANEDEM_CASE
   }
 }

@@ -209,3 +209,65 @@ TEST(Conservation, KineticEnergyPlusTheWorkOnTheContactsIsConserved)
                 c.name, work, counted, 100 * (counted - work) / work);
   }
 }
+
+// issue 19, item 3, in LAMMPS: a disc bonded to a fixed one, pressed with 100 N/m and spun at
+// 100 rad/s, undamped (bench/spin_energy/test_energy_under_spin.cpp in the core). Kinetic,
+// rotational (the disc's m r^2 / 2, as fix nve/sphere disc), stored and the pressing force's
+// energy: with moment work it gains nothing (sampled every 1000 steps over 0.02 s; at most a
+// loss of a few percent, the slip offset's merges), with the paper's moment it swings by more
+// than 5% of its energy. pair_style names the moment in the log, and restart files keep it.
+TEST(Conservation, ASpinningBondGainsNoEnergyWithMomentWork)
+{
+  const double P = 100.0, kn = 1e10, r = 0.01;
+  const double delta0 = std::pow(P / (4.0 / 3.0 * kn * std::sqrt(r)), 2.0 / 3.0);
+  const std::string log = tmpdir() + "/moment.log", file = tmpdir() + "/moment.restart";
+  const auto swing = [&](const char *moment) {
+    LammpsSession s(log);
+    s.cmds(two_discs(0.02 - delta0) + fmt::format(R"(
+pair_style gran/plane/history moment {}
+pair_coeff 1 1 {} 4e9 0 0 0.5 1e8 tension 1e8
+neighbor 0.02 bin
+group mover id 2
+fix 1 mover nve/sphere disc
+fix 2 all enforce2d
+fix press mover addforce {} 0 0
+set atom 2 omega 0 0 100
+timestep 2e-7
+compute pa all property/atom mass radius omegaz
+variable erot atom 0.25*c_pa[1]*c_pa[2]^2*c_pa[3]^2
+compute er all reduce sum v_erot
+variable x2 equal x[2]
+thermo_style custom step ke c_er pe v_x2
+run 0
+)",
+                                                  moment, kn, -P));
+    const double x0 = s.equal("v_x2");
+    const auto energy = [&] {
+      return s.equal("ke") + s.equal("c_er") + s.equal("pe") + P * (s.equal("v_x2") - x0);
+    };
+    const double E0 = energy();
+    double most = 0.0, least = 0.0;
+    for (int k = 0; k < 100; ++k) {
+      s.cmd("run 1000");
+      const double e = (energy() - E0) / E0;
+      most = std::max(most, e);
+      least = std::min(least, e);
+    }
+    if (std::string(moment) == "work") s.cmd("write_restart " + file);
+    return std::make_pair(most, least);
+  };
+  const auto work = swing("work");
+  EXPECT_NE(read_text(log).find("slip plastic, moment work"), std::string::npos);
+  EXPECT_LT(work.first, 1e-5);
+  EXPECT_GT(work.second, -0.06);
+  const auto paper = swing("paper");
+  std::printf("[ spin     ] (E - E0) / E0 within [%+.3e, %+.3e] with moment work, [%+.3e, %+.3e] "
+              "with the paper's\n",
+              work.second, work.first, paper.second, paper.first);
+  EXPECT_GT(std::max(paper.first, -paper.second), 0.05);
+  {
+    LammpsSession s(log);
+    s.cmds("read_restart " + file + "\ncomm_modify vel yes\nneighbor 0.02 bin\nrun 0");
+  }
+  EXPECT_NE(read_text(log).find("moment work"), std::string::npos);
+}
