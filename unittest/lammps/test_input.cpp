@@ -166,6 +166,10 @@ TEST(BadInput, AStrayWordAfterTheKeywordsIsNamedAsSuch)
   }
   std::string msg = error_of(good_setup() + "pair_style gran/plane/history damping");
   EXPECT_NE(msg.find("keyword damping needs a value (yes or no)"), std::string::npos) << msg;
+  msg = error_of(good_setup() + "pair_style gran/plane/history moment");
+  EXPECT_NE(msg.find("keyword moment needs a value (paper or work)"), std::string::npos) << msg;
+  msg = error_of(good_setup() + "pair_style gran/plane/history moment sideways");
+  EXPECT_NE(msg.find("moment must be paper or work, not sideways"), std::string::npos) << msg;
   msg = error_of(good_setup() + "pair_style gran/plane/history slip");
   EXPECT_NE(msg.find("keyword slip needs a value (plastic, quadratic or elastic)"),
             std::string::npos)
