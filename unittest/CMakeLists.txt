@@ -23,14 +23,11 @@ add_unit_test(test_quadrature_law support/test_quadrature_law.cpp)
 # the kernel against the point-wise history reference (the same elements) through whole
 # trajectories: cycles, reversed loops, material joining, rolling
 add_unit_test(test_pointwise_history support/test_pointwise_history.cpp)
-# spinning pairs (bench/spin_energy.md): an unbonded spinning contact never gains energy. The
-# bonded case, which still fails (issue 19, item 3), is disabled in the file.
+# spinning pairs (bench/spin_energy.md): a bond with moment work and an unbonded contact never
+# gain energy; the paper's moment swings it
 add_executable(test_energy_under_spin ../bench/spin_energy/test_energy_under_spin.cpp)
 target_link_libraries(test_energy_under_spin PRIVATE planedem_support GTest::gtest_main)
-add_test(NAME EnergyUnderSpin.AnUnbondedSpinningContactNeverGains
-         COMMAND test_energy_under_spin
-                 --gtest_filter=EnergyUnderSpin.AnUnbondedSpinningContactNeverGains)
-set_tests_properties(EnergyUnderSpin.AnUnbondedSpinningContactNeverGains PROPERTIES LABELS "unit")
+gtest_discover_tests(test_energy_under_spin PROPERTIES LABELS "unit")
 
 if(PLANEDEM_HAVE_LAMMPS)
   add_subdirectory(lammps)
