@@ -81,6 +81,7 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
   const double *rmass = atom->rmass;
   const double half_dt2 = 0.5 * update->dt * update->dt, skin = neighbor->skin;
   const double flying = half_dt2 * half_dt2 / (skin * skin);
+  double omega2_max = 0.0;    // kept local: the member would be stored every pair
 
   for (int ii = 0; ii < list->inum; ++ii) {
     const int i = list->ilist[ii];
@@ -113,8 +114,8 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
       if ((res.Fn * res.Fn + res.Fs * res.Fs) * flying > m * m) stop_on_flying(i, j, res);
       const double kn =
           ptype.modulus > 0.0 ? ptype.modulus / (in.geometry.ri + in.geometry.rj) : ptype.kn;
-      pair_omega2_max =
-          std::max(pair_omega2_max, kn * res.width * (rmass[i] + rmass[j]) / (rmass[i] * rmass[j]));
+      omega2_max =
+          std::max(omega2_max, kn * res.width * (rmass[i] + rmass[j]) / (rmass[i] * rmass[j]));
       // scatter: the force on i is -Fn n + Fs t, t = (-ny, nx)
       const double fx = -res.Fn * in.nx - res.Fs * in.ny;
       const double fy = -res.Fn * in.ny + res.Fs * in.nx;
@@ -132,6 +133,7 @@ template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
       if (report) add_timestep_rows(i, j, in.nx, in.ny, in.geometry.delta, ptype, res, owns_j);
     }
   }
+  pair_omega2_max = std::max(pair_omega2_max, omega2_max);
   end_force_computation(report, advancing, stat);
 }
 
