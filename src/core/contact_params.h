@@ -63,6 +63,13 @@ template <bool Damping, bool Cohesion, bool Tangential, bool Plastic> struct Fea
   static constexpr bool cohesion = Cohesion;
   static constexpr bool tangential = Tangential;
   static constexpr bool plastic = Plastic;
+  static constexpr bool moments = false;    // int f_s x dx too (moment work): WithMoments
+};
+
+// The same features with the tangential integrals' moment int f_s x dx, which moment work's
+// resultants take (virtual_work.h): a path of its own, so that the others do not pay for it.
+template <class F> struct WithMoments : F {
+  static constexpr bool moments = true;
 };
 
 // A feature set chosen at run time.

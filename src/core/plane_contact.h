@@ -86,9 +86,14 @@ ContactResult evaluate(const ContactParams &p, const PairGeometry &g, ContactSta
   if constexpr (F::tangential) {
     if (p.ks > 0.0) {
       const detail::ShearDisplacement us = detail::shear_displacement(k, s);
+      // moment work takes int f_s x dx as well: its own path, only where it applies
+      const auto shear = [&](auto features) {
+        return detail::tangential<decltype(features)>(p, R, n.fn, region.compressed, us.us,
+                                                      n.eta_s_dt * us.dus, us.dus, s.slip_prev,
+                                                      g.energy, s.slip);
+      };
       const detail::TangentialResult tr =
-          detail::tangential<F>(p, R, n.fn, region.compressed, us.us, n.eta_s_dt * us.dus, us.dus,
-                                s.slip_prev, g.energy, s.slip);
+          F::cohesion && p.moment_work && can_bond(p) ? shear(WithMoments<F>()) : shear(F());
       out.Fs = tr.Fs;
       Ms = tr.Mt + s.origin * tr.Fs;
       out.energy += tr.energy / (2.0 * p.ks);

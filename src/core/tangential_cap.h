@@ -111,7 +111,7 @@ namespace detail {
         const double t = g.t[k], w = g.w[k], sp = spring(t);
         const double ft = f(t);
         out.Fs += w * ft;
-        out.Mt += w * ft * t;
+        if constexpr (F::moments) out.Mt += w * ft * t;
         if (energy) out.energy += w * sp * sp;
         if constexpr (F::damping) out.dissipated_damping += w * damper(t) * dus(t);
         if (slips) out.dissipated_slip += w * dslip(t) * sp;
