@@ -503,7 +503,8 @@ bigint PairGranPlaneHistory::load_damage(FILE *fp, const std::string &path, int 
   std::string why;
   if (comm->me == 0 && fp && fgets(buf, sizeof(buf), fp)) {
     ++line;
-    if (sscanf(buf, "damage %d", &count) != 1 || count < 0)
+    const bool blank = strspn(buf, " \t\r\n") == strlen(buf);    // the end, as a blank line
+    if (!blank && (sscanf(buf, "damage %d", &count) != 1 || count < 0))
       why = fmt::format("{} line {}: expected \"damage N\" or the end of the file", path, line);
   }
   stop_if_unreadable(why, fp);
