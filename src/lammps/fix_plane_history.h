@@ -24,6 +24,10 @@ class FixPlaneHistory : public FixNeighHistory {
   void write_restart(FILE *) override;
   void unpack_restart(int, int) override;
 
+  // A step of a run or a minimization updates the histories in the neighbor list (the pair
+  // style says so at every step: a run with pre no has no setup that would)
+  void steps_update_the_list() { partners_current = false; }
+
   // Makes the style known to this LAMMPS instance (fix ID all PLANEDEM_NEIGH_HISTORY dnum).
   static void register_style(class Modify *modify);
 

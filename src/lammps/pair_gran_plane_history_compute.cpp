@@ -9,6 +9,7 @@
 #include "comm.h"
 #include "error.h"
 #include "fix_neigh_history.h"
+#include "fix_plane_history.h"
 #include "force.h"
 #include "memory.h"
 #include "neigh_list.h"
@@ -61,6 +62,7 @@ void PairGranPlaneHistory::compute(int eflag, int vflag)
 template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
 {
   const bool advancing = !update->setupflag;    // setup re-evaluates, never advances history
+  if (advancing) static_cast<FixPlaneHistory *>(fix_history)->steps_update_the_list();
   const bool report = begin_force_computation(eflag);
   double stat[NSTAT] = {};
   if (F::cohesion && advancing && neighbor->ago == 0) settle_dropped_bonds(stat);

@@ -76,11 +76,16 @@ foreach(read np1read4 np2read4 np3read1 np4read2)
   add_mpi_runs(lattice lattice_from_restart.lmp ${lattice_out} mpi_lattice_${read} RUNS ${read}
     ARGS -var restart ${lattice_out}/np${writer}half.restart REQUIRES mpi_lattice_restart)
 endforeach()
+add_mpi_runs(lattice lattice.lmp ${lattice_out} mpi_lattice_preno RUNS np2preno
+  ARGS -var half 100 -var mode preno)
+add_mpi_runs(lattice lattice_from_restart.lmp ${lattice_out} mpi_lattice_np1readpreno
+  RUNS np1readpreno ARGS -var restart ${lattice_out}/np2preno.150.restart
+  REQUIRES mpi_lattice_preno)
 add_test(NAME mpi_lattice_compare
   COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_cluster.py ${lattice_out} np1 np1half
-    np2half np3half np4half np2offhalf np1read4 np2read4 np3read1 np4read2)
+    np2half np3half np4half np2offhalf np1read4 np2read4 np3read1 np4read2 np2preno np1readpreno)
 set_tests_properties(mpi_lattice_compare PROPERTIES LABELS "mpi"
-  FIXTURES_REQUIRED "mpi_lattice;mpi_lattice_restart;mpi_lattice_np1read4;mpi_lattice_np2read4;mpi_lattice_np3read1;mpi_lattice_np4read2")
+  FIXTURES_REQUIRED "mpi_lattice;mpi_lattice_restart;mpi_lattice_np1read4;mpi_lattice_np2read4;mpi_lattice_np3read1;mpi_lattice_np4read2;mpi_lattice_preno;mpi_lattice_np1readpreno")
 
 # The bonded patch torn in two at 200 m/s (tear.lmp) on 1, 2 and 4 ranks, newton on and off:
 # every bond across the cut counts as broken, none as lost.
