@@ -189,9 +189,8 @@ void PairGranPlaneHistory::init_style()
   if (!history_started) choose_history_layout();
   if (fix_history == nullptr) {
     FixPlaneHistory::register_style(modify);
-    auto cmd =
-        fmt::format("{} all {} {}", history_id, FixPlaneHistory::registered_style, size_history);
-    fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(dummy_id(), cmd, 1));
+    fix_history = dynamic_cast<FixNeighHistory *>(
+        modify->replace_fix(dummy_id(), history_fix_command(size_history), 1));
     fix_history->pair = this;
     fix_dummy = nullptr;
   }
@@ -247,11 +246,17 @@ void PairGranPlaneHistory::choose_history_layout()
   stored.cohesion = keywords.cohesion && used.cohesion;
   const int size = pd::state_size(stored.tangential, stored.cohesion);
   if (fix_history && size != size_history) {
-    fix_history = dynamic_cast<FixNeighHistory *>(
-        modify->add_fix(fmt::format("{} all NEIGH_HISTORY {}", history_id, size)));
+    FixPlaneHistory::register_style(modify);
+    fix_history = dynamic_cast<FixNeighHistory *>(modify->add_fix(history_fix_command(size)));
     fix_history->pair = this;
   }
   size_history = size;
+}
+
+// The command that makes the history fix, with `size` values per contact.
+std::string PairGranPlaneHistory::history_fix_command(int size) const
+{
+  return fmt::format("{} all {} {}", history_id, FixPlaneHistory::registered_style, size);
 }
 
 // A bond in tension is at most T / kn beyond touching (no rotation): the neighbour list (radius

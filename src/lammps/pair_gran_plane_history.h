@@ -115,6 +115,7 @@ class PairGranPlaneHistory : public Pair {
   double max_stretch = 0.0;            // largest pull-off stretch T / kn over type pairs
 
   std::string history_id;    // NEIGH_HISTORY_PLANE<k>, k counted within this LAMMPS instance
+  std::string history_fix_command(int size) const;
   std::string dummy_id() const { return "NEIGH_HISTORY_PLANE_DUMMY" + history_id.substr(19); }
   FixDummy *fix_dummy = nullptr;
   FixNeighHistory *fix_history = nullptr;

@@ -62,7 +62,8 @@ void PairGranPlaneHistory::compute(int eflag, int vflag)
 template <class F> void PairGranPlaneHistory::eval(int eflag, int /*vflag*/)
 {
   const bool advancing = !update->setupflag;    // setup re-evaluates, never advances history
-  if (advancing) static_cast<FixPlaneHistory *>(fix_history)->steps_update_the_list();
+  if (advancing)
+    if (auto *store = dynamic_cast<FixPlaneHistory *>(fix_history)) store->steps_update_the_list();
   const bool report = begin_force_computation(eflag);
   double stat[NSTAT] = {};
   if (F::cohesion && advancing && neighbor->ago == 0) settle_dropped_bonds(stat);
