@@ -5,7 +5,6 @@
 #include "comm.h"
 #include "error.h"
 #include "modify.h"
-#include "utils.h"
 
 #include <cmath>
 
@@ -14,9 +13,6 @@ using namespace LAMMPS_NS;
 FixPlaneHistory::FixPlaneHistory(LAMMPS *lmp, int narg, char **arg)
     : FixNeighHistory(lmp, narg, arg)
 {
-  // restart files match a fix by ID and style: keep FixNeighHistory's
-  delete[] style;
-  style = utils::strdup("NEIGH_HISTORY");
 }
 
 void FixPlaneHistory::post_neighbor()
@@ -63,7 +59,19 @@ static Fix *plane_history_creator(LAMMPS *lmp, int narg, char **arg)
   return new FixPlaneHistory(lmp, narg, arg);
 }
 
-void FixPlaneHistory::register_style(Modify *modify)
+PlaneHistoryStyle::PlaneHistoryStyle(Modify *modify_) : modify(modify_), saved(nullptr)
 {
-  (*modify->fix_map)[registered_style] = &plane_history_creator;
+  auto &map = *modify->fix_map;
+  auto found = map.find("NEIGH_HISTORY");
+  if (found != map.end()) saved = reinterpret_cast<void *>(found->second);
+  map["NEIGH_HISTORY"] = &plane_history_creator;
+}
+
+PlaneHistoryStyle::~PlaneHistoryStyle()
+{
+  auto &map = *modify->fix_map;
+  if (saved)
+    map["NEIGH_HISTORY"] = reinterpret_cast<Modify::FixCreator>(saved);
+  else
+    map.erase("NEIGH_HISTORY");
 }

@@ -6,7 +6,7 @@
 // rebuilds the ghosts, without a new neighbor list, and FixNeighHistory::write_restart() copies the
 // now stale list into the partner lists again: pairs get each other's histories (on one rank as
 // on several, wherever an atom was outside the box or its subdomain). This class copies the list
-// only while it is current (during a run or a minimization: a periodic restart). Its style stays
+// only while it is current (during a run or a minimization: a periodic restart). Its style is
 // NEIGH_HISTORY, so that restart files read and write as FixNeighHistory's.
 #pragma once
 
@@ -16,8 +16,6 @@ namespace LAMMPS_NS {
 
 class FixPlaneHistory : public FixNeighHistory {
  public:
-  static constexpr const char *registered_style = "PLANEDEM_NEIGH_HISTORY";
-
   FixPlaneHistory(class LAMMPS *, int, char **);
   void post_neighbor() override;
   void post_run() override;
@@ -28,13 +26,25 @@ class FixPlaneHistory : public FixNeighHistory {
   // style says so at every step: a run with pre no has no setup that would)
   void steps_update_the_list() { partners_current = false; }
 
-  // Makes the style known to this LAMMPS instance (fix ID all PLANEDEM_NEIGH_HISTORY dnum).
-  static void register_style(class Modify *modify);
-
  private:
   // the partner lists hold every history (no neighbor list holds a newer one): after post_run(),
   // or before the first list (read_restart, a contacts file)
   bool partners_current = true;
+};
+
+// While one lives, fix style NEIGH_HISTORY makes a FixPlaneHistory in this LAMMPS instance: the
+// pair style makes its history fix under FixNeighHistory's style name, which restart files
+// find it by, and other styles keep LAMMPS's class.
+class PlaneHistoryStyle {
+ public:
+  explicit PlaneHistoryStyle(class Modify *modify);
+  ~PlaneHistoryStyle();
+  PlaneHistoryStyle(const PlaneHistoryStyle &) = delete;
+  PlaneHistoryStyle &operator=(const PlaneHistoryStyle &) = delete;
+
+ private:
+  class Modify *modify;
+  void *saved;    // the creator it replaced (Modify::FixCreator), or null
 };
 
 }    // namespace LAMMPS_NS

@@ -188,12 +188,16 @@ void PairGranPlaneHistory::init_style()
 
   if (!history_started) choose_history_layout();
   if (fix_history == nullptr) {
-    FixPlaneHistory::register_style(modify);
+    PlaneHistoryStyle style(modify);
     fix_history = dynamic_cast<FixNeighHistory *>(
         modify->replace_fix(dummy_id(), history_fix_command(size_history), 1));
     fix_history->pair = this;
     fix_dummy = nullptr;
   }
+  // its write_restart and its checks of restart files are planedem's (fix_plane_history.h)
+  if (!dynamic_cast<FixPlaneHistory *>(fix_history))
+    error->all(FLERR, "Pair {}: internal error: the history fix {} is not planedem's", STYLE,
+               history_id);
 
   // largest radius per type: the neighbour cutoff
   const int n = atom->ntypes;
@@ -246,7 +250,7 @@ void PairGranPlaneHistory::choose_history_layout()
   stored.cohesion = keywords.cohesion && used.cohesion;
   const int size = pd::state_size(stored.tangential, stored.cohesion);
   if (fix_history && size != size_history) {
-    FixPlaneHistory::register_style(modify);
+    PlaneHistoryStyle style(modify);
     fix_history = dynamic_cast<FixNeighHistory *>(modify->add_fix(history_fix_command(size)));
     fix_history->pair = this;
   }
@@ -256,7 +260,7 @@ void PairGranPlaneHistory::choose_history_layout()
 // The command that makes the history fix, with `size` values per contact.
 std::string PairGranPlaneHistory::history_fix_command(int size) const
 {
-  return fmt::format("{} all {} {}", history_id, FixPlaneHistory::registered_style, size);
+  return fmt::format("{} all NEIGH_HISTORY {}", history_id, size);
 }
 
 // A bond in tension is at most T / kn beyond touching (no rotation): the neighbour list (radius
