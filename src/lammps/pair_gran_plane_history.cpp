@@ -133,19 +133,9 @@ void PairGranPlaneHistory::settings(int narg, char **arg)
 
 /* ---------------------------------------------------------------------- init */
 
-void PairGranPlaneHistory::init_style()
+// The commands the style cannot follow, each stopped with its cure.
+void PairGranPlaneHistory::check_run_command()
 {
-  if (domain->dimension != 2)
-    error->all(FLERR, "Pair style {} requires a 2d simulation (dimension 2)", STYLE);
-  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
-    error->all(FLERR,
-               "Pair style {} requires atom attributes radius, rmass, omega and torque "
-               "(atom_style sphere)",
-               STYLE);
-  if (comm->ghost_velocity == 0)
-    error->all(FLERR, "Pair style {} requires ghost atoms store velocity: use comm_modify vel yes",
-               STYLE);
-  if (atom->tag_enable == 0) error->all(FLERR, "Pair style {} requires atom IDs", STYLE);
   // rerun evaluates each frame as a setup, so the per-contact history (bonds, slip, turns)
   // would never advance: every frame would be a collection of fresh contacts
   if (input->command && std::string(input->command) == "rerun")
@@ -174,6 +164,22 @@ void PairGranPlaneHistory::init_style()
                "histories back to their "
                "owners",
                STYLE);
+}
+
+void PairGranPlaneHistory::init_style()
+{
+  if (domain->dimension != 2)
+    error->all(FLERR, "Pair style {} requires a 2d simulation (dimension 2)", STYLE);
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR,
+               "Pair style {} requires atom attributes radius, rmass, omega and torque "
+               "(atom_style sphere)",
+               STYLE);
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR, "Pair style {} requires ghost atoms store velocity: use comm_modify vel yes",
+               STYLE);
+  if (atom->tag_enable == 0) error->all(FLERR, "Pair style {} requires atom IDs", STYLE);
+  check_run_command();
 
   // special_bonds: a pair excluded by a weight of 0 (a deck that bonds atoms with a bond style)
   // has no plane contact; a contact cannot be weakened by a fraction

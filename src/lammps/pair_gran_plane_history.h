@@ -41,6 +41,7 @@ class PairGranPlaneHistory : public Pair {
   void settings(int, char **) override;
   void coeff(int, char **) override;
   void init_style() override;
+  void check_run_command();
   void setup() override;
   void finish() override;
   double init_one(int, int) override;
