@@ -194,9 +194,10 @@ void PairGranPlaneHistory::init_style()
 
   if (!history_started) choose_history_layout();
   if (fix_history == nullptr) {
+    // no suffix: NEIGH_HISTORY/omp would be LAMMPS's class (and another style name)
     PlaneHistoryStyle style(modify);
     fix_history = dynamic_cast<FixNeighHistory *>(
-        modify->replace_fix(dummy_id(), history_fix_command(size_history), 1));
+        modify->replace_fix(dummy_id(), history_fix_command(size_history), 0));
     fix_history->pair = this;
     fix_dummy = nullptr;
   }
@@ -257,7 +258,7 @@ void PairGranPlaneHistory::choose_history_layout()
   const int size = pd::state_size(stored.tangential, stored.cohesion);
   if (fix_history && size != size_history) {
     PlaneHistoryStyle style(modify);
-    fix_history = dynamic_cast<FixNeighHistory *>(modify->add_fix(history_fix_command(size)));
+    fix_history = dynamic_cast<FixNeighHistory *>(modify->add_fix(history_fix_command(size), 0));
     fix_history->pair = this;
   }
   size_history = size;

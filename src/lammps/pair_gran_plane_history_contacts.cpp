@@ -328,6 +328,12 @@ PairGranPlaneHistory::replication_of_contacts(const std::string &path)
 {
   Replication rep;
   if (contacts_atoms == nullptr || contacts_atoms == static_cast<const void *>(atom)) return rep;
+  if (domain->triclinic)
+    error->all(FLERR,
+               "Pair {}: replicate of a triclinic box after read_data of the contacts file {}: "
+               "its contacts cannot be followed into the copies; replicate the data file's "
+               "system before it carries contacts, or use an orthogonal box",
+               STYLE, path);
   rep.nx = static_cast<int>(std::lround(domain->prd[0] / contacts_prd[0]));
   rep.ny = static_cast<int>(std::lround(domain->prd[1] / contacts_prd[1]));
   const tagint copies = static_cast<tagint>(rep.nx) * rep.ny;
@@ -601,7 +607,9 @@ bigint PairGranPlaneHistory::keep_local_contacts(const std::vector<double> &chun
   bigint missing = 0;
   std::vector<double> out(size_history);
   for (int r = 0; r < rows; ++r) {
-    if (types[2 * r] == 0 || types[2 * r + 1] == 0) {
+    // after a replicate, an ID above the largest before it is a copy's, not the file's atom
+    const bool beyond = ncopies > 1 && (id_of(r, 0) > rep.maxtag || id_of(r, 1) > rep.maxtag);
+    if (types[2 * r] == 0 || types[2 * r + 1] == 0 || beyond) {
       ++missing;
       continue;
     }

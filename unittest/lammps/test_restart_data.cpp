@@ -538,6 +538,10 @@ TEST(DataFile, ReplicateCopiesTheContactsIntoEveryCopy)
     EXPECT_LT(std::fabs(many[3] / (copies * one[3]) - 1.0), 1e-9) << copies;    // pe
     EXPECT_LT(std::fabs(many[4] / (copies * one[4]) - 1.0), 1e-9) << copies;    // ke
   }
+  // a triclinic box: the copies' places are not followed; it stops, naming the cure
+  const std::string msg =
+      error_from([&] { continued("change_box all triclinic\nreplicate 2 1 1"); });
+  EXPECT_NE(msg.find("replicate of a triclinic box"), std::string::npos) << msg;
 }
 
 // write_data without pair ij writes each type's coefficients with itself, and a cross pair given
