@@ -59,11 +59,11 @@ static Fix *plane_history_creator(LAMMPS *lmp, int narg, char **arg)
   return new FixPlaneHistory(lmp, narg, arg);
 }
 
-PlaneHistoryStyle::PlaneHistoryStyle(Modify *modify_) : modify(modify_), saved(nullptr)
+PlaneHistoryStyle::PlaneHistoryStyle(Modify *modify_) : modify(modify_)
 {
   auto &map = *modify->fix_map;
   auto found = map.find("NEIGH_HISTORY");
-  if (found != map.end()) saved = reinterpret_cast<void *>(found->second);
+  if (found != map.end()) saved = found->second;
   map["NEIGH_HISTORY"] = &plane_history_creator;
 }
 
@@ -71,7 +71,7 @@ PlaneHistoryStyle::~PlaneHistoryStyle()
 {
   auto &map = *modify->fix_map;
   if (saved)
-    map["NEIGH_HISTORY"] = reinterpret_cast<Modify::FixCreator>(saved);
+    map["NEIGH_HISTORY"] = saved;
   else
     map.erase("NEIGH_HISTORY");
 }

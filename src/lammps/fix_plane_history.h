@@ -11,6 +11,7 @@
 #pragma once
 
 #include "fix_neigh_history.h"
+#include "modify.h"
 
 namespace LAMMPS_NS {
 
@@ -44,7 +45,7 @@ class PlaneHistoryStyle {
 
  private:
   class Modify *modify;
-  void *saved;    // the creator it replaced (Modify::FixCreator), or null
+  Modify::FixCreator saved = nullptr;    // the creator it replaced, or none
 };
 
 }    // namespace LAMMPS_NS
